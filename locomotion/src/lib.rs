@@ -1,0 +1,13 @@
+//! The science of Cricket's autonomous locomotion mode transition, with no ROS in it.
+//!
+//! Method and equation numbers are those of the thesis (`shared/reference/thesis.txt`,
+//! J. Wang, "Autonomous Locomotion Mode Transition of Ground Hybrid Robots"). Units are SI
+//! throughout; every doc comment names the dimension of what it takes.
+//!
+//! Layout, one algorithm per file:
+//! - [`params`]: ROS 2 parameter files, read without ROS.
+//! - [`motor`]: DC motor, driver limits and drawn energy (eq. 4.3-4.7, 6.1-6.3).
+//! - [`model`]: the immutable robot model built once from the URDF, and serial chains.
+pub mod model;
+pub mod motor;
+pub mod params;

@@ -1,0 +1,1 @@
+//! Wire types (serde structs in ROS IDL field order) of every message Cricket publishes.

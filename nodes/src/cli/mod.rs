@@ -1,0 +1,48 @@
+//! The `cricket` command line. One file per subcommand; this file only dispatches.
+//!
+//! Contract for scripts: results go to stdout (JSON where a subcommand says so), a failure
+//! is one line `error: ...` on stderr and exit status 2.
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+pub mod params;
+
+#[derive(Debug, Parser)]
+#[command(name = "cricket", version, about = "Cricket: autonomous locomotion mode transition of a track-legged quadruped")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Show the parameters a node would get from parameter files.
+    Params(params::Args),
+}
+
+/// A failure the user can act on: printed as one line, exit status 2.
+#[derive(Debug)]
+pub struct CliError(pub String);
+
+impl<E: std::fmt::Display> From<E> for CliError {
+    fn from(e: E) -> Self {
+        CliError(e.to_string())
+    }
+}
+
+pub type CliResult = Result<(), CliError>;
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Params(a) => params::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(CliError(msg)) => {
+            eprintln!("error: {}", msg.lines().next().unwrap_or("unknown error"));
+            ExitCode::from(2)
+        }
+    }
+}

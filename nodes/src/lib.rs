@@ -1,0 +1,2 @@
+//! Cricket's ROS 2 side: the `cricket` command's subcommands ([`cli`]).
+pub mod cli;
