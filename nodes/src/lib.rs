@@ -1,2 +1,3 @@
 //! Cricket's ROS 2 side: the `cricket` command's subcommands ([`cli`]).
 pub mod cli;
+pub mod bag;
