@@ -8,8 +8,10 @@
 //! - [`params`]: ROS 2 parameter files, read without ROS.
 //! - [`motor`]: DC motor, driver limits and drawn energy (eq. 4.3-4.7, 6.1-6.3).
 //! - [`model`]: the immutable robot model built once from the URDF, and serial chains.
+pub mod chains;
 pub mod dynamics;
 pub mod model;
 pub mod motor;
 pub mod ode;
 pub mod params;
+pub mod trajectory;
