@@ -21,6 +21,8 @@ pub mod metadata;
 pub mod qos;
 pub mod reader;
 pub mod writer;
+#[cfg(test)]
+mod tests;
 
 pub use info::BagInfo;
 pub use metadata::BagMetadata;

@@ -311,6 +311,17 @@ impl BagWriter {
     }
 }
 
+impl BagWriter {
+    /// Stops without finishing and without flushing buffered bytes, as a process killed
+    /// with SIGKILL would (for tests of the readers' recovery; leaks the file handle).
+    #[doc(hidden)]
+    pub fn abandon_like_sigkill(mut self) {
+        if let Some(w) = self.mcap.take() {
+            std::mem::forget(w);
+        }
+    }
+}
+
 impl Drop for BagWriter {
     /// A writer dropped without [`BagWriter::finish`] (an early return on error) still
     /// leaves a complete bag; errors here have nowhere to go and are ignored.
