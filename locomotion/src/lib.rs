@@ -14,4 +14,5 @@ pub mod model;
 pub mod motor;
 pub mod ode;
 pub mod params;
+pub mod thresholds;
 pub mod trajectory;
