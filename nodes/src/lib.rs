@@ -1,3 +1,4 @@
 //! Cricket's ROS 2 side: the `cricket` command's subcommands ([`cli`]).
 pub mod cli;
+pub mod ros;
 pub mod bag;

@@ -1,0 +1,296 @@
+//! [`RosNode`]: one ROS 2 node on the DDS domain of `ROS_DOMAIN_ID`, with its command line,
+//! declared parameters, clock, logger, publishers, subscriptions and shutdown signal.
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Duration;
+
+use cricket_msgs::RosMessage;
+use cricket_msgs::builtin_interfaces::Time;
+use cricket_msgs::rosgraph_msgs::Clock;
+use cricket_msgs::std_msgs::Header;
+use locomotion::params::ParamValue;
+use ros2_client::{Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, QosProfile};
+use tokio::sync::watch;
+
+use super::args::NodeArgs;
+use super::clock::NodeClock;
+use super::log::Logger;
+use super::params::{ParamDecl, Params, to_ros2};
+use super::{RosError, names, qos};
+
+/// What a node is: its default name, the files of `params/` it reads by default (before
+/// any `--params-file`), and the parameters it declares. `use_sim_time` is declared by the
+/// layer for every node.
+pub struct NodeSpec {
+    pub name: &'static str,
+    pub default_param_files: &'static [&'static str],
+    pub params: Vec<ParamDecl>,
+}
+
+/// The DDS domain: `ROS_DOMAIN_ID` (0 when unset), 0-232 as ROS 2 allows.
+pub fn domain_id_from_env() -> Result<u16, RosError> {
+    match std::env::var("ROS_DOMAIN_ID") {
+        Err(_) => Ok(0),
+        Ok(s) if s.trim().is_empty() => Ok(0),
+        Ok(s) => match s.trim().parse::<u16>() {
+            Ok(d) if d <= 232 => Ok(d),
+            _ => Err(RosError::Args(format!("ROS_DOMAIN_ID=`{s}` is not a domain id in 0..=232"))),
+        },
+    }
+}
+
+pub struct RosNode {
+    // Field order is drop order: entities before the node, the node before the context.
+    tasks: Vec<tokio::task::JoinHandle<()>>,
+    node: ros2_client::Node,
+    context: Context,
+    args: NodeArgs,
+    params: Params,
+    clock: NodeClock,
+    log: Logger,
+    shutdown: watch::Receiver<bool>,
+}
+
+impl RosNode {
+    /// Start a node from the process's command line. Must run inside a tokio runtime (see
+    /// [`super::run`]); spawns the spinner, the /clock follower and the signal handler.
+    pub fn start(spec: NodeSpec) -> Result<Self, RosError> {
+        let argv: Vec<String> = std::env::args().collect();
+        Self::start_with_args(spec, &argv)
+    }
+
+    pub fn start_with_args(spec: NodeSpec, argv: &[String]) -> Result<Self, RosError> {
+        let args = NodeArgs::parse(argv, spec.name)?;
+        let given = args.parameters(spec.default_param_files)?;
+        let mut decls = spec.params;
+        if !decls.iter().any(|d| d.name == "use_sim_time") {
+            decls.push(
+                ParamDecl::bool("use_sim_time", "follow /clock (rosgraph_msgs/msg/Clock) instead of the system clock")
+                    .default(ParamValue::Bool(false)),
+            );
+        }
+        let (params, unknown) = Params::declare(&given, decls)?;
+        let domain = domain_id_from_env()?;
+        let context = Context::with_options(ContextOptions::new().domain_id(domain))
+            .map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))?;
+
+        let mut options = NodeOptions::new().enable_rosout(true);
+        for d in params.decls() {
+            if let Some(v) = params.get(&d.name) {
+                options = options.declare_parameter(&d.name, to_ros2(v));
+            }
+        }
+        let decls_for_check: Vec<(ParamDecl, ParamValue)> = params
+            .decls()
+            .iter()
+            .filter_map(|d| params.get(&d.name).map(|v| (d.clone(), v.clone())))
+            .collect();
+        options = options.parameter_validator(Box::new(move |name, value| {
+            let Some((d, start)) = decls_for_check.iter().find(|(d, _)| d.name == name) else {
+                return Err(format!("parameter `{name}` is not declared by this node"));
+            };
+            let v = super::params::from_ros2(value).ok_or_else(|| format!("parameter `{name}`: unsupported type"))?;
+            let v = d.check(&v).map_err(|why| format!("parameter `{name}`: {why}"))?;
+            if &v != start {
+                return Err(format!(
+                    "parameter `{name}` is read when the node starts; restart it with -p {name}:={v}"
+                ));
+            }
+            Ok(())
+        }));
+        let node_name = NodeName::new(&args.namespace, &args.name)
+            .map_err(|e| RosError::Name(format!("node name {}: {e:?}", args.fqn())))?;
+        let mut node = context
+            .new_node(node_name, options)
+            .map_err(|e| RosError::Dds(format!("cannot create node {}: {e:?}", args.fqn())))?;
+
+        let mut tasks = Vec::new();
+        let spinner = node.spinner().map_err(|e| RosError::Dds(format!("spinner: {e:?}")))?;
+        tasks.push(tokio::spawn(async move {
+            if let Err(e) = spinner.spin().await {
+                eprintln!("[ERROR] ROS spinner stopped: {e:?}");
+            }
+        }));
+
+        let use_sim_time = params.bool("use_sim_time")?;
+        let logger_name = args.fqn().trim_start_matches('/').replace('/', ".");
+        let (clock, clock_feed) = if use_sim_time {
+            let (c, tx) = NodeClock::simulated();
+            (c, Some(tx))
+        } else {
+            (NodeClock::system(), None)
+        };
+        let log = Logger::new(Some(node.logging_handle()), &logger_name, clock.clone());
+
+        let (shutdown_tx, shutdown) = watch::channel(false);
+        tasks.push(tokio::spawn(super::shutdown::wait_for_signals(shutdown_tx, log.clone())));
+
+        let mut me = RosNode { tasks, node, context, args, params, clock, log, shutdown };
+        if let Some(tx) = clock_feed {
+            let sub = me.subscription::<Clock>("/clock", qos::clock_subscription())?;
+            me.tasks.push(tokio::spawn(async move {
+                loop {
+                    let c = sub.recv().await;
+                    // rclpy's time source takes every /clock message as the time, even one
+                    // going backwards (a bag played in a loop).
+                    let _ = tx.send(c.clock);
+                }
+            }));
+        }
+        for n in unknown {
+            me.log.warn(&format!("parameter `{n}` is given but this node does not declare it; ignored"));
+        }
+        me.log.info(&format!(
+            "started on domain {domain}{}",
+            if use_sim_time { ", following /clock" } else { "" }
+        ));
+        Ok(me)
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    pub fn clock(&self) -> &NodeClock {
+        &self.clock
+    }
+    pub fn log(&self) -> &Logger {
+        &self.log
+    }
+    pub fn args(&self) -> &NodeArgs {
+        &self.args
+    }
+    /// Fully qualified node name.
+    pub fn fqn(&self) -> String {
+        self.args.fqn()
+    }
+    pub fn domain_id(&self) -> u16 {
+        self.context.domain_id()
+    }
+    /// The underlying ros2-client node, for what this layer does not wrap.
+    pub fn raw(&mut self) -> &mut ros2_client::Node {
+        &mut self.node
+    }
+
+    /// A header stamped with the node's clock now.
+    pub fn header(&self, frame_id: &str) -> Header {
+        Header::new(self.clock.now(), frame_id)
+    }
+
+    /// Resolves when SIGINT or SIGTERM arrived.
+    pub async fn shutdown_requested(&self) {
+        let mut rx = self.shutdown.clone();
+        let _ = rx.wait_for(|s| *s).await;
+    }
+    pub fn is_shutting_down(&self) -> bool {
+        *self.shutdown.borrow()
+    }
+
+    /// The topic name after expansion in the node's namespace and remapping.
+    pub fn resolve(&self, topic: &str) -> Result<String, RosError> {
+        names::resolve(topic, &self.args.namespace, &self.args.name, &self.args.remaps)
+    }
+
+    fn topic<T: RosMessage>(&self, topic: &str, q: &QosProfile) -> Result<(String, ros2_client::dds::rustdds::Topic), RosError> {
+        let full = self.resolve(topic)?;
+        let name = Name::parse(&full).map_err(|e| RosError::Name(format!("topic {full}: {e:?}")))?;
+        let ty = MessageTypeName::new(T::package(), T::short_name());
+        let t = self
+            .node
+            .create_topic(&name, ty, q)
+            .map_err(|e| RosError::Dds(format!("topic {full}: {e:?}")))?;
+        Ok((full, t))
+    }
+
+    pub fn publisher<T: RosMessage>(&mut self, topic: &str, q: QosProfile) -> Result<Pub<T>, RosError> {
+        let (full, t) = self.topic::<T>(topic, &q)?;
+        let p = self
+            .node
+            .create_publisher::<T>(&t, Some(q))
+            .map_err(|e| RosError::Dds(format!("publisher {full}: {e:?}")))?;
+        Ok(Pub { inner: p, topic: full, log: self.log.clone() })
+    }
+
+    pub fn subscription<T: RosMessage>(&mut self, topic: &str, q: QosProfile) -> Result<Sub<T>, RosError> {
+        let (full, t) = self.topic::<T>(topic, &q)?;
+        let s = self
+            .node
+            .create_subscription::<T>(&t, Some(q))
+            .map_err(|e| RosError::Dds(format!("subscription {full}: {e:?}")))?;
+        Ok(Sub { inner: Arc::new(s), topic: full, log: self.log.clone(), undecodable: Arc::new(AtomicU64::new(0)) })
+    }
+}
+
+impl Drop for RosNode {
+    fn drop(&mut self) {
+        self.node.stop_spinner();
+        for t in &self.tasks {
+            t.abort();
+        }
+    }
+}
+
+/// A publisher; a failed send is logged (throttled), never fatal.
+pub struct Pub<T: RosMessage> {
+    inner: ros2_client::Publisher<T>,
+    topic: String,
+    log: Logger,
+}
+
+impl<T: RosMessage> Pub<T> {
+    pub fn publish(&self, msg: T) {
+        if let Err(e) = self.inner.publish(msg) {
+            self.log.warn_throttled(
+                &format!("pub {}", self.topic),
+                Duration::from_secs(5),
+                &format!("cannot publish on {}: {e:?}", self.topic),
+            );
+        }
+    }
+    pub fn topic(&self) -> &str {
+        &self.topic
+    }
+}
+
+/// A subscription. [`Sub::recv`] skips (and counts, and warns about) messages that do not
+/// decode as `T`, so garbage on a topic never stops a node.
+pub struct Sub<T: RosMessage> {
+    inner: Arc<ros2_client::Subscription<T>>,
+    topic: String,
+    log: Logger,
+    undecodable: Arc<AtomicU64>,
+}
+
+impl<T: RosMessage> Sub<T> {
+    /// The next message that decodes. Cancel safe: use it in `tokio::select!`.
+    pub async fn recv(&self) -> T {
+        self.recv_with_stamp().await.0
+    }
+
+    /// The next message, with its DDS source timestamp (if the writer sent one).
+    pub async fn recv_with_stamp(&self) -> (T, Option<Time>) {
+        loop {
+            match self.inner.async_take().await {
+                Ok((m, info)) => {
+                    let stamp = info.source_timestamp().map(|t| Time::from_nanos(t.to_nanos() as i64));
+                    return (m, stamp);
+                }
+                Err(e) => {
+                    let n = self.undecodable.fetch_add(1, Ordering::Relaxed) + 1;
+                    self.log.warn_throttled(
+                        &format!("sub {}", self.topic),
+                        Duration::from_secs(2),
+                        &format!("dropped a message on {} that is not a valid {} ({n} so far): {e:?}", self.topic, T::TYPE_NAME),
+                    );
+                }
+            }
+        }
+    }
+
+    /// Messages dropped because they did not decode.
+    pub fn undecodable(&self) -> u64 {
+        self.undecodable.load(Ordering::Relaxed)
+    }
+    pub fn topic(&self) -> &str {
+        &self.topic
+    }
+}
