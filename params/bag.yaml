@@ -16,3 +16,20 @@
       # 0: compress on the recording thread. The machines have 2 cores and DDS needs the
       # other one; at 1 kHz the compression load is small (see bags/README.md).
       compression_threads: 0
+    bag_recorder:
+      # Samples each generic subscription keeps (KEEP_LAST depth). At 1 kHz this is 1 s of
+      # joint states: the reader side never drops while the writer thread is busy with a
+      # chunk (chosen, measured loss-free in scripts/interop/test_bags.py).
+      history_depth: 1000
+      # How often (s) the recorder looks for new publishers and closes old chunks.
+      discovery_period_s: 0.2
+      # Messages queued between the DDS readers and the bag writer (memory bound: at most
+      # this many messages in flight).
+      queue_capacity: 10000
+    bag_player:
+      # Samples each replay publisher keeps (KEEP_LAST depth), as for the recorder.
+      history_depth: 1000
+      # /clock rate (Hz) while playing: 40 Hz is the default of `ros2 bag play --clock`.
+      clock_rate_hz: 40.0
+      # Longest wait (s) for subscribers with --wait-for-subscribers.
+      wait_for_subscribers_timeout_s: 10.0

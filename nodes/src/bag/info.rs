@@ -36,6 +36,9 @@ pub struct BagInfo {
     /// Problems, one line each: damage, missing metadata.yaml, disagreements between
     /// metadata.yaml and the data. Empty for a healthy bag.
     pub problems: Vec<String>,
+    /// The topics as the files declare them (schema, QoS), for players.
+    #[serde(skip)]
+    pub records: Vec<std::sync::Arc<super::reader::TopicRecord>>,
 }
 
 impl BagInfo {
@@ -132,6 +135,7 @@ impl BagInfo {
             topics,
             finished: summary.finished_files == summary.files && it.damage().is_empty(),
             problems,
+            records: it.topics().to_vec(),
         })
     }
 

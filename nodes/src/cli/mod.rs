@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+pub mod bag;
 pub mod params;
 
 #[derive(Debug, Parser)]
@@ -19,6 +20,8 @@ struct Cli {
 enum Command {
     /// Show the parameters a node would get from parameter files.
     Params(params::Args),
+    /// Record, inspect and replay rosbag2 bags (MCAP, Jazzy).
+    Bag(bag::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -37,6 +40,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Params(a) => params::run(a),
+        Command::Bag(a) => bag::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

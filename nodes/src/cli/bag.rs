@@ -1,0 +1,117 @@
+//! `cricket bag`: record, inspect and replay rosbag2 bags (MCAP storage, Jazzy format).
+//!
+//! - `cricket bag record [-o DIR] [TOPICS... | --all]`: subscribes generically (raw CDR)
+//!   to the topics and writes a bag; SIGINT or SIGTERM finishes it properly.
+//! - `cricket bag info DIR [--json]`: what `ros2 bag info` prints, plus QoS and damage.
+//! - `cricket bag play DIR [--rate R] [--topics ...] [--loop]`: republishes with the
+//!   recorded timing and publishes /clock (rosgraph_msgs/Clock) for `use_sim_time` nodes.
+//!
+//! The storage layer is [`crate::bag`]; the DDS side (raw readers/writers) is in `raw`.
+use std::path::PathBuf;
+
+use super::{CliError, CliResult};
+use crate::bag::BagInfo;
+
+mod play;
+pub mod raw;
+mod record;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    command: BagCommand,
+}
+
+#[derive(Debug, clap::Subcommand)]
+enum BagCommand {
+    /// Record topics into a new bag directory.
+    Record(RecordArgs),
+    /// Summarize a bag (directory or .mcap): duration, counts, types, QoS, damage.
+    Info(InfoArgs),
+    /// Replay a bag with its recorded timing, publishing /clock.
+    Play(PlayArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct RecordArgs {
+    /// Output bag directory (must not exist). Default: rosbag2_YYYY_MM_DD-HH_MM_SS (UTC).
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// Topics to record (fully qualified, e.g. /joint_states).
+    topics: Vec<String>,
+    /// Record every topic whose type has a known schema.
+    #[arg(short, long, conflicts_with = "topics")]
+    all: bool,
+    /// Stop by itself after this many seconds.
+    #[arg(short, long)]
+    duration: Option<f64>,
+    /// Parameter file for the writer and recorder (default: params/bag.yaml).
+    #[arg(long)]
+    params_file: Option<PathBuf>,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct InfoArgs {
+    /// Bag directory or .mcap file.
+    bag: PathBuf,
+    /// Print JSON instead of the `ros2 bag info` layout.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct PlayArgs {
+    /// Bag directory or .mcap file.
+    bag: PathBuf,
+    /// Playback rate factor (2: twice as fast).
+    #[arg(short, long, default_value_t = 1.0)]
+    rate: f64,
+    /// Only these topics (default: all).
+    #[arg(long, num_args = 1..)]
+    topics: Vec<String>,
+    /// Start again at the end, until interrupted.
+    #[arg(short, long = "loop")]
+    repeat: bool,
+    /// Wait (up to bag_player.wait_for_subscribers_timeout_s) until every topic has a
+    /// subscriber before starting.
+    #[arg(long)]
+    wait_for_subscribers: bool,
+    /// Seconds to wait before the first message (discovery time for late subscribers).
+    #[arg(long, default_value_t = 0.0)]
+    delay: f64,
+    /// /clock rate in Hz (default: bag_player.clock_rate_hz); 0 turns /clock off.
+    #[arg(long)]
+    clock_rate: Option<f64>,
+    /// Parameter file for the player (default: params/bag.yaml).
+    #[arg(long)]
+    params_file: Option<PathBuf>,
+}
+
+/// Loads the `/cricket_bag` parameters from `file` or `params/bag.yaml`.
+fn load_params(file: &Option<PathBuf>) -> Result<locomotion::params::ParamSet, CliError> {
+    Ok(match file {
+        Some(f) => locomotion::params::ParamSet::from_file(f, "/cricket_bag")?,
+        None => locomotion::params::load_default("bag.yaml", "/cricket_bag")?,
+    })
+}
+
+pub fn run(args: Args) -> CliResult {
+    match args.command {
+        BagCommand::Info(a) => info(a),
+        BagCommand::Record(a) => record::run(a),
+        BagCommand::Play(a) => play::run(a),
+    }
+}
+
+fn info(a: InfoArgs) -> CliResult {
+    let info = BagInfo::read(&a.bag)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&info)?);
+    } else {
+        print!("{info}");
+    }
+    if info.messages == 0 && !info.problems.is_empty() {
+        return Err(CliError(format!("{}: nothing readable: {}", a.bag.display(), info.problems[0])));
+    }
+    Ok(())
+}
