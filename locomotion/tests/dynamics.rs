@@ -305,3 +305,121 @@ fn bad_input_is_an_error_not_nan() {
         Err(DynamicsError::EmptyChain)
     ));
 }
+
+#[test]
+fn gravity_torques_are_the_static_moments_of_the_links_below() {
+    // At rest, τ_j = −e_j · Σ_{k ≥ j} (C_k − O_j) × m_k g, from independent link poses.
+    let mut r = rng(20);
+    let mut cases = chains();
+    cases.extend(cricket_legs());
+    for chain in cases {
+        let n = chain.dof();
+        let mut ws = DynamicsWorkspace::new(&chain).unwrap();
+        let q = random_vec(&mut r, n, 3.0);
+        let zero = vec![0.0; n];
+        let tau = inverse_dynamics(&chain, &mut ws, &q, &zero, &zero, G, None).unwrap().clone();
+        let poses = link_poses(&chain, &q);
+        for j in 0..n {
+            let e = poses[j].rotation * chain.links[j].axis.into_inner();
+            let o = poses[j].translation.vector;
+            let moment: Vector3<f64> = (j..n)
+                .map(|k| {
+                    let c = (poses[k] * nalgebra::Point3::from(chain.links[k].com)).coords;
+                    (c - o).cross(&(G * chain.links[k].mass))
+                })
+                .sum();
+            let expect = -e.dot(&moment);
+            assert!((tau[j] - expect).abs() < 1e-11 * (1.0 + expect.abs()), "joint {j}: {} vs {expect}", tau[j]);
+        }
+    }
+}
+
+/// The Cricket's legs from urdf/cricket.urdf: 5-joint chains and the 4-joint walking legs.
+fn cricket_legs() -> Vec<SerialChain> {
+    use locomotion::model::{Leg, RobotModel, default_urdf_path};
+    let model = RobotModel::from_urdf_file(&default_urdf_path()).unwrap();
+    let mut v = model.leg_chains().unwrap();
+    v.extend(Leg::ALL.iter().map(|&l| model.leg_locked_track(l).unwrap()));
+    v
+}
+
+#[test]
+fn cricket_legs_pass_the_chain_checks() {
+    let mut r = rng(21);
+    for chain in cricket_legs() {
+        let n = chain.dof();
+        let mut ws = DynamicsWorkspace::new(&chain).unwrap();
+        for _ in 0..20 {
+            let q = random_vec(&mut r, n, 3.0);
+            let qd = random_vec(&mut r, n, 3.0);
+            let qdd = random_vec(&mut r, n, 10.0);
+            let tip = random_tip(&mut r);
+            let tau = inverse_dynamics(&chain, &mut ws, &q, &qd, &qdd, G, Some(&tip)).unwrap().clone();
+            let back = forward_dynamics(&chain, &mut ws, &q, &qd, tau.as_slice(), G, Some(&tip)).unwrap();
+            assert!(max_abs_diff(back.as_slice(), &qdd) < 1e-9);
+            let m = mass_matrix(&chain, &mut ws, &q).unwrap().clone();
+            assert!(m.clone().cholesky().is_some());
+            let h = convective(&chain, &mut ws, &q, &qd, G).unwrap().clone();
+            let without = inverse_dynamics(&chain, &mut ws, &q, &qd, &qdd, G, None).unwrap().clone();
+            assert!((&m * dvec(&qdd) + &h - &without).amax() < 1e-10 * without.amax().max(1.0));
+            let (jv, jw) = tip_jacobian(&chain, &q, &tip.point);
+            let expect = -(jv.transpose() * dvec(tip.force.as_slice()) + jw.transpose() * dvec(tip.moment.as_slice()));
+            assert!(((&tau - &without) - &expect).amax() < 1e-7 * expect.amax().max(1.0));
+        }
+    }
+}
+
+#[test]
+fn whole_cricket_tree_is_its_legs() {
+    use locomotion::dynamics::TreeDynamics;
+    use locomotion::model::{RobotModel, default_urdf_path};
+    let model = RobotModel::from_urdf_file(&default_urdf_path()).unwrap();
+    let mut tree = TreeDynamics::new(&model).unwrap();
+    let names: Vec<String> = model.movable_joints().iter().map(|j| j.name.clone()).collect();
+    assert_eq!(tree.joint_names(), &names[..], "every movable joint, URDF order");
+    assert_eq!(tree.chains().count(), 4);
+    let n = names.len();
+    let mut r = rng(22);
+    let q = random_vec(&mut r, n, 3.0);
+    let qd = random_vec(&mut r, n, 3.0);
+    let qdd = random_vec(&mut r, n, 10.0);
+    let tau = tree.inverse(&q, &qd, &qdd, G).unwrap().clone();
+    let back = tree.forward(&q, &qd, tau.as_slice(), G).unwrap().clone();
+    assert!(max_abs_diff(back.as_slice(), &qdd) < 1e-9);
+    let m = tree.mass_matrix(&q).unwrap().clone();
+    assert!(m.clone().cholesky().is_some());
+    // Block diagonal: joints of different legs do not couple.
+    for a in 0..n {
+        for b in 0..n {
+            if names[a][..2] != names[b][..2] {
+                assert_eq!(m[(a, b)], 0.0);
+            }
+        }
+    }
+    // The leg's own chain gives the same numbers as the tree.
+    let leg = model.leg(locomotion::model::Leg::FL).unwrap();
+    let idx: Vec<usize> = leg.joint_names().map(|j| model.movable_position(j).unwrap()).collect();
+    let mut ws = DynamicsWorkspace::new(&leg).unwrap();
+    let pick = |v: &[f64]| idx.iter().map(|&i| v[i]).collect::<Vec<f64>>();
+    let t_leg = inverse_dynamics(&leg, &mut ws, &pick(&q), &pick(&qd), &pick(&qdd), G, None).unwrap();
+    assert_eq!(t_leg.as_slice(), &pick(tau.as_slice())[..]);
+    assert!(matches!(tree.inverse(&q[1..], &qd, &qdd, G), Err(DynamicsError::Length { .. })));
+}
+
+#[test]
+fn a_tree_branching_below_a_movable_joint_is_refused() {
+    use locomotion::dynamics::TreeDynamics;
+    use locomotion::model::RobotModel;
+    let inertial = r#"<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
+    let urdf = format!(
+        r#"<robot name="y"><link name="base">{inertial}</link><link name="a">{inertial}</link>
+        <link name="b">{inertial}</link><link name="c">{inertial}</link>
+        <joint name="ja" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+        <joint name="jb" type="continuous"><parent link="a"/><child link="b"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint>
+        <joint name="jc" type="continuous"><parent link="a"/><child link="c"/><origin xyz="0 1 0"/><axis xyz="0 0 1"/></joint>
+        </robot>"#
+    );
+    let model = RobotModel::from_urdf_str(&urdf).unwrap();
+    let e = TreeDynamics::new(&model).err().expect("branching tree accepted");
+    assert!(matches!(&e, DynamicsError::Branch { joint, .. } if joint == "ja"), "{e}");
+}

@@ -30,17 +30,20 @@
 //! - [`mass_matrix`]: generalized inertia matrix by composite bodies, Appendix B.1 eq. (T), (V).
 //! - [`convective`]: the vector of convective inertia terms h = C θ̇ (B.3) plus gravity.
 //! - [`workspace`]: the preallocated buffers and the kinematic pass all of them share.
+//! - [`tree`]: a whole URDF tree on a fixed body, cut into its serial chains (the legs).
 pub mod convective;
 pub mod denoc;
 pub mod forward;
 pub mod inverse;
 pub mod mass_matrix;
+pub mod tree;
 pub mod workspace;
 
 pub use convective::convective;
 pub use forward::forward_dynamics;
 pub use inverse::inverse_dynamics;
 pub use mass_matrix::mass_matrix;
+pub use tree::TreeDynamics;
 pub use workspace::DynamicsWorkspace;
 
 use nalgebra::Vector3;
@@ -72,6 +75,10 @@ pub enum DynamicsError {
     NotFiniteVector { name: &'static str },
     #[error("the workspace was built for a chain of {expected} joints, this chain has {got}")]
     Workspace { expected: usize, got: usize },
+    #[error("{0}")]
+    Model(#[from] crate::model::ModelError),
+    #[error("the tree branches below movable joint `{joint}` (towards `{first}` and `{second}`): its branches are coupled, not serial chains")]
+    Branch { joint: String, first: String, second: String },
     #[error(
         "joint `{joint}` moves no mass or inertia (articulated inertia {value:e} about its axis): forward dynamics is singular"
     )]
