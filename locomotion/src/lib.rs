@@ -10,6 +10,7 @@
 //! - [`model`]: the immutable robot model built once from the URDF, and serial chains.
 pub mod chains;
 pub mod dynamics;
+pub mod energy_monitor;
 pub mod model;
 pub mod motor;
 pub mod ode;

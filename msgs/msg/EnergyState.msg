@@ -29,7 +29,7 @@ builtin_interfaces/Time rear_window_start
 # E_Rr [J].
 float64 rear_energy_j
 
-# Energy of all motors since the node started or was last reset [J].
+# Energy of all motors since the node started [J] (RESET clears only the windows).
 float64 total_energy_j
 # Total drawn power at the last motor sample [W].
 float64 power_w
