@@ -2,3 +2,4 @@
 pub mod cli;
 pub mod ros;
 pub mod bag;
+pub mod sim;

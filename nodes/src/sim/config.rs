@@ -1,0 +1,135 @@
+//! Parameters of the simulated world (`params/sim.yaml`, section `sim`), typed.
+//!
+//! Every number here is documented where it lives, in `params/sim.yaml`. This file only
+//! gives them types and checks them; a bad value is a [`SimError::Param`] naming it.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+use super::SimError;
+
+/// The step in front of the robot: a box on the floor whose near face (the riser) is at
+/// `distance_m` ahead of the spawn point along +x. Height 0 means flat ground.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepParams {
+    /// Step height above the floor [m]; 0 = flat ground, negative is an error.
+    pub height_m: f64,
+    /// Distance from the robot's spawn x to the riser [m].
+    pub distance_m: f64,
+    /// Extent of the step top along x [m].
+    pub depth_m: f64,
+}
+
+/// The floor: a box whose top face is the plane z = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FloorParams {
+    /// Half extents of the floor box along x and y [m].
+    pub half_length_m: f64,
+    pub half_width_m: f64,
+    /// Thickness of the floor box [m].
+    pub thickness_m: f64,
+}
+
+/// Leg joint position controllers (PD with velocity and acceleration feed-forward).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointControlParams {
+    /// Proportional gain [N·m/rad].
+    pub kp_nm_per_rad: f64,
+    /// Derivative gain [N·m·s/rad].
+    pub kd_nm_s_per_rad: f64,
+}
+
+/// How the negotiation events are detected.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventParams {
+    /// A body is "on top" when its lowest point is at least this far above the floor [m].
+    pub on_top_margin_m: f64,
+}
+
+/// Everything under `sim.` in `params/sim.yaml`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimParams {
+    /// Physics step [s].
+    pub time_step_s: f64,
+    /// Solver substeps per step [-].
+    pub solver_substeps: usize,
+    /// Gravity magnitude, along −z [m/s²].
+    pub gravity_m_s2: f64,
+    /// Coulomb friction coefficient of every contact [-].
+    pub friction: f64,
+    /// Rotor inertia of every motor on its own shaft [kg·m²]; reflected to the joint as n² J.
+    pub rotor_inertia_kg_m2: f64,
+    /// Gap between the robot's lowest point and the ground at spawn [m].
+    pub spawn_clearance_m: f64,
+    /// Motor kind (a section `motor.<kind>` of `params/motors.yaml`) of each joint kind:
+    /// the joint-name suffix after `<leg>_` (e.g. `knee`, `track`).
+    pub motor_of_joint_kind: BTreeMap<String, String>,
+    /// Optional start positions [rad] of named joints; the others start at the centre of
+    /// their range (the home configuration of thesis 7.2).
+    #[serde(default)]
+    pub initial_positions_rad: BTreeMap<String, f64>,
+    /// Commands older than this [s of sim time] trip the watchdog.
+    pub watchdog_timeout_s: f64,
+    /// Control period of the node (lockstep advances this much per answer) [s].
+    pub control_period_s: f64,
+    pub floor: FloorParams,
+    pub step: StepParams,
+    pub joint_control: JointControlParams,
+    pub events: EventParams,
+}
+
+fn positive(name: &str, v: f64) -> Result<(), SimError> {
+    if !v.is_finite() || v <= 0.0 {
+        return Err(SimError::Param(format!("`sim.{name}` = {v}: must be finite and > 0")));
+    }
+    Ok(())
+}
+
+impl SimParams {
+    /// Every value finite and in its range; a negative step height is an error.
+    pub fn validate(&self) -> Result<(), SimError> {
+        positive("time_step_s", self.time_step_s)?;
+        positive("gravity_m_s2", self.gravity_m_s2)?;
+        positive("rotor_inertia_kg_m2", self.rotor_inertia_kg_m2)?;
+        positive("watchdog_timeout_s", self.watchdog_timeout_s)?;
+        positive("control_period_s", self.control_period_s)?;
+        positive("floor.half_length_m", self.floor.half_length_m)?;
+        positive("floor.half_width_m", self.floor.half_width_m)?;
+        positive("floor.thickness_m", self.floor.thickness_m)?;
+        positive("step.depth_m", self.step.depth_m)?;
+        positive("joint_control.kp_nm_per_rad", self.joint_control.kp_nm_per_rad)?;
+        positive("joint_control.kd_nm_s_per_rad", self.joint_control.kd_nm_s_per_rad)?;
+        positive("events.on_top_margin_m", self.events.on_top_margin_m)?;
+        if self.solver_substeps == 0 {
+            return Err(SimError::Param("`sim.solver_substeps` = 0: must be at least 1".into()));
+        }
+        if !self.friction.is_finite() || self.friction < 0.0 {
+            return Err(SimError::Param(format!("`sim.friction` = {}: must be finite and >= 0", self.friction)));
+        }
+        if !self.spawn_clearance_m.is_finite() || self.spawn_clearance_m < 0.0 {
+            return Err(SimError::Param(format!(
+                "`sim.spawn_clearance_m` = {}: must be finite and >= 0",
+                self.spawn_clearance_m
+            )));
+        }
+        let h = self.step.height_m;
+        if !h.is_finite() || h < 0.0 {
+            return Err(SimError::Param(format!("`sim.step.height_m` = {h}: a step height must be finite and >= 0")));
+        }
+        if !self.step.distance_m.is_finite() {
+            return Err(SimError::Param("`sim.step.distance_m` is not finite".into()));
+        }
+        for (name, v) in &self.initial_positions_rad {
+            if !v.is_finite() {
+                return Err(SimError::Param(format!("`sim.initial_positions_rad.{name}` = {v}: not finite")));
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,950 @@
+//! The simulated world: Cricket from its URDF on a floor with an optional step, leg joints
+//! as one rapier multibody (reduced coordinates: no joint drift, joints do not sag), leg
+//! motors applying their operating-point torque as a pair of equal and opposite torques on
+//! the two links of each joint (exactly the generalized force τ on that joint), tracks as
+//! conveyor belts ([`super::belt`]), and the energy ledger.
+
+use std::collections::{BTreeMap, HashMap};
+
+use locomotion::motor::{MotorParams, OperatingPoint};
+use rapier3d::prelude::*;
+use rapier3d_urdf::urdf_rs::{JointType, Robot};
+use rapier3d_urdf::{UrdfLoaderOptions, UrdfMultibodyOptions, UrdfRobot};
+
+use super::belt::{BeltHooks, BeltSurface};
+use super::config::SimParams;
+use super::control::{JointTarget, joint_drive, track_drive};
+use super::energy::{EnergyLedger, MechanicalEnergy};
+use super::events::{NegotiationDetector, NegotiationEvent, StepContacts};
+use super::urdf_check::{LEG_JOINT_KINDS, LEGS, TRACK_JOINT_KIND, parse_and_check};
+use super::watchdog::{Watchdog, WatchdogChange};
+use super::SimError;
+
+/// Everything the world is built from.
+#[derive(Debug, Clone)]
+pub struct WorldSpec {
+    /// URDF text and a name for messages.
+    pub urdf: String,
+    pub urdf_source: String,
+    pub sim: SimParams,
+    /// Motor constants by kind (the `<kind>` of `motor.<kind>` in `params/motors.yaml`).
+    pub motors: BTreeMap<String, MotorParams>,
+    /// Sprocket (drive wheel) radius of the tracks R [m].
+    pub sprocket_radius_m: f64,
+}
+
+/// A leg joint and its motor.
+#[derive(Debug, Clone)]
+struct LegJoint {
+    name: String,
+    mb_handle: MultibodyJointHandle,
+    child: RigidBodyHandle,
+    parent: RigidBodyHandle,
+    /// Bodies moved by this joint (its child and everything below it).
+    subtree: Vec<RigidBodyHandle>,
+    dof: usize,
+    motor: MotorParams,
+    /// Reflected rotor inertia n² J [kg·m²], the multibody's armature on this dof.
+    armature: f64,
+    lower: f64,
+    upper: f64,
+    target: JointTarget,
+    op: OperatingPoint,
+    q: f64,
+    qd: f64,
+}
+
+/// A track: its belt colliders, sprocket axis and belt state.
+#[derive(Debug, Clone)]
+struct Track {
+    name: String,
+    /// The link the sprocket axis is fixed in (parent of `<leg>_track`).
+    carrier: RigidBodyHandle,
+    /// Sprocket axis in the carrier's frame (unit).
+    axis_local: Vector,
+    colliders: Vec<ColliderHandle>,
+    motor: MotorParams,
+    /// Sprocket + reflected rotor inertia J_b = n² J [kg·m²].
+    inertia: f64,
+    omega: f64,
+    angle: f64,
+    omega_target: f64,
+    op: OperatingPoint,
+}
+
+/// One joint's reading for /joint_states: position [rad], velocity [rad/s], effort [N·m].
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointReading {
+    pub name: String,
+    pub position: f64,
+    pub velocity: f64,
+    pub effort: f64,
+}
+
+/// One motor's state: the operating point applied over the last step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotorReading {
+    pub name: String,
+    pub voltage: f64,
+    pub current: f64,
+    pub torque: f64,
+    pub speed: f64,
+}
+
+/// Pose and twist of the robot's root body (the URDF root link).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyState {
+    /// Position [m] and orientation quaternion (x, y, z, w) in the world (z up).
+    pub position: [f64; 3],
+    pub orientation: [f64; 4],
+    /// Linear velocity of the root link's origin [m/s] and angular velocity [rad/s], world.
+    pub linear_velocity: [f64; 3],
+    pub angular_velocity: [f64; 3],
+}
+
+/// Something the sim tells its user (the node logs or publishes it).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimNotice {
+    Negotiation { event: NegotiationEvent, time_s: f64 },
+    Watchdog(WatchdogChange),
+    /// A command was refused; the last safe target is kept.
+    BadCommand(String),
+}
+
+/// What a collider belongs to, for contact bookkeeping.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Owner {
+    Floor,
+    Step,
+    /// A robot collider: leg index (None for the body) and track index if it is a belt.
+    Robot { leg: Option<usize>, belt: Option<usize> },
+}
+
+pub struct World {
+    params: SimParams,
+    gravity: Vector,
+    integration: IntegrationParameters,
+    pipeline: PhysicsPipeline,
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibodies: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+    ccd: CCDSolver,
+    hooks: BeltHooks,
+    owners: HashMap<ColliderHandle, Owner>,
+    robot_bodies: Vec<RigidBodyHandle>,
+    root: RigidBodyHandle,
+    mb_handle: MultibodyJointHandle,
+    joints: Vec<LegJoint>,
+    tracks: Vec<Track>,
+    sprocket_radius: f64,
+    time_s: f64,
+    steps: u64,
+    ledger: EnergyLedger,
+    detector: NegotiationDetector,
+    watchdog: Watchdog,
+    notices: Vec<SimNotice>,
+    /// Step geometry: riser x [m] and height [m] (height 0: no step).
+    step_x: f64,
+    step_height: f64,
+    last_contacts: StepContacts,
+    /// Last step's belt drive force along the belt, per track [N] (from contact impulses).
+    belt_force: [f64; 4],
+}
+
+fn v3(v: Vector) -> [f64; 3] {
+    [v.x as f64, v.y as f64, v.z as f64]
+}
+
+fn urdf_rotation(rpy: &[f64; 3]) -> Rotation {
+    // URDF: R = Rz(yaw) Ry(pitch) Rx(roll).
+    Rotation::from_rotation_z(rpy[2] as Real)
+        * Rotation::from_rotation_y(rpy[1] as Real)
+        * Rotation::from_rotation_x(rpy[0] as Real)
+}
+
+impl World {
+    /// Build the world. Errors: a broken or inconsistent URDF, a parameter naming a joint
+    /// that does not exist, a motor kind missing from the motor table, bad numbers.
+    pub fn new(spec: &WorldSpec) -> Result<Self, SimError> {
+        let p = spec.sim.clone();
+        p.validate()?;
+        if !spec.sprocket_radius_m.is_finite() || spec.sprocket_radius_m <= 0.0 {
+            return Err(SimError::Param(format!("sprocket radius {} m: must be finite and > 0", spec.sprocket_radius_m)));
+        }
+        let mut robot = parse_and_check(&spec.urdf, &spec.urdf_source)?;
+        for name in p.initial_positions_rad.keys() {
+            if !robot.joints.iter().any(|j| &j.name == name) {
+                return Err(SimError::Param(format!(
+                    "`sim.initial_positions_rad.{name}` names a joint that is not in {}",
+                    spec.urdf_source
+                )));
+            }
+        }
+        let motor_of = |kind: &str| -> Result<MotorParams, SimError> {
+            let mk = p.motor_of_joint_kind.get(kind).ok_or_else(|| {
+                SimError::Param(format!("`sim.motor_of_joint_kind` has no entry for joint kind `{kind}`"))
+            })?;
+            let m = spec
+                .motors
+                .get(mk)
+                .ok_or_else(|| SimError::Param(format!("motor kind `{mk}` (for `{kind}` joints) is not in the motor table")))?;
+            m.validate().map_err(|e| SimError::Param(format!("motor `{mk}`: {e}")))?;
+            Ok(*m)
+        };
+        for kind in p.motor_of_joint_kind.keys() {
+            if !LEG_JOINT_KINDS.contains(&kind.as_str()) && kind != TRACK_JOINT_KIND {
+                return Err(SimError::Param(format!(
+                    "`sim.motor_of_joint_kind.{kind}` names a joint kind that Cricket does not have"
+                )));
+            }
+        }
+
+        // Track joints become fixed: the belt is a state of its own, not a body.
+        let mut track_axis_in_parent = vec![];
+        for leg in LEGS {
+            let name = format!("{leg}_{TRACK_JOINT_KIND}");
+            let j = robot.joints.iter_mut().find(|j| j.name == name).expect("checked");
+            let a = j.axis.xyz.0;
+            let a = Vector::new(a[0] as Real, a[1] as Real, a[2] as Real).normalize();
+            track_axis_in_parent.push((urdf_rotation(&j.origin.rpy.0) * a, j.parent.link.clone(), j.child.link.clone(), a));
+            j.joint_type = JointType::Fixed;
+        }
+        let home: HashMap<String, (f64, f64, f64)> = robot
+            .joints
+            .iter()
+            .filter(|j| matches!(j.joint_type, JointType::Revolute))
+            .map(|j| {
+                let start = p.initial_positions_rad.get(&j.name).copied().unwrap_or(0.5 * (j.limit.lower + j.limit.upper));
+                (j.name.clone(), (start, j.limit.lower, j.limit.upper))
+            })
+            .collect();
+        let subtree_links = subtrees(&robot);
+
+        let mu = p.friction as Real;
+        let options = UrdfLoaderOptions {
+            collider_blueprint: ColliderBuilder::default()
+                .density(0.0)
+                .friction(mu)
+                .friction_combine_rule(CoefficientCombineRule::Average)
+                .restitution(0.0),
+            rigid_body_blueprint: RigidBodyBuilder::dynamic().can_sleep(false),
+            squeeze_empty_fixed_links: true,
+            ..Default::default()
+        };
+        let urdf_robot = UrdfRobot::from_robot(&robot, options, std::path::Path::new("."));
+        let link_index: Vec<usize> = urdf_robot.links.iter().map(|l| l.urdf_link_index).collect();
+        let joint_index: Vec<usize> = urdf_robot.joints.iter().map(|j| j.urdf_joint_index).collect();
+
+        let mut bodies = RigidBodySet::new();
+        let mut colliders = ColliderSet::new();
+        let mut multibodies = MultibodyJointSet::new();
+        let handles = urdf_robot.insert_using_multibody_joints(
+            &mut bodies,
+            &mut colliders,
+            &mut multibodies,
+            UrdfMultibodyOptions::DISABLE_SELF_CONTACTS,
+        );
+        let rb_of_link: HashMap<String, RigidBodyHandle> = link_index
+            .iter()
+            .zip(&handles.links)
+            .map(|(i, h)| (robot.links[*i].name.clone(), h.body))
+            .collect();
+        let colliders_of_link: HashMap<String, Vec<ColliderHandle>> = link_index
+            .iter()
+            .zip(&handles.links)
+            .map(|(i, h)| (robot.links[*i].name.clone(), h.colliders.iter().map(|c| c.handle).collect()))
+            .collect();
+        let root_name = robot
+            .links
+            .iter()
+            .find(|l| !robot.joints.iter().any(|j| j.child.link == l.name))
+            .map(|l| l.name.clone())
+            .expect("checked: one root");
+        let root = *rb_of_link
+            .get(&root_name)
+            .ok_or_else(|| SimError::Urdf(format!("{}: root link `{root_name}` has no body", spec.urdf_source)))?;
+        let robot_bodies: Vec<RigidBodyHandle> = handles.links.iter().map(|l| l.body).collect();
+        for h in &robot_bodies {
+            bodies[*h].recompute_mass_properties_from_colliders(&colliders);
+        }
+
+        // Joint table.
+        let mut joints = vec![];
+        let mut mb_handle = None;
+        for (h, ji) in handles.joints.iter().zip(&joint_index) {
+            let uj = &robot.joints[*ji];
+            let Some(kind) = LEG_JOINT_KINDS.iter().find(|k| LEGS.iter().any(|l| uj.name == format!("{l}_{k}"))) else {
+                continue;
+            };
+            let handle = h.joint.ok_or_else(|| SimError::Urdf(format!("joint `{}` could not be built", uj.name)))?;
+            mb_handle = Some(handle);
+            let motor = motor_of(kind)?;
+            let (mb, link_id) = multibodies.get(handle).expect("just inserted");
+            let link = mb.link(link_id).expect("link");
+            let (_, lower, upper) = home[&uj.name];
+            let subtree = subtree_links[&uj.child.link].iter().filter_map(|l| rb_of_link.get(l).copied()).collect();
+            joints.push(LegJoint {
+                name: uj.name.clone(),
+                mb_handle: handle,
+                child: h.link2,
+                parent: h.link1,
+                subtree,
+                dof: link.assembly_id(),
+                motor,
+                armature: motor.gear_ratio * motor.gear_ratio * p.rotor_inertia_kg_m2,
+                lower,
+                upper,
+                target: JointTarget::hold(home[&uj.name].0),
+                op: OperatingPoint::default(),
+                q: 0.0,
+                qd: 0.0,
+            });
+        }
+        // Order: by leg, then proximal to distal, as LEGS x LEG_JOINT_KINDS.
+        let order = |n: &str| {
+            LEGS.iter()
+                .enumerate()
+                .flat_map(|(i, l)| LEG_JOINT_KINDS.iter().enumerate().map(move |(k, kind)| (i * 10 + k, format!("{l}_{kind}"))))
+                .find(|(_, s)| s == n)
+                .map(|(i, _)| i)
+                .unwrap_or(usize::MAX)
+        };
+        joints.sort_by_key(|j| order(&j.name));
+        let mb_handle = mb_handle.ok_or_else(|| SimError::Urdf("no leg joint was built".into()))?;
+
+        // Multibody setup: no default joint damping (it would dissipate unaccounted energy),
+        // the reflected rotor inertia as armature, joints at their start positions.
+        {
+            let (mb, _) = multibodies.get_mut(mb_handle).expect("multibody");
+            mb.damping_mut().fill(0.0);
+            let n = mb.ndofs();
+            let mut disp = vec![0.0 as Real; n];
+            for j in &joints {
+                mb.armature_mut()[j.dof] = j.armature as Real;
+                let link = mb.links().find(|l| l.assembly_id() == j.dof && l.joint().ndofs() == 1).expect("dof link");
+                let q_now = link.joint().coords()[3] as f64;
+                disp[j.dof] = (home[&j.name].0 - q_now) as Real;
+            }
+            mb.apply_displacements(&disp);
+            mb.forward_kinematics(&bodies, true);
+            mb.update_rigid_bodies(&mut bodies, false);
+        }
+
+        // Tracks.
+        let mut tracks = vec![];
+        for (i, leg) in LEGS.iter().enumerate() {
+            let (axis, parent, child, axis_in_child) = &track_axis_in_parent[i];
+            // The sprocket turns with the belt: its inertia about the axis (from the URDF
+            // inertial of the track joint's child link) adds to the reflected rotor's.
+            let sprocket = robot.links.iter().find(|l| &l.name == child).map(|l| {
+                let i = &l.inertial.inertia;
+                let m = Mat3::from_cols_array(&[
+                    i.ixx as Real, i.ixy as Real, i.ixz as Real,
+                    i.ixy as Real, i.iyy as Real, i.iyz as Real,
+                    i.ixz as Real, i.iyz as Real, i.izz as Real,
+                ]);
+                let r = Mat3::from_quat(urdf_rotation(&l.inertial.origin.rpy.0));
+                let a = *axis_in_child;
+                (a.dot((r * m * r.transpose()) * a)) as f64
+            }).unwrap_or(0.0);
+            let motor = motor_of(TRACK_JOINT_KIND)?;
+            let carrier = *rb_of_link.get(parent).ok_or_else(|| {
+                SimError::Urdf(format!("link `{parent}` carrying `{leg}_track` has no body (no inertial)"))
+            })?;
+            let mut cs: Vec<ColliderHandle> = colliders_of_link.get(parent).cloned().unwrap_or_default();
+            cs.extend(colliders_of_link.get(child).cloned().unwrap_or_default());
+            if cs.is_empty() {
+                return Err(SimError::Urdf(format!(
+                    "{}: neither `{parent}` nor `{child}` has a collision shape for the {leg} track",
+                    spec.urdf_source
+                )));
+            }
+            tracks.push(Track {
+                name: format!("{leg}_{TRACK_JOINT_KIND}"),
+                carrier,
+                axis_local: *axis,
+                colliders: cs,
+                motor,
+                inertia: motor.gear_ratio * motor.gear_ratio * p.rotor_inertia_kg_m2 + sprocket,
+                omega: 0.0,
+                angle: 0.0,
+                omega_target: 0.0,
+                op: OperatingPoint::default(),
+            });
+        }
+
+        let mut owners = HashMap::new();
+        let mut hooks = BeltHooks::default();
+        for (li, lh) in link_index.iter().zip(&handles.links) {
+            let lname = &robot.links[*li].name;
+            let leg = LEGS.iter().position(|l| lname.starts_with(&format!("{l}_")));
+            for c in &lh.colliders {
+                let belt = tracks.iter().position(|t| t.colliders.contains(&c.handle));
+                owners.insert(c.handle, Owner::Robot { leg: leg.or(belt), belt });
+                if let Some(t) = belt {
+                    colliders[c.handle].set_active_hooks(ActiveHooks::MODIFY_SOLVER_CONTACTS);
+                    hooks.belts.insert(c.handle, BeltSurface { track: t, axis_world: Vector::Z, speed: 0.0 });
+                }
+            }
+        }
+
+        // Spawn: lowest point at the clearance above the floor, front-most point at x = 0.
+        let (min, max) = robot_aabb(&bodies, &colliders, &robot_bodies);
+        let shift = Vector::new(-max.x, -(min.y + max.y) * 0.5, p.spawn_clearance_m as Real - min.z);
+        {
+            let rb = &mut bodies[root];
+            let mut pose = *rb.position();
+            pose.translation += shift;
+            rb.set_position(pose, true);
+            let (mb, _) = multibodies.get_mut(mb_handle).expect("multibody");
+            mb.forward_kinematics(&bodies, true);
+            mb.update_rigid_bodies(&mut bodies, false);
+        }
+        for h in &robot_bodies {
+            let rb = &mut bodies[*h];
+            let pose = *rb.position();
+            rb.set_position(pose, true);
+        }
+
+        // Floor (top face z = 0) and step.
+        let f = p.floor;
+        let floor = ColliderBuilder::cuboid(f.half_length_m as Real, f.half_width_m as Real, 0.5 * f.thickness_m as Real)
+            .translation(Vector::new(0.0, 0.0, -0.5 * f.thickness_m as Real))
+            .friction(mu)
+            .friction_combine_rule(CoefficientCombineRule::Average)
+            .restitution(0.0)
+            .build();
+        owners.insert(colliders.insert(floor), Owner::Floor);
+        let step_x = p.step.distance_m;
+        let step_height = p.step.height_m;
+        if step_height > 0.0 {
+            let s = p.step;
+            let step = ColliderBuilder::cuboid(0.5 * s.depth_m as Real, f.half_width_m as Real, 0.5 * s.height_m as Real)
+                .translation(Vector::new((step_x + 0.5 * s.depth_m) as Real, 0.0, 0.5 * s.height_m as Real))
+                .friction(mu)
+                .friction_combine_rule(CoefficientCombineRule::Average)
+                .restitution(0.0)
+                .build();
+            owners.insert(colliders.insert(step), Owner::Step);
+        }
+
+        let mut integration = IntegrationParameters::default();
+        integration.dt = p.time_step_s as Real;
+        integration.num_solver_iterations = p.solver_substeps;
+        integration.contact_clustering = false;
+        let gravity = Vector::new(0.0, 0.0, -(p.gravity_m_s2 as Real));
+        let watchdog = Watchdog::new(p.watchdog_timeout_s, 0.0);
+        let mut w = World {
+            params: p,
+            gravity,
+            integration,
+            pipeline: PhysicsPipeline::new(),
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::new(),
+            narrow_phase: NarrowPhase::new(),
+            bodies,
+            colliders,
+            impulse_joints: ImpulseJointSet::new(),
+            multibodies,
+            soft_bodies: SoftBodySet::new(),
+            ccd: CCDSolver::new(),
+            hooks,
+            owners,
+            robot_bodies,
+            root,
+            mb_handle,
+            joints,
+            tracks,
+            sprocket_radius: spec.sprocket_radius_m,
+            time_s: 0.0,
+            steps: 0,
+            ledger: EnergyLedger::default(),
+            detector: NegotiationDetector::default(),
+            watchdog,
+            notices: vec![],
+            step_x,
+            step_height,
+            last_contacts: StepContacts::default(),
+            belt_force: [0.0; 4],
+        };
+        w.read_joint_state();
+        Ok(w)
+    }
+
+    fn read_joint_state(&mut self) {
+        let (mb, _) = self.multibodies.get(self.mb_handle).expect("multibody");
+        let v = mb.generalized_velocity();
+        for j in &mut self.joints {
+            let (_, link_id) = self.multibodies.get(j.mb_handle).expect("joint");
+            let link = mb.link(link_id).expect("link");
+            j.q = link.joint().coords()[3] as f64;
+            j.qd = v[j.dof] as f64;
+        }
+    }
+
+    /// Diagonal of the joint-space mass matrix for joint `j`: composite inertia of its
+    /// subtree about its axis plus the armature [kg·m²].
+    fn joint_inertia(&self, j: &LegJoint) -> (f64, Vector) {
+        let child = &self.bodies[j.child];
+        let (mb, link_id) = self.multibodies.get(j.mb_handle).expect("joint");
+        let data = &mb.link(link_id).expect("link").joint().data;
+        let frame2 = data.local_frame2;
+        let axis = (child.position().rotation * frame2.rotation * Vector::X).normalize();
+        let anchor = child.position().transform_point(frame2.translation);
+        let mut m = j.armature;
+        for h in &j.subtree {
+            let rb = &self.bodies[*h];
+            let mp = &rb.mass_properties().local_mprops;
+            let r = rb.center_of_mass() - anchor;
+            let d = r - axis * r.dot(axis);
+            let rot = rb.position().rotation * mp.principal_inertia_local_frame;
+            let a_loc = rot.inverse() * axis;
+            let pi = mp.principal_inertia();
+            m += (mp.mass() * d.length_squared()) as f64
+                + (pi.x * a_loc.x * a_loc.x + pi.y * a_loc.y * a_loc.y + pi.z * a_loc.z * a_loc.z) as f64;
+        }
+        (m, axis)
+    }
+
+    /// Advance one physics step (`sim.time_step_s`).
+    pub fn step(&mut self) {
+        let dt = self.params.time_step_s;
+        if let Some(c) = self.watchdog.check(self.time_s) {
+            for j in &mut self.joints {
+                j.target = JointTarget::hold(j.target.position);
+            }
+            for t in &mut self.tracks {
+                t.omega_target = 0.0;
+            }
+            self.notices.push(SimNotice::Watchdog(c));
+        }
+        for h in &self.robot_bodies {
+            self.bodies[*h].reset_torques(false);
+        }
+        // Leg motors.
+        let (kp, kd) = (self.params.joint_control.kp_nm_per_rad, self.params.joint_control.kd_nm_s_per_rad);
+        for i in 0..self.joints.len() {
+            let (inertia, axis) = self.joint_inertia(&self.joints[i]);
+            let j = &mut self.joints[i];
+            j.op = joint_drive(&j.motor, kp, kd, &j.target, j.q, j.qd, inertia);
+            let tau = axis * j.op.torque as Real;
+            self.bodies[j.child].add_torque(tau, false);
+            self.bodies[j.parent].add_torque(-tau, false);
+            self.ledger.add_motor(&j.op, j.motor.resistance_ohm, dt, false);
+        }
+        // Track motors and the belt surfaces the contact hook will use.
+        for (i, t) in self.tracks.iter_mut().enumerate() {
+            let axis_world = self.bodies[t.carrier].position().rotation * t.axis_local;
+            for c in &t.colliders {
+                self.hooks.belts.insert(
+                    *c,
+                    BeltSurface { track: i, axis_world, speed: (t.omega * self.sprocket_radius) as Real },
+                );
+            }
+        }
+
+        self.pipeline.step(
+            self.gravity,
+            &self.integration,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibodies,
+            &mut self.soft_bodies,
+            &mut self.ccd,
+            &self.hooks,
+            &(),
+        );
+
+        // Contacts: dissipation, belt reactions, what touches what.
+        let mut belt_impulse = [0.0f64; 4];
+        let mut contacts = StepContacts::default();
+        let mut dissipated = 0.0f64;
+        for pair in self.narrow_phase.contact_pairs() {
+            let PairContacts::Rigid(rigid) = &pair.contacts else { continue };
+            let (o1, o2) = (self.owners.get(&pair.collider1), self.owners.get(&pair.collider2));
+            let (robot_c, robot_owner, other, sign) = match (o1, o2) {
+                (Some(r @ Owner::Robot { .. }), Some(o)) => (pair.collider1, *r, *o, 1.0 as Real),
+                (Some(o), Some(r @ Owner::Robot { .. })) => (pair.collider2, *r, *o, -1.0 as Real),
+                _ => continue,
+            };
+            let Owner::Robot { leg, belt } = robot_owner else { continue };
+            let Some(rb_h) = self.colliders[robot_c].parent() else { continue };
+            let rb = &self.bodies[rb_h];
+            let c1_pose = *self.colliders[pair.collider1].position();
+            let mut touching = false;
+            for m in rigid.solver_manifolds() {
+                let n = m.data.normal;
+                for pt in &m.points {
+                    let d = &pt.data;
+                    if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
+                        continue;
+                    }
+                    touching = true;
+                    // Impulse on collider 1's body: λ_n along −n plus the friction impulse.
+                    let p1 = -n * d.impulse + d.warmstart_tangent_world;
+                    let p_robot = p1 * sign;
+                    let x = c1_pose.transform_point(pt.local_p1);
+                    let mut v = rb.velocity_at_point(x);
+                    if let Some(t) = belt {
+                        let b = self.hooks.belts[&robot_c];
+                        let n_out = n * sign;
+                        let e = b.axis_world.cross(n_out);
+                        v += e * b.speed;
+                        belt_impulse[t] += p_robot.dot(e) as f64;
+                    }
+                    dissipated -= p_robot.dot(v) as f64;
+                }
+            }
+            if touching {
+                match other {
+                    Owner::Floor => contacts.robot_touches_floor = true,
+                    Owner::Step => {
+                        if let Some(l) = leg {
+                            contacts.leg_touches_step[l] = true;
+                        }
+                    }
+                    Owner::Robot { .. } => {}
+                }
+            }
+        }
+        self.ledger.contact_dissipation_j += dissipated;
+
+        // Track motors and belt states: J ω⁺ = J ω + τ dt + R Σ P·ê (see `track_drive`).
+        for (i, t) in self.tracks.iter_mut().enumerate() {
+            self.belt_force[i] = -belt_impulse[i] / dt;
+            let load = self.sprocket_radius * belt_impulse[i];
+            let (op, next) = track_drive(&t.motor, t.inertia, t.omega_target, t.omega, load, dt);
+            t.op = op;
+            self.ledger.add_motor(&t.op, t.motor.resistance_ohm, dt, true);
+            t.angle += t.omega * dt;
+            t.omega = next;
+        }
+        self.read_joint_state();
+        self.time_s += dt;
+        self.steps += 1;
+
+        // Which tracks sit above the step top.
+        if self.step_height > 0.0 {
+            for (i, t) in self.tracks.iter().enumerate() {
+                let lowest = t
+                    .colliders
+                    .iter()
+                    .map(|c| self.colliders[*c].compute_aabb().mins.z as f64)
+                    .fold(f64::INFINITY, f64::min);
+                contacts.leg_above_step_top[i] = lowest > self.step_height - self.params.events.on_top_margin_m;
+            }
+            for e in self.detector.update(self.time_s, &contacts) {
+                self.notices.push(SimNotice::Negotiation { event: e, time_s: self.time_s });
+            }
+        }
+        self.last_contacts = contacts;
+    }
+
+    /// Set one leg joint's target. A non-finite value keeps the last safe target and
+    /// returns the warning (also queued as a notice).
+    pub fn set_joint_target(&mut self, name: &str, target: JointTarget) -> Result<(), SimError> {
+        let now = self.time_s;
+        let j = self
+            .joints
+            .iter_mut()
+            .find(|j| j.name == name)
+            .ok_or_else(|| SimError::Command(format!("no leg joint `{name}`")))?;
+        if !target.is_finite() {
+            let msg = format!(
+                "joint `{name}`: non-finite target {:?}; keeping the last safe target {:.4} rad",
+                target, j.target.position
+            );
+            self.notices.push(SimNotice::BadCommand(msg.clone()));
+            return Err(SimError::Command(msg));
+        }
+        let mut t = target;
+        t.position = t.position.clamp(j.lower, j.upper);
+        j.target = t;
+        if let Some(c) = self.watchdog.feed(now) {
+            self.notices.push(SimNotice::Watchdog(c));
+        }
+        Ok(())
+    }
+
+    /// Set a track's sprocket speed target [rad/s] (positive drives forward).
+    pub fn set_track_speed(&mut self, name: &str, omega: f64) -> Result<(), SimError> {
+        let now = self.time_s;
+        let t = self
+            .tracks
+            .iter_mut()
+            .find(|t| t.name == name)
+            .ok_or_else(|| SimError::Command(format!("no track `{name}`")))?;
+        if !omega.is_finite() {
+            let msg = format!("track `{name}`: non-finite speed {omega}; keeping {:.4} rad/s", t.omega_target);
+            self.notices.push(SimNotice::BadCommand(msg.clone()));
+            return Err(SimError::Command(msg));
+        }
+        t.omega_target = omega;
+        if let Some(c) = self.watchdog.feed(now) {
+            self.notices.push(SimNotice::Watchdog(c));
+        }
+        Ok(())
+    }
+
+    /// Set all four tracks to a belt speed [m/s].
+    pub fn set_belt_speed_all(&mut self, v_m_s: f64) -> Result<(), SimError> {
+        let names: Vec<String> = self.tracks.iter().map(|t| t.name.clone()).collect();
+        for n in names {
+            self.set_track_speed(&n, v_m_s / self.sprocket_radius)?;
+        }
+        Ok(())
+    }
+
+    /// Hold every leg joint at its current target (feeds the watchdog).
+    pub fn hold_joints(&mut self) {
+        let now = self.time_s;
+        for j in &mut self.joints {
+            j.target = JointTarget::hold(j.target.position);
+        }
+        if let Some(c) = self.watchdog.feed(now) {
+            self.notices.push(SimNotice::Watchdog(c));
+        }
+    }
+
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    pub fn params(&self) -> &SimParams {
+        &self.params
+    }
+
+    pub fn sprocket_radius_m(&self) -> f64 {
+        self.sprocket_radius
+    }
+
+    pub fn leg_joint_names(&self) -> Vec<String> {
+        self.joints.iter().map(|j| j.name.clone()).collect()
+    }
+
+    pub fn track_names(&self) -> Vec<String> {
+        self.tracks.iter().map(|t| t.name.clone()).collect()
+    }
+
+    /// Position limits of a leg joint [rad].
+    pub fn joint_limits(&self, name: &str) -> Option<(f64, f64)> {
+        self.joints.iter().find(|j| j.name == name).map(|j| (j.lower, j.upper))
+    }
+
+    pub fn joint_target(&self, name: &str) -> Option<JointTarget> {
+        self.joints.iter().find(|j| j.name == name).map(|j| j.target)
+    }
+
+    /// Every leg joint, then every track (position = sprocket angle, effort = motor torque).
+    pub fn joint_states(&self) -> Vec<JointReading> {
+        let mut v: Vec<JointReading> = self
+            .joints
+            .iter()
+            .map(|j| JointReading { name: j.name.clone(), position: j.q, velocity: j.qd, effort: j.op.torque })
+            .collect();
+        v.extend(self.tracks.iter().map(|t| JointReading {
+            name: t.name.clone(),
+            position: t.angle,
+            velocity: t.omega,
+            effort: t.op.torque,
+        }));
+        v
+    }
+
+    /// Every motor's operating point over the last step, same order as [`Self::joint_states`].
+    pub fn motor_states(&self) -> Vec<MotorReading> {
+        let r = |name: &str, p: &OperatingPoint| MotorReading {
+            name: name.to_string(),
+            voltage: p.voltage,
+            current: p.current,
+            torque: p.torque,
+            speed: p.speed,
+        };
+        let mut v: Vec<MotorReading> = self.joints.iter().map(|j| r(&j.name, &j.op)).collect();
+        v.extend(self.tracks.iter().map(|t| r(&t.name, &t.op)));
+        v
+    }
+
+    /// Motor constants in the order of [`Self::motor_states`].
+    pub fn motor_params(&self) -> Vec<MotorParams> {
+        self.joints.iter().map(|j| j.motor).chain(self.tracks.iter().map(|t| t.motor)).collect()
+    }
+
+    pub fn body_state(&self) -> BodyState {
+        let rb = &self.bodies[self.root];
+        let pose = rb.position();
+        let q = pose.rotation;
+        BodyState {
+            position: v3(pose.translation),
+            orientation: [q.x as f64, q.y as f64, q.z as f64, q.w as f64],
+            linear_velocity: v3(rb.velocity_at_point(pose.translation)),
+            angular_velocity: v3(rb.angvel()),
+        }
+    }
+
+    /// Centre of mass of the whole robot [m] and its total mass [kg].
+    pub fn robot_com(&self) -> ([f64; 3], f64) {
+        let mut m = 0.0;
+        let mut c = [0.0; 3];
+        for h in &self.robot_bodies {
+            let rb = &self.bodies[*h];
+            let mi = rb.mass() as f64;
+            let x = v3(rb.center_of_mass());
+            m += mi;
+            for k in 0..3 {
+                c[k] += mi * x[k];
+            }
+        }
+        (c.map(|x| x / m.max(1e-12)), m)
+    }
+
+    /// Robot's lowest and highest points (of its colliders) [m].
+    pub fn robot_extent(&self) -> ([f64; 3], [f64; 3]) {
+        let (a, b) = robot_aabb(&self.bodies, &self.colliders, &self.robot_bodies);
+        (v3(a), v3(b))
+    }
+
+    pub fn step_geometry(&self) -> (f64, f64, f64) {
+        (self.step_x, self.step_height, self.params.step.depth_m)
+    }
+
+    pub fn energy(&self) -> &EnergyLedger {
+        &self.ledger
+    }
+
+    /// Last step's belt drive force along each belt [N] (from the contact impulses).
+    pub fn belt_forces(&self) -> [f64; 4] {
+        self.belt_force
+    }
+
+    pub fn last_contacts(&self) -> &StepContacts {
+        &self.last_contacts
+    }
+
+    pub fn negotiation(&self) -> &NegotiationDetector {
+        &self.detector
+    }
+
+    pub fn watchdog_tripped(&self) -> bool {
+        self.watchdog.tripped()
+    }
+
+    /// Notices since the last call.
+    pub fn drain_notices(&mut self) -> Vec<SimNotice> {
+        std::mem::take(&mut self.notices)
+    }
+
+    /// Mechanical energy now: bodies, rotors and belts, potential (z = 0 datum).
+    pub fn mechanical_energy(&self) -> MechanicalEnergy {
+        let g = self.params.gravity_m_s2;
+        let mut e = MechanicalEnergy::default();
+        for h in &self.robot_bodies {
+            let rb = &self.bodies[*h];
+            let mp = &rb.mass_properties().local_mprops;
+            let m = mp.mass() as f64;
+            let v = rb.linvel();
+            let w_loc = (rb.position().rotation * mp.principal_inertia_local_frame).inverse() * rb.angvel();
+            let pi = mp.principal_inertia();
+            e.bodies_kinetic_j += 0.5 * m * (v.length_squared() as f64)
+                + 0.5 * ((pi.x * w_loc.x * w_loc.x + pi.y * w_loc.y * w_loc.y + pi.z * w_loc.z * w_loc.z) as f64);
+            e.potential_j += m * g * rb.center_of_mass().z as f64;
+        }
+        for j in &self.joints {
+            e.rotors_kinetic_j += 0.5 * j.armature * j.qd * j.qd;
+        }
+        for t in &self.tracks {
+            e.rotors_kinetic_j += 0.5 * t.inertia * t.omega * t.omega;
+        }
+        e
+    }
+
+    /// Masses and centres of mass of the bodies below a joint, with its axis and anchor in
+    /// the world — for checks against statics computed outside the solver.
+    pub fn joint_frame(&self, name: &str) -> Option<([f64; 3], [f64; 3])> {
+        let j = self.joints.iter().find(|j| j.name == name)?;
+        let (_, axis) = self.joint_inertia(j);
+        let child = &self.bodies[j.child];
+        let (mb, link_id) = self.multibodies.get(j.mb_handle)?;
+        let frame2 = mb.link(link_id)?.joint().data.local_frame2;
+        Some((v3(child.position().transform_point(frame2.translation)), v3(axis)))
+    }
+
+    /// Every robot contact of the last step, for diagnostics: (leg, is belt, touches the
+    /// step (else the floor), world normal out of the robot, impulse on the robot [N·s]).
+    pub fn contact_list(&self) -> Vec<(Option<usize>, bool, bool, [f64; 3], [f64; 3])> {
+        let mut out = vec![];
+        for pair in self.narrow_phase.contact_pairs() {
+            let PairContacts::Rigid(rigid) = &pair.contacts else { continue };
+            let (o1, o2) = (self.owners.get(&pair.collider1), self.owners.get(&pair.collider2));
+            let (robot_owner, other, sign) = match (o1, o2) {
+                (Some(r @ Owner::Robot { .. }), Some(o)) => (*r, *o, 1.0 as Real),
+                (Some(o), Some(r @ Owner::Robot { .. })) => (*r, *o, -1.0 as Real),
+                _ => continue,
+            };
+            let Owner::Robot { leg, belt } = robot_owner else { continue };
+            for m in rigid.solver_manifolds() {
+                for pt in &m.points {
+                    let d = &pt.data;
+                    if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
+                        continue;
+                    }
+                    let p1 = -m.data.normal * d.impulse + d.warmstart_tangent_world;
+                    out.push((leg, belt.is_some(), other == Owner::Step, v3(m.data.normal * sign), v3(p1 * sign)));
+                }
+            }
+        }
+        out
+    }
+
+    /// Make the robot's root body fixed in the world (for bench-top checks of one leg).
+    pub fn fix_root(&mut self) {
+        self.bodies[self.root].set_body_type(RigidBodyType::Fixed, true);
+    }
+}
+
+/// Links below each link (itself included), by URDF link name.
+fn subtrees(robot: &Robot) -> HashMap<String, Vec<String>> {
+    let mut out: HashMap<String, Vec<String>> = HashMap::new();
+    for l in &robot.links {
+        let mut v = vec![l.name.clone()];
+        let mut i = 0;
+        while i < v.len() {
+            let here = v[i].clone();
+            for j in robot.joints.iter().filter(|j| j.parent.link == here) {
+                v.push(j.child.link.clone());
+            }
+            i += 1;
+        }
+        out.insert(l.name.clone(), v);
+    }
+    out
+}
+
+fn robot_aabb(bodies: &RigidBodySet, colliders: &ColliderSet, robot: &[RigidBodyHandle]) -> (Vector, Vector) {
+    let mut min = Vector::splat(Real::MAX);
+    let mut max = Vector::splat(Real::MIN);
+    for h in robot {
+        let rb = &bodies[*h];
+        for c in rb.colliders() {
+            let co = &colliders[*c];
+            let pose = *rb.position() * co.position_wrt_parent().copied().unwrap_or(Pose::IDENTITY);
+            let aabb = co.shape().compute_aabb(&pose);
+            min = min.min(aabb.mins);
+            max = max.max(aabb.maxs);
+        }
+    }
+    (min, max)
+}

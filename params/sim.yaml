@@ -1,0 +1,61 @@
+# Parameters of the Cricket simulator (crate cricket_nodes, module sim; node cricket_sim).
+# Robot geometry and masses are in urdf/cricket.urdf, motor constants in params/motors.yaml,
+# the track height h_t in params/robot.yaml; this file holds only what the sim adds.
+cricket_sim:
+  ros__parameters:
+    sim:
+      # Thesis 9.5: the simulations used a 2 ms step.
+      time_step_s: 0.002
+      # One solver substep: with more, rapier only lets the last substep's contact impulses be
+      # read back, and the belt drive force and contact dissipation would be wrong
+      # (platform-facts.md, "Track as a conveyor").
+      solver_substeps: 1
+      # Standard gravity [m/s^2].
+      gravity_m_s2: 9.81
+      # Thesis 7.4: track-terrain friction tuned to 0.87 (a track stays still on a slope of
+      # atan(0.87)). Every collider gets it with the Average rule, so every pair has 0.87.
+      friction: 0.87
+      # Rotor inertia of the Maxon RE 40 (148877, 24 V) named in urdf/cricket.urdf:
+      # 142 g cm^2 (Maxon datasheet). Reflected through the gearbox as n^2 J: 0.35 kg m^2 on a
+      # 156:1 leg joint (the multibody's armature), 0.0096 kg m^2 on a 26:1 track sprocket.
+      rotor_inertia_kg_m2: 1.42e-5
+      # Gap between the robot's lowest point and the floor at spawn [m]: it settles in the
+      # first ~0.1 s (chosen: small enough not to bounce).
+      spawn_clearance_m: 0.002
+      # Which motor (section motor.<kind> of params/motors.yaml) drives each joint kind.
+      motor_of_joint_kind:
+        shoulder_abduction: leg
+        shoulder_flexion: leg
+        knee: leg
+        ankle: leg
+        track: track
+      # Commands older than this (sim time) trip the watchdog: tracks stop, joints hold.
+      # Chosen: 25 control periods, long enough for the first DDS messages (~100 ms,
+      # platform-facts.md) and short enough to stop within ~5 cm at 0.1 m/s.
+      watchdog_timeout_s: 0.5
+      # Control period of the controllers; lockstep mode advances this much per answer.
+      # Chosen 10 ms (100 Hz), the JointState rate measured in platform-facts.md.
+      control_period_s: 0.01
+      floor:
+        # Chosen: room for the rolling study (start, 1 m run-up, 2 m step top).
+        half_length_m: 10.0
+        half_width_m: 3.0
+        thickness_m: 0.2
+      step:
+        # 0 = flat ground. The case studies use h_t .. 4 h_t (thesis 9.3, 9.5).
+        height_m: 0.0
+        # Gap from the robot's front-most point at spawn to the riser [m] (chosen).
+        distance_m: 0.3
+        # Step top length along x [m] (chosen: the whole robot fits on it).
+        depth_m: 3.0
+      joint_control:
+        # Leg joint PD gains (chosen). With the 0.35 kg m^2 reflected rotor inertia:
+        # natural frequency sqrt(kp/J) = 53 rad/s, damping ratio kd / (2 sqrt(kp J)) = 1.1;
+        # explicit-step margins dt^2 kp/J = 0.011, dt kd/J = 0.23 (both << 2). A 7 N m
+        # gravity load deflects a joint 7 mrad.
+        kp_nm_per_rad: 1000.0
+        kd_nm_s_per_rad: 40.0
+      events:
+        # A track counts as "on the step top" when its lowest point is above the step
+        # height minus this margin [m] (chosen: belt contact skin and settling).
+        on_top_margin_m: 0.01
