@@ -11,7 +11,7 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use locomotion::chains::walking_leg::WalkingLegParams;
 use locomotion::dynamics::{DynamicsWorkspace, forward_dynamics, inverse_dynamics, mass_matrix};
-use locomotion::model::SerialChain;
+use locomotion::model::{Leg, RobotModel, SerialChain, default_urdf_path};
 use nalgebra::Vector3;
 
 const G: Vector3<f64> = Vector3::new(0.0, 0.0, -9.81);
@@ -38,6 +38,11 @@ fn bench_chain(c: &mut Criterion, group: &str, chain: &SerialChain) {
 }
 
 fn legs(c: &mut Criterion) {
+    let model = RobotModel::from_urdf_file(&default_urdf_path()).unwrap();
+    // The walking leg of the Cricket: the four D-H joints, track held (sprocket lumped).
+    bench_chain(c, "cricket_leg_4dof", &model.leg_locked_track(Leg::FL).unwrap());
+    // The same leg with the track joint: five joints.
+    bench_chain(c, "cricket_leg_5dof", &model.leg(Leg::FL).unwrap());
     let walking = WalkingLegParams::load_default().unwrap().chain();
     bench_chain(c, "walking_leg_3dof", &walking);
 }
