@@ -1,0 +1,343 @@
+//! Closed-form inverse kinematics of one Cricket leg (thesis 7.3.1 and Appendix C): the tip
+//! position (3 equations, eq. 7.10 / TT) for 4 joints, made solvable by fixing one more
+//! quantity:
+//!
+//! - [`IkCase::FixedAnkle`]: θ4 known (Appendix C, Cricket θ4 = −π/2). Eq. UU,
+//!   p_x sin θ1 − p_y cos θ1 = b2 + b3 + b4, gives two θ1; with θ1, eq. ZZ gives the in-plane
+//!   reach R = p_x cos θ1 + p_y sin θ1 and eq. VV(3) the height p_z; the shank and the
+//!   track with θ4 fixed form one rigid link of length L = |a3 + a4 e^{iθ4}|, so (R, p_z) is
+//!   a planar two-link problem (eq. XX-CCC) with two elbow branches: up to 4 solutions.
+//! - [`IkCase::ZeroAbduction`]: θ1 = 0 and the track pitch θ2 + θ3 + θ4 given (7.3.1: with
+//!   the belt parallel to the ground θ1 = 0). Then the tip must lie in the plane
+//!   p_y = −(b2 + b3 + b4) of frame 1, the ankle is a4 back along the track, and the
+//!   thigh and shank solve a planar two-link problem: up to 2 solutions.
+//!
+//! The thesis's printed formulas (θ1 = 2 atan(...), θ2 = atan(k / ±√...) − atan(m / n)) are
+//! the same solutions; here every angle comes from `atan2` so that all quadrants are right and
+//! no branch divides by zero. Targets and angles are in the body frame and in URDF joint values
+//! (the D-H angles are derived through [`DhLeg`]); lengths in metres, angles in radians.
+//! A target that no joint values reach is [`KinematicsError::Unreachable`], never NaN.
+
+use std::f64::consts::PI;
+
+use nalgebra::{Point3, Vector3};
+
+use super::KinematicsError;
+use super::dh::DhLeg;
+
+/// Slack on the reach tests and on the θ1 = 0 plane [m]: round-off of a target computed by
+/// forward kinematics, far below any mechanical tolerance.
+const REACH_TOL: f64 = 1e-9;
+/// Two solutions closer than this in every joint are one [rad].
+const SAME_TOL: f64 = 1e-10;
+/// Slack on the joint limits when classifying a solution [rad].
+const LIMIT_TOL: f64 = 1e-12;
+
+/// Which extra condition makes the 4-joint leg's IK well posed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum IkCase {
+    /// The ankle joint is held at `ankle` (joint value, rad); Appendix C uses −π/2.
+    FixedAnkle { ankle: f64 },
+    /// Abduction at 0 and the track pitch q2 + q3 + q4 = `track_pitch` (joint values, rad);
+    /// −π/2 is a track parallel to the ground with the body level (`params/robot.yaml`).
+    ZeroAbduction { track_pitch: f64 },
+}
+
+/// One inverse kinematics solution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IkSolution {
+    /// URDF joint values abduction, flexion, knee, ankle [rad], each brought into its range by
+    /// ±2π when that is possible.
+    pub q: [f64; 4],
+    /// Every joint within its URDF limits.
+    pub within_limits: bool,
+    /// Which branch: e.g. "abduction A, knee +" (θ1 root A/B of eq. UU, elbow sign ±).
+    pub branch: String,
+}
+
+fn wrap(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w > PI { w - 2.0 * PI } else { w }
+}
+
+/// Planar two-link: find (φ1, γ) with x + i y = l1 e^{iφ1} + l2 e^{i(φ1+γ)}, both signs of γ.
+fn two_link(x: f64, y: f64, l1: f64, l2: f64) -> Result<[(f64, f64); 2], KinematicsError> {
+    let d2 = x * x + y * y;
+    let d = d2.sqrt();
+    if l1 <= 0.0 || l2 <= 0.0 {
+        return Err(KinematicsError::Singular(format!("a link of the planar pair has length {l1} / {l2}")));
+    }
+    if d > l1 + l2 + REACH_TOL {
+        return Err(KinematicsError::Unreachable(format!(
+            "{d:.6} m from the flexion axis, the leg reaches {:.6} m",
+            l1 + l2
+        )));
+    }
+    if d < (l1 - l2).abs() - REACH_TOL {
+        return Err(KinematicsError::Unreachable(format!(
+            "{d:.6} m from the flexion axis, the leg folds no closer than {:.6} m",
+            (l1 - l2).abs()
+        )));
+    }
+    if d < REACH_TOL {
+        return Err(KinematicsError::Singular("the target is on the flexion axis: any flexion reaches it".into()));
+    }
+    let c = ((d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
+    let g = c.acos();
+    let sol = |g: f64| {
+        let phi1 = y.atan2(x) - (l2 * g.sin()).atan2(l1 + l2 * g.cos());
+        (phi1, g)
+    };
+    Ok([sol(g), sol(-g)])
+}
+
+/// Bring each joint value into its limits by ±2π when possible, else to (−π, π].
+fn into_range(leg: &DhLeg, q: [f64; 4]) -> ([f64; 4], bool) {
+    let mut ok = true;
+    let mut out = q;
+    for k in 0..4 {
+        let (lo, hi) = leg.limits[k];
+        let w = wrap(q[k]);
+        let found = [w, w - 2.0 * PI, w + 2.0 * PI]
+            .into_iter()
+            .find(|v| *v >= lo - LIMIT_TOL && *v <= hi + LIMIT_TOL);
+        match found {
+            Some(v) => out[k] = v.clamp(lo, hi),
+            None => {
+                out[k] = w;
+                ok = false;
+            }
+        }
+    }
+    (out, ok)
+}
+
+/// Every solution for the tip (D-H frame 5 origin) at `target` in the body frame [m].
+/// Solutions outside the joint limits are returned too, flagged; an unreachable or singular
+/// target is an error.
+pub fn solve(leg: &DhLeg, target: &Vector3<f64>, case: IkCase) -> Result<Vec<IkSolution>, KinematicsError> {
+    if !target.iter().all(|v| v.is_finite()) {
+        return Err(KinematicsError::NonFiniteTarget(format!("[{}, {}, {}]", target.x, target.y, target.z)));
+    }
+    leg.params.check_cricket_structure()?;
+    let p = (leg.mount.inverse() * Point3::from(*target)).coords;
+    let (a2, a3, a4) = (leg.params.a[1], leg.params.a[2], leg.params.a[3]);
+    let bsum = leg.params.lateral_offset();
+    // (θ1, θ2, θ3, θ4) in D-H angles, with a branch name.
+    let mut raw: Vec<([f64; 4], String)> = Vec::new();
+    match case {
+        IkCase::FixedAnkle { ankle } => {
+            if !ankle.is_finite() {
+                return Err(KinematicsError::NonFiniteTarget(format!("ankle {ankle}")));
+            }
+            let t4 = leg.signs[3] * ankle;
+            // Eq. UU: ρ sin(θ1 − φ) = b2 + b3 + b4 with ρ, φ the polar form of (p_x, p_y).
+            let rho = p.x.hypot(p.y);
+            if rho < bsum - REACH_TOL {
+                return Err(KinematicsError::Unreachable(format!(
+                    "{rho:.6} m from the abduction axis, less than the leg's lateral offset {bsum:.6} m"
+                )));
+            }
+            let phi = p.y.atan2(p.x);
+            let delta = (bsum / rho).clamp(-1.0, 1.0).asin();
+            // Shank + track as one link: a3 + a4 e^{iθ4} = L e^{iβ}.
+            let (lx, ly) = (a3 + a4 * t4.cos(), a4 * t4.sin());
+            let l = lx.hypot(ly);
+            let beta = ly.atan2(lx);
+            for (name, t1) in [("A", phi + delta), ("B", phi + PI - delta)] {
+                // Eq. ZZ: in-plane reach; eq. VV row 3: height.
+                let reach = p.x * t1.cos() + p.y * t1.sin();
+                for (sign, (t2, g)) in ["+", "-"].iter().zip(two_link(reach, p.z, a2, l)?) {
+                    raw.push(([t1, t2, g - beta, t4], format!("abduction {name}, knee {sign}")));
+                }
+            }
+        }
+        IkCase::ZeroAbduction { track_pitch } => {
+            if !track_pitch.is_finite() {
+                return Err(KinematicsError::NonFiniteTarget(format!("track pitch {track_pitch}")));
+            }
+            if leg.signs[1] != leg.signs[2] || leg.signs[2] != leg.signs[3] {
+                return Err(KinematicsError::NotDh {
+                    joint: leg.joint_names[1].clone(),
+                    why: "flexion, knee and ankle axes must point the same way for a track pitch".into(),
+                });
+            }
+            // Eq. TT with θ1 = 0: p_y = −(b2 + b3 + b4), p_x = R, p_z = Z.
+            if (p.y + bsum).abs() > REACH_TOL {
+                return Err(KinematicsError::Unreachable(format!(
+                    "with abduction 0 the tip stays {bsum:.6} m off the abduction axis's plane, the target is {:.6} m off",
+                    -p.y
+                )));
+            }
+            let psi = leg.signs[1] * track_pitch;
+            let (wx, wz) = (p.x - a4 * psi.cos(), p.z - a4 * psi.sin());
+            for (sign, (t2, t3)) in ["+", "-"].iter().zip(two_link(wx, wz, a2, a3)?) {
+                raw.push(([0.0, t2, t3, psi - t2 - t3], format!("abduction 0, knee {sign}")));
+            }
+        }
+    }
+    let mut out: Vec<IkSolution> = Vec::new();
+    for (theta, branch) in raw {
+        let (q, within_limits) = into_range(leg, leg.joint_values(&theta));
+        let dup = out.iter().any(|s| s.q.iter().zip(&q).all(|(a, b)| wrap(a - b).abs() < SAME_TOL));
+        if !dup {
+            out.push(IkSolution { q, within_limits, branch });
+        }
+    }
+    Ok(out)
+}
+
+/// The solution within the joint limits nearest to `seed` (joint values, rad; distance is the
+/// Euclidean norm of the wrapped differences), or an error naming why none fits.
+pub fn choose<'a>(solutions: &'a [IkSolution], seed: &[f64; 4]) -> Result<&'a IkSolution, KinematicsError> {
+    let dist = |s: &IkSolution| s.q.iter().zip(seed).map(|(a, b)| wrap(a - b).powi(2)).sum::<f64>();
+    solutions
+        .iter()
+        .filter(|s| s.within_limits)
+        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
+        .ok_or_else(|| {
+            KinematicsError::OutsideLimits(format!(
+                "{} solution(s) reach the target but each breaks a joint limit",
+                solutions.len()
+            ))
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::chain_fk::ChainFk;
+    use crate::kinematics::dh::DhParams;
+    use crate::model::{Leg, RobotModel, default_urdf_path};
+    use nalgebra::Isometry3;
+    use rand::{Rng, SeedableRng, rngs::StdRng};
+    use std::f64::consts::FRAC_PI_2;
+
+    fn setup() -> (RobotModel, DhParams) {
+        (RobotModel::from_urdf_file(&default_urdf_path()).unwrap(), DhParams::load_default().unwrap())
+    }
+
+    /// Tip by the URDF chain (the route IK was not derived from).
+    fn urdf_tip(m: &RobotModel, leg: Leg, q: &[f64; 4]) -> Vector3<f64> {
+        let chain = m.leg(leg).unwrap();
+        let mut fk = ChainFk::new(&chain);
+        let poses = fk.compute(&chain, &Isometry3::identity(), &[q[0], q[1], q[2], q[3], 0.0]).unwrap();
+        poses[4].translation.vector
+    }
+
+    fn random_q(rng: &mut StdRng, leg: &DhLeg) -> [f64; 4] {
+        std::array::from_fn(|k| rng.random_range(leg.limits[k].0..=leg.limits[k].1))
+    }
+
+    fn close(a: &[f64; 4], b: &[f64; 4]) -> bool {
+        a.iter().zip(b).all(|(x, y)| wrap(x - y).abs() < 1e-7)
+    }
+
+    #[test]
+    fn fixed_ankle_every_branch_returns_the_target() {
+        let (m, p) = setup();
+        let mut rng = StdRng::seed_from_u64(11);
+        let mut counts = [0usize; 5];
+        let mut worst: f64 = 0.0;
+        for leg in Leg::ALL {
+            let dh = DhLeg::from_model(&m, leg, p).unwrap();
+            for _ in 0..300 {
+                let mut q = random_q(&mut rng, &dh);
+                q[3] = -FRAC_PI_2; // Appendix C
+                let target = urdf_tip(&m, leg, &q);
+                let sols = solve(&dh, &target, IkCase::FixedAnkle { ankle: -FRAC_PI_2 }).unwrap();
+                counts[sols.len()] += 1;
+                for s in &sols {
+                    worst = worst.max((urdf_tip(&m, leg, &s.q) - target).norm());
+                    assert!((s.q[3] + FRAC_PI_2).abs() < 1e-12 || (wrap(s.q[3] + FRAC_PI_2)).abs() < 1e-12);
+                }
+                assert!(sols.iter().any(|s| close(&s.q, &q)), "{leg}: {q:?} not among {sols:?}");
+                // Seeded at the generating pose, the chooser returns it.
+                let c = choose(&sols, &q).unwrap();
+                assert!(close(&c.q, &q) && c.within_limits);
+            }
+        }
+        assert!(worst < 1e-9, "FK(IK(p)) off by {worst} m");
+        // Generic targets have four distinct solutions (2 abduction roots x 2 knee signs).
+        assert!(counts[4] > 1000, "{counts:?}");
+    }
+
+    #[test]
+    fn zero_abduction_every_branch_returns_the_target() {
+        let (m, p) = setup();
+        let mut rng = StdRng::seed_from_u64(12);
+        let mut worst: f64 = 0.0;
+        let mut two = 0;
+        for leg in Leg::ALL {
+            let dh = DhLeg::from_model(&m, leg, p).unwrap();
+            for _ in 0..300 {
+                let mut q = random_q(&mut rng, &dh);
+                q[0] = 0.0;
+                let pitch = q[1] + q[2] + q[3];
+                let target = urdf_tip(&m, leg, &q);
+                let sols = solve(&dh, &target, IkCase::ZeroAbduction { track_pitch: pitch }).unwrap();
+                two += (sols.len() == 2) as usize;
+                for s in &sols {
+                    worst = worst.max((urdf_tip(&m, leg, &s.q) - target).norm());
+                    assert_eq!(s.q[0], 0.0);
+                    assert!(wrap(s.q[1] + s.q[2] + s.q[3] - pitch).abs() < 1e-12);
+                }
+                assert!(sols.iter().any(|s| close(&s.q, &q)), "{leg}: {q:?} not among {sols:?}");
+            }
+        }
+        assert!(worst < 1e-9, "FK(IK(p)) off by {worst} m");
+        assert!(two > 1100);
+    }
+
+    #[test]
+    fn home_pose_tip_is_solved_by_both_cases() {
+        // The home pose has abduction 0 and ankle −π/2: both cases must find it.
+        let (m, p) = setup();
+        let robot = crate::params::load_default("robot.yaml", "/cricket").unwrap();
+        let pitch = robot.double("robot.ik_level_track_pitch_rad").unwrap();
+        let ankle = robot.double("robot.ik_fixed_ankle_rad").unwrap();
+        let home = [0.0, -std::f64::consts::FRAC_PI_4, std::f64::consts::FRAC_PI_4, -FRAC_PI_2];
+        for leg in Leg::ALL {
+            let dh = DhLeg::from_model(&m, leg, p).unwrap();
+            let target = urdf_tip(&m, leg, &home);
+            for case in [IkCase::FixedAnkle { ankle }, IkCase::ZeroAbduction { track_pitch: pitch }] {
+                let sols = solve(&dh, &target, case).unwrap();
+                assert!(close(&choose(&sols, &home).unwrap().q, &home), "{leg} {case:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn unreachable_singular_and_limit_breaking_targets_are_errors() {
+        let (m, p) = setup();
+        let dh = DhLeg::from_model(&m, Leg::FL, p).unwrap();
+        let shoulder = dh.mount.translation.vector;
+        let fixed = IkCase::FixedAnkle { ankle: -FRAC_PI_2 };
+        let far = shoulder + Vector3::new(0.0, 0.3, -2.0);
+        assert!(matches!(solve(&dh, &far, fixed), Err(KinematicsError::Unreachable(_))));
+        // On the abduction axis: closer than the lateral offset b2 + b3 + b4.
+        let on_axis = shoulder + Vector3::new(0.05, 0.0, 0.0);
+        let e = solve(&dh, &on_axis, fixed).unwrap_err();
+        assert!(matches!(e, KinematicsError::Unreachable(_)) && e.to_string().contains("lateral offset"), "{e}");
+        let e = solve(&dh, &Vector3::new(f64::NAN, 0.0, 0.0), fixed).unwrap_err();
+        assert!(matches!(e, KinematicsError::NonFiniteTarget(_)));
+        // θ1 = 0 keeps the tip in one plane.
+        let home = [0.0, -0.7, 0.7, -FRAC_PI_2];
+        let off = urdf_tip(&m, Leg::FL, &home) + Vector3::new(0.0, 0.01, 0.0);
+        let e = solve(&dh, &off, IkCase::ZeroAbduction { track_pitch: -FRAC_PI_2 }).unwrap_err();
+        assert!(e.to_string().contains("abduction 0"), "{e}");
+        // A reachable point that every branch reaches only beyond the limits: the tip straight
+        // above the shoulder at full stretch needs flexion −π (limit −3π/4) or abduction ±π.
+        let mut q = [0.0, -PI, 0.0, -FRAC_PI_2];
+        let t = {
+            let th = dh.dh_angles(&q);
+            let tip = crate::kinematics::dh::dh_chain_fk(&p, &th);
+            (dh.mount * nalgebra::Point3::new(tip[(0, 3)], tip[(1, 3)], tip[(2, 3)])).coords
+        };
+        let sols = solve(&dh, &t, fixed).unwrap();
+        assert!(!sols.is_empty() && sols.iter().all(|s| !s.within_limits), "{sols:?}");
+        assert!(matches!(choose(&sols, &q), Err(KinematicsError::OutsideLimits(_))));
+        q[1] = 0.0;
+        let _ = q;
+    }
+}
