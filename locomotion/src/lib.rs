@@ -11,13 +11,10 @@
 pub mod chains;
 pub mod dynamics;
 pub mod energy_monitor;
-pub mod gait;
 pub mod kinematics;
 pub mod model;
 pub mod motor;
 pub mod ode;
 pub mod params;
-pub mod rolling;
 pub mod thresholds;
-pub mod transition;
 pub mod trajectory;
