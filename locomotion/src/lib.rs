@@ -17,4 +17,5 @@ pub mod motor;
 pub mod ode;
 pub mod params;
 pub mod thresholds;
+pub mod transition;
 pub mod trajectory;

@@ -1,0 +1,45 @@
+# Transition node (thesis 9.2, Fig. 9-2): read by `locomotion::transition::TransitionParams`
+# (section `transition`) for node /cricket_transition. The thresholds T_wb(h), T_rb(h) are
+# not here: they are measured walking energies and live in params/thresholds.yaml.
+/**:
+  ros__parameters:
+    transition:
+      # Switching on. `cricket negotiate --no-transition` sets it false: rolling only, the
+      # comparison runs of Fig. 9-6..9-8.
+      enabled: true
+      # Track (belt) speed while rolling [m/s]. The thesis gives no speed for Cricket in
+      # V-REP (the 3-5 m/s of ch. 6 belong to the one-wheel model). 0.2 m/s is a careful
+      # approach speed for a 30 kg tracked robot at a step, inside the 0.25 m/s at which
+      # the rapier rig climbed 0.2 m steps (shared/notes/platform-facts.md).
+      rolling_speed_m_per_s: 0.2
+      # Backing-up speed in the preparation phase [m/s]: half the rolling speed, a slow,
+      # controlled move away from the riser (9.5 gives no number).
+      preparation_speed_m_per_s: 0.1
+      # Distance backed up [m]: 9.5, "move backward for a small distance to make rear
+      # tracks get apart from the step". 0.1 m: about one track height, clear of the
+      # riser with margin for the track's rounded ends, yet short so the gait starts near.
+      preparation_distance_m: 0.1
+      # Backing up that has not covered the distance in this time [s] stops the robot:
+      # 10x the nominal 1 s (0.1 m at 0.1 m/s).
+      preparation_timeout_s: 10.0
+      # The gait node must report the requested gait running within this time [s] of
+      # simulated time (it plans before it moves; a gait refusing the step answers FAILED).
+      gait_start_timeout_s: 5.0
+      # Stall: while a negotiation is under way, rolling that advances less than
+      # stall_distance_m [m] in stall_time_s [s] is a failed negotiation (thesis 9.3:
+      # rolling cannot traverse steps above 3 h_t "due to the track traction forces
+      # limitation"; the tracks spin against the riser). 1 cm in 10 s: far below any
+      # climbing progress at 0.2 m/s, long enough for a slow climb over the edge.
+      stall_distance_m: 0.01
+      stall_time_s: 10.0
+      # Confirmation window against needless switching (WorkPartner; the authors' earlier
+      # paper proposed a time window on the threshold crossing). Off by default, as the
+      # thesis's Fig. 9-2 has none. kind: "off", "time" (the crossing must hold
+      # duration_s [s]) or "distance" (... while the robot rolls distance_m [m] forward).
+      # The lengths are used only when their kind is chosen. Neither is a thesis value:
+      # 1 s lets a short power spike at the riser pass; 0.05 m is about a sixth of a
+      # track's length (0.32 m), a short roll that often ends a nearly done negotiation.
+      confirmation:
+        kind: "off"
+        duration_s: 1.0
+        distance_m: 0.05
