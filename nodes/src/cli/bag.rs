@@ -70,7 +70,7 @@ pub struct PlayArgs {
     #[arg(long, num_args = 1..)]
     topics: Vec<String>,
     /// Start again at the end, until interrupted.
-    #[arg(short, long = "loop")]
+    #[arg(short = 'l', long = "loop")]
     repeat: bool,
     /// Wait (up to bag_player.wait_for_subscribers_timeout_s) until every topic has a
     /// subscriber before starting.
@@ -114,4 +114,26 @@ fn info(a: InfoArgs) -> CliResult {
         return Err(CliError(format!("{}: nothing readable: {}", a.bag.display(), info.problems[0])));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::{CommandFactory, Parser};
+
+    #[derive(Debug, Parser)]
+    struct Probe {
+        #[command(flatten)]
+        args: super::Args,
+    }
+
+    #[test]
+    fn command_line_is_consistent_and_parses_ros2_bag_style_options() {
+        Probe::command().debug_assert();
+        let p = Probe::try_parse_from(["bag", "play", "b", "-r", "2", "-l", "--topics", "/a", "/b"]).unwrap();
+        let dbg = format!("{:?}", p.args);
+        assert!(dbg.contains("rate: 2.0") && dbg.contains("repeat: true") && dbg.contains("\"/b\""), "{dbg}");
+        assert!(Probe::try_parse_from(["bag", "record", "--all", "/x"]).is_err());
+        let p = Probe::try_parse_from(["bag", "record", "-o", "out", "/joint_states", "/mode"]).unwrap();
+        assert!(format!("{:?}", p.args).contains("\"/mode\""));
+    }
 }
