@@ -16,6 +16,7 @@ pub mod model;
 pub mod motor;
 pub mod ode;
 pub mod params;
+pub mod stability;
 pub mod thresholds;
 pub mod transition;
 pub mod trajectory;
