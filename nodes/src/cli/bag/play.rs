@@ -53,11 +53,12 @@ pub fn run(a: PlayArgs) -> CliResult {
         return Err(CliError(format!("--clock-rate must be >= 0 Hz, got {clock_rate}")));
     }
     let info = BagInfo::read(&a.bag)?;
+    if info.messages == 0 {
+        let why = info.problems.first().map(|p| format!(": {p}")).unwrap_or_default();
+        return Err(CliError(format!("{}: no readable messages to play{why}", a.bag.display())));
+    }
     for p in &info.problems {
         eprintln!("warning: {p}");
-    }
-    if info.messages == 0 {
-        return Err(CliError(format!("{}: no readable messages to play", a.bag.display())));
     }
     for t in &a.topics {
         if !info.topics.iter().any(|i| &i.name == t) {
