@@ -1,0 +1,337 @@
+"""Bags of `cricket bag` against independent ROS 2 tooling (issue 8).
+
+- Bags recorded by `cricket bag record` from rclpy publishers read with the `rosbags`
+  package and with `mcap` + `mcap-ros2-support`, every message decoding to the values sent;
+  1 kHz joint states recorded with no loss.
+- A bag written by the `rosbags` writer plays through `cricket bag play` into an rclpy
+  subscriber: values, order, timing and /clock.
+- Truncated, SIGKILLed and garbage bags: `info` and `play` say what is wrong and how much is
+  readable (checked against the `mcap` stream reader), nothing panics.
+
+Needs rclpy (Jazzy wheels), rosbags, mcap, mcap-ros2-support, and the `cricket` binary
+(`CRICKET_BIN`, default target/debug/cricket).
+"""
+from __future__ import annotations
+
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
+from rosgraph_msgs.msg import Clock  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from std_msgs.msg import Float64  # noqa: E402
+
+from mcap.reader import make_reader  # noqa: E402
+from mcap.stream_reader import StreamReader  # noqa: E402
+from mcap.records import Message as McapMessage  # noqa: E402
+from mcap_ros2.decoder import DecoderFactory  # noqa: E402
+from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime  # noqa: E402
+from rosbags.rosbag2 import Reader, StoragePlugin, Writer  # noqa: E402
+from rosbags.typesys import Stores, get_typestore  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+CRICKET = Path(os.environ.get("CRICKET_BIN", ROOT / "target" / "debug" / "cricket"))
+TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
+JOINTS = [f"j{k}" for k in range(12)]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def domain():
+    """A DDS domain of our own, so parallel suites do not hear each other."""
+    old = os.environ.get("ROS_DOMAIN_ID")
+    os.environ["ROS_DOMAIN_ID"] = str(random.Random(os.getpid()).randint(60, 99))
+    rclpy.init()
+    yield
+    rclpy.shutdown()
+    if old is None:
+        os.environ.pop("ROS_DOMAIN_ID", None)
+    else:
+        os.environ["ROS_DOMAIN_ID"] = old
+
+
+def cricket(*args, **kw):
+    return subprocess.run([str(CRICKET), *map(str, args)], capture_output=True, text=True, timeout=120, **kw)
+
+
+def joint_state(i: int) -> JointState:
+    m = JointState()
+    m.header.stamp.sec, m.header.stamp.nanosec = i // 1000, (i % 1000) * 1_000_000
+    m.header.frame_id = "base_link"
+    m.name = JOINTS
+    m.position = [i + 0.5 * k for k in range(12)]
+    m.velocity = [0.1 * k - i for k in range(12)]
+    m.effort = [float(i) * 1e-3] * 12
+    return m
+
+
+def check_joint_state(i: int, position, velocity, effort, stamp_sec, stamp_nsec, names):
+    assert (stamp_sec, stamp_nsec) == (i // 1000, (i % 1000) * 1_000_000)
+    assert list(names) == JOINTS
+    assert list(position) == [i + 0.5 * k for k in range(12)]
+    assert list(velocity) == [0.1 * k - i for k in range(12)]
+    assert list(effort) == [float(i) * 1e-3] * 12
+
+
+def mcap_file(bag: Path) -> Path:
+    return next(bag.glob("*.mcap")) if bag.is_dir() else bag
+
+
+def spin_until(node, cond, timeout):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end and not cond():
+        rclpy.spin_once(node, timeout_sec=0.01)
+    return cond()
+
+
+def start_recorder(out: Path, *topics):
+    return subprocess.Popen([str(CRICKET), "bag", "record", "-o", str(out), *topics],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def publish_joint_states(node, n: int, rate_hz: float, recorder_topics=("/joint_states", "/energy")):
+    """Wait for the recorder's subscriptions, then publish n JointState at rate_hz and a
+    Float64 every 100th."""
+    qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+    js = node.create_publisher(JointState, "/joint_states", qos)
+    en = node.create_publisher(Float64, "/energy", 10)
+    assert spin_until(node, lambda: js.get_subscription_count() > 0 and en.get_subscription_count() > 0, 20.0), \
+        "recorder never subscribed"
+    time.sleep(0.5)  # the first samples after matching can take ~100 ms (platform facts)
+    t0 = time.monotonic()
+    for i in range(n):
+        js.publish(joint_state(i))
+        if i % 100 == 0:
+            en.publish(Float64(data=i * 0.25))
+        target = t0 + (i + 1) / rate_hz
+        while time.monotonic() < target:
+            pass
+    return time.monotonic() - t0
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    """3000 JointState at 1 kHz and 30 Float64, recorded by `cricket bag record`."""
+    out = tmp_path_factory.mktemp("rec") / "neg"
+    rec = start_recorder(out, "/joint_states", "/energy")
+    node = rclpy.create_node("bag_test_publisher")
+    try:
+        elapsed = publish_joint_states(node, 3000, 1000.0)
+        time.sleep(1.0)
+    finally:
+        rec.send_signal(signal.SIGINT)
+        stdout, stderr = rec.communicate(timeout=30)
+        node.destroy_node()
+    assert rec.returncode == 0, stderr
+    stats = json.loads(stdout)
+    print(f"\nrecorded {stats['messages']} messages; publisher took {elapsed:.3f} s for 3000 at 1 kHz; {stats}")
+    return out, stats
+
+
+def test_recorder_keeps_up_with_1khz_and_writes_jazzy_metadata(recorded):
+    bag, stats = recorded
+    assert stats["stopped_by"] == "SIGINT"
+    assert stats["topics"] == {"/joint_states": 3000, "/energy": 30}, "no loss at 1 kHz, reliable"
+    import yaml
+    meta = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["version"] == 9 and meta["storage_identifier"] == "mcap" and meta["ros_distro"] == "jazzy"
+    assert meta["message_count"] == 3030
+    topics = {t["topic_metadata"]["name"]: t for t in meta["topics_with_message_count"]}
+    assert topics["/joint_states"]["message_count"] == 3000
+    assert topics["/joint_states"]["topic_metadata"]["type"] == "sensor_msgs/msg/JointState"
+    qos = topics["/joint_states"]["topic_metadata"]["offered_qos_profiles"]
+    assert isinstance(qos, list) and qos[0]["reliability"] == "reliable"
+
+
+def test_rosbags_reads_every_value(recorded):
+    bag, _ = recorded
+    with Reader(bag) as r:
+        assert r.message_count == 3030
+        conns = {c.topic: c for c in r.connections}
+        assert conns["/joint_states"].msgtype == "sensor_msgs/msg/JointState"
+        q = conns["/joint_states"].ext.offered_qos_profiles[0]
+        assert q.reliability == QosReliability.RELIABLE and q.durability == QosDurability.VOLATILE
+        i = e = 0
+        last_t = 0
+        for conn, t, raw in r.messages():
+            assert t >= last_t
+            last_t = t
+            m = TYPESTORE.deserialize_cdr(raw, conn.msgtype)
+            if conn.topic == "/joint_states":
+                check_joint_state(i, m.position, m.velocity, m.effort, m.header.stamp.sec, m.header.stamp.nanosec, m.name)
+                assert m.header.frame_id == "base_link"
+                i += 1
+            else:
+                assert m.data == e * 100 * 0.25
+                e += 1
+        assert (i, e) == (3000, 30)
+
+
+def test_mcap_ros2_support_decodes_every_value_and_the_file_has_indexes(recorded):
+    bag, _ = recorded
+    with open(mcap_file(bag), "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        assert reader.get_header().profile == "ros2"
+        summary = reader.get_summary()
+        assert summary.statistics.message_count == 3030
+        assert summary.chunk_indexes, "chunk indexes in the summary"
+        schemas = {s.name: s for s in summary.schemas.values()}
+        js = schemas["sensor_msgs/msg/JointState"]
+        assert js.encoding == "ros2msg"
+        assert "=" * 80 + "\nMSG: std_msgs/Header\n" in js.data.decode()
+        assert "MSG: builtin_interfaces/Time" in js.data.decode()
+        for ch in summary.channels.values():
+            assert ch.message_encoding == "cdr"
+            assert "offered_qos_profiles" in ch.metadata and "topic_type_hash" in ch.metadata
+        i = 0
+        for schema, channel, message, ros in reader.iter_decoded_messages(topics=["/joint_states"]):
+            check_joint_state(i, ros.position, ros.velocity, ros.effort, ros.header.stamp.sec,
+                              ros.header.stamp.nanosec, ros.name)
+            i += 1
+        assert i == 3000
+
+
+def test_cricket_info_matches_rosbags(recorded):
+    bag, _ = recorded
+    r = cricket("bag", "info", bag, "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    with Reader(bag) as rb:
+        assert info["messages"] == rb.message_count
+        assert info["start_ns"] == rb.start_time and info["end_ns"] == rb.end_time - 1 or info["end_ns"] == rb.end_time
+        counts = {c.topic: c.msgcount for c in rb.connections}
+    assert {t["name"]: t["count"] for t in info["topics"]} == counts
+    assert info["problems"] == [] and info["finished"]
+    text = cricket("bag", "info", bag).stdout
+    assert "Topic: /joint_states | Type: sensor_msgs/msg/JointState | Count: 3000 | Serialization Format: cdr" in text
+
+
+def rosbags_bag(path: Path, n: int, period_ns: int) -> int:
+    """A bag written by the rosbags writer (rclpy-side tooling): n JointState, period_ns apart."""
+    t0 = 1_700_000_000_000_000_000
+    JS = TYPESTORE.types["sensor_msgs/msg/JointState"]
+    Header = TYPESTORE.types["std_msgs/msg/Header"]
+    Time = TYPESTORE.types["builtin_interfaces/msg/Time"]
+    import numpy as np
+    qos = Qos(QosHistory.KEEP_LAST, 10, QosReliability.RELIABLE, QosDurability.VOLATILE, QosTime(0, 0),
+              QosTime(0, 0), QosLiveliness.AUTOMATIC, QosTime(0, 0), False)
+    with Writer(path, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        conn = w.add_connection("/joint_states", "sensor_msgs/msg/JointState", typestore=TYPESTORE,
+                                offered_qos_profiles=[qos])
+        for i in range(n):
+            m = JS(header=Header(stamp=Time(sec=i // 1000, nanosec=(i % 1000) * 1_000_000), frame_id="base_link"),
+                   name=JOINTS, position=np.array([i + 0.5 * k for k in range(12)]),
+                   velocity=np.array([0.1 * k - i for k in range(12)]), effort=np.array([float(i) * 1e-3] * 12))
+            w.write(conn, t0 + i * period_ns, TYPESTORE.serialize_cdr(m, "sensor_msgs/msg/JointState"))
+    return t0
+
+
+def test_a_rosbags_written_bag_plays_into_rclpy_with_timing_and_clock(tmp_path):
+    bag = tmp_path / "from_rosbags"
+    n, period = 200, 10_000_000  # 100 Hz for 2 s
+    t0 = rosbags_bag(bag, n, period)
+    node = rclpy.create_node("bag_test_listener")
+    got, arrivals, clocks = [], [], []
+    node.create_subscription(JointState, "/joint_states",
+                             lambda m: (got.append(m), arrivals.append(time.monotonic())),
+                             QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+    node.create_subscription(Clock, "/clock", lambda c: clocks.append(c.clock.sec * 10**9 + c.clock.nanosec), 10)
+    player = subprocess.Popen([str(CRICKET), "bag", "play", str(bag), "--wait-for-subscribers", "--delay", "1.0"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        spin_until(node, lambda: player.poll() is not None and len(got) >= n, 30.0)
+        spin_until(node, lambda: False, 0.3)
+    finally:
+        stdout, stderr = player.communicate(timeout=30)
+        node.destroy_node()
+    assert player.returncode == 0, stderr
+    assert "panicked" not in stderr
+    out = json.loads(stdout)
+    assert out["published"] == n and out["clock"] == "synthesized"
+    assert len(got) == n
+    for i, m in enumerate(got):
+        check_joint_state(i, m.position, m.velocity, m.effort, m.header.stamp.sec, m.header.stamp.nanosec, m.name)
+    # Recorded timing: 199 periods of 10 ms.
+    span = arrivals[-1] - arrivals[0]
+    assert abs(span - (n - 1) * period / 1e9) < 0.25, span
+    # /clock on the bag's time line, never backwards, near the 40 Hz default.
+    assert clocks and all(b >= a for a, b in zip(clocks, clocks[1:]))
+    assert t0 <= clocks[0] and clocks[-1] <= t0 + (n - 1) * period
+    assert 40 <= len(clocks) <= 120, len(clocks)
+
+
+def complete_chunk_messages(data: bytes) -> int:
+    """Messages the python mcap stream reader gets out of a (possibly cut) file before it
+    fails: every message of every complete chunk (a chunk is only decompressed whole)."""
+    import io
+    n = 0
+    try:
+        for rec in StreamReader(io.BytesIO(data)).records:
+            if isinstance(rec, McapMessage):
+                n += 1
+    except Exception:  # noqa: BLE001 - the cut, in whatever form the reader meets it
+        pass
+    return n
+
+
+def test_truncated_bag_info_and_play_say_what_is_readable(recorded, tmp_path):
+    bag, _ = recorded
+    data = mcap_file(bag).read_bytes()
+    for frac in (0.3, 0.6, 0.95):
+        cut = tmp_path / f"cut_{int(frac * 100)}.mcap"
+        cut.write_bytes(data[: int(len(data) * frac)])
+        expected = complete_chunk_messages(cut.read_bytes())
+        r = cricket("bag", "info", cut, "--json")
+        assert "panicked" not in r.stderr
+        if expected == 0:
+            assert r.returncode == 2 and r.stderr.startswith("error: ")
+            continue
+        assert r.returncode == 0, r.stderr
+        info = json.loads(r.stdout)
+        assert info["messages"] == expected, (frac, info["messages"], expected)
+        assert not info["finished"] and any("readable before it" in p for p in info["problems"])
+        text = cricket("bag", "info", cut).stdout
+        assert "DAMAGED or UNFINISHED" in text
+        p = cricket("bag", "play", cut, "--rate", "50", "--clock-rate", "0")
+        assert p.returncode == 0 and "warning:" in p.stderr and "panicked" not in p.stderr
+        assert json.loads(p.stdout)["published"] == expected
+
+
+def test_garbage_and_missing_bags_are_one_line_errors(tmp_path):
+    junk = tmp_path / "junk.mcap"
+    junk.write_bytes(bytes(random.Random(1).randrange(256) for _ in range(4096)))
+    for target in (junk, tmp_path / "missing", tmp_path):
+        for sub in ("info", "play"):
+            r = cricket("bag", sub, target)
+            assert r.returncode == 2, (sub, target, r.stdout, r.stderr)
+            assert r.stderr.startswith("error: ") and len(r.stderr.strip().splitlines()) == 1, r.stderr
+            assert "panicked" not in r.stderr
+
+
+def test_sigkilled_recorder_leaves_a_bag_readable_to_its_last_chunk(tmp_path):
+    out = tmp_path / "killed"
+    rec = start_recorder(out, "/joint_states", "/energy")
+    node = rclpy.create_node("bag_test_killer")
+    try:
+        publish_joint_states(node, 2500, 1000.0)
+        time.sleep(0.3)
+    finally:
+        rec.send_signal(signal.SIGKILL)
+        rec.communicate(timeout=30)
+        node.destroy_node()
+    assert not (out / "metadata.yaml").exists()
+    expected = complete_chunk_messages(mcap_file(out).read_bytes())
+    assert expected >= 1000, "chunks close at least every max_chunk_age_s (1 s)"
+    r = cricket("bag", "info", out, "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    assert info["messages"] == expected
+    assert any("no metadata.yaml" in p for p in info["problems"])
