@@ -51,7 +51,9 @@ pub struct IkSolution {
     pub q: [f64; 4],
     /// Every joint within its URDF limits.
     pub within_limits: bool,
-    /// Which branch: e.g. "abduction A, knee +" (θ1 root A/B of eq. UU, elbow sign ±).
+    /// Which branch: e.g. "abduction A, knee +". A and B are the two roots of eq. UU (A: the
+    /// in-plane reach p_x cos θ1 + p_y sin θ1 ≥ 0, B: ≤ 0); ± the sign of the knee's bend
+    /// relative to the straight (shank + track) link, in joint values.
     pub branch: String,
 }
 
@@ -112,6 +114,12 @@ fn into_range(leg: &DhLeg, q: [f64; 4]) -> ([f64; 4], bool) {
     (out, ok)
 }
 
+/// Branch names of the two elbow solutions (positive, negative relative knee angle in D-H
+/// terms), in joint-value terms so that mirrored legs name mirrored branches alike.
+fn knee_labels(leg: &DhLeg) -> [&'static str; 2] {
+    if leg.signs[2] > 0.0 { ["+", "-"] } else { ["-", "+"] }
+}
+
 /// Every solution for the tip (D-H frame 5 origin) at `target` in the body frame [m].
 /// Solutions outside the joint limits are returned too, flagged; an unreachable or singular
 /// target is an error.
@@ -147,7 +155,7 @@ pub fn solve(leg: &DhLeg, target: &Vector3<f64>, case: IkCase) -> Result<Vec<IkS
             for (name, t1) in [("A", phi + delta), ("B", phi + PI - delta)] {
                 // Eq. ZZ: in-plane reach; eq. VV row 3: height.
                 let reach = p.x * t1.cos() + p.y * t1.sin();
-                for (sign, (t2, g)) in ["+", "-"].iter().zip(two_link(reach, p.z, a2, l)?) {
+                for (sign, (t2, g)) in knee_labels(leg).iter().zip(two_link(reach, p.z, a2, l)?) {
                     raw.push(([t1, t2, g - beta, t4], format!("abduction {name}, knee {sign}")));
                 }
             }
@@ -171,7 +179,7 @@ pub fn solve(leg: &DhLeg, target: &Vector3<f64>, case: IkCase) -> Result<Vec<IkS
             }
             let psi = leg.signs[1] * track_pitch;
             let (wx, wz) = (p.x - a4 * psi.cos(), p.z - a4 * psi.sin());
-            for (sign, (t2, t3)) in ["+", "-"].iter().zip(two_link(wx, wz, a2, a3)?) {
+            for (sign, (t2, t3)) in knee_labels(leg).iter().zip(two_link(wx, wz, a2, a3)?) {
                 raw.push(([0.0, t2, t3, psi - t2 - t3], format!("abduction 0, knee {sign}")));
             }
         }

@@ -7,6 +7,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 pub mod bag;
+pub mod kinematics;
+pub mod model;
 pub mod params;
 
 #[derive(Debug, Parser)]
@@ -22,6 +24,10 @@ enum Command {
     Params(params::Args),
     /// Record, inspect and replay rosbag2 bags (MCAP, Jazzy).
     Bag(bag::Args),
+    /// Leg forward / inverse kinematics (D-H, URDF chain, Appendix C), JSON in and out.
+    Kinematics(kinematics::Args),
+    /// Summary of the robot model: links, joints, masses, home pose, FK and IK checks.
+    Model(model::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -41,6 +47,8 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Params(a) => params::run(a),
         Command::Bag(a) => bag::run(a),
+        Command::Kinematics(a) => kinematics::run(a),
+        Command::Model(a) => model::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
