@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 pub mod bag;
+pub mod dynamics;
 pub mod kinematics;
 pub mod model;
 pub mod params;
@@ -28,6 +29,8 @@ enum Command {
     Kinematics(kinematics::Args),
     /// Summary of the robot model: links, joints, masses, home pose, FK and IK checks.
     Model(model::Args),
+    /// DeNOC dynamics of the robot with its body fixed: inverse, forward, mass matrix (JSON).
+    Dynamics(dynamics::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -49,6 +52,7 @@ pub fn main() -> ExitCode {
         Command::Bag(a) => bag::run(a),
         Command::Kinematics(a) => kinematics::run(a),
         Command::Model(a) => model::run(a),
+        Command::Dynamics(a) => dynamics::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
