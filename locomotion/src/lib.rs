@@ -11,6 +11,7 @@
 pub mod chains;
 pub mod dynamics;
 pub mod energy_monitor;
+pub mod gait;
 pub mod kinematics;
 pub mod model;
 pub mod motor;

@@ -1,0 +1,258 @@
+//! One walking leg: tip forward kinematics and tip inverse kinematics with the ankle held.
+//!
+//! The foot is the track tip (D-H frame 5, the sprocket axis): thesis 8.2, "the foot-ground
+//! contact positions are always assumed to be the track tip positions". Four joints
+//! (abduction θ1, flexion θ2, knee θ3, ankle θ4) and four conditions: the tip's three
+//! coordinates and one of the two closures of thesis 7.3.1 / Appendix C:
+//! - [`Closure::Level`]: the track belt parallel to the ground ("in the proposed walking
+//!   gaits the track belt face are always parallel to the ground"): the distal axis has no
+//!   vertical component in the world, whatever the body pitch;
+//! - [`Closure::HeldAnkle`]: θ4 known and held (Appendix C's θ4 = −π/2 case, generalised to
+//!   the value the ankle has when the closure is taken), the track pivoting on its tip.
+//!
+//! The forward kinematics are the URDF chain of [`RobotModel::leg_locked_track`] (so this
+//! file holds no geometry of its own). The inverse kinematics are solved by damped Newton
+//! iterations on that chain from a starting guess (the previous solution along a motion),
+//! which picks the branch continuous with the motion; the closed form of Appendix C gives
+//! the same points (its branches are the other solutions). A solution outside a joint's
+//! range (less a guard) is refused.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+
+use crate::model::{JointKind, Leg, LegJoint, ModelError, RobotModel, SerialChain};
+
+use super::GaitError;
+
+/// Newton iteration limit and tolerance [m] of the tip IK.
+const IK_MAX_ITER: usize = 60;
+const IK_TOL_M: f64 = 1e-9;
+
+/// The four joints (abduction, flexion, knee, ankle) of a leg [rad].
+pub type LegAngles = [f64; 4];
+
+/// The fourth condition of the tip IK.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Closure {
+    /// Track level in the world; the body's pitch [rad] (nose up > 0) is given.
+    Level { body_pitch: f64 },
+    /// Ankle held at the guess's value.
+    HeldAnkle,
+}
+
+/// A leg of the model, as the gait uses it.
+#[derive(Debug, Clone)]
+pub struct WalkingLeg {
+    pub leg: Leg,
+    chain: SerialChain,
+    /// Tip (sprocket axis point) in the distal link frame [m].
+    tip_in_distal: Vector3<f64>,
+    /// Limits of abduction, flexion, knee, ankle [rad].
+    pub limits: [(f64, f64); 4],
+    /// Home values [rad] (centre of every range, thesis 7.2).
+    pub home: LegAngles,
+}
+
+/// Frames of a leg for given angles, in the body frame.
+#[derive(Debug, Clone, Copy)]
+pub struct LegFrames {
+    /// Link frames: shoulder, thigh, shank, distal.
+    pub links: [Isometry3<f64>; 4],
+    /// Tip (sprocket axis) [m].
+    pub tip: Point3<f64>,
+}
+
+impl LegFrames {
+    /// Knee point (origin of the shank frame) [m].
+    pub fn knee(&self) -> Point3<f64> {
+        self.links[2] * Point3::origin()
+    }
+    /// Ankle point (origin of the distal frame): the ankle-end roller's axis [m].
+    pub fn ankle(&self) -> Point3<f64> {
+        self.links[3] * Point3::origin()
+    }
+}
+
+impl WalkingLeg {
+    pub fn new(model: &RobotModel, leg: Leg) -> Result<Self, GaitError> {
+        let chain = model.leg_locked_track(leg).map_err(GaitError::Model)?;
+        if chain.dof() != 4 {
+            return Err(GaitError::Model(ModelError::NotAChain {
+                base: chain.base_link.clone(),
+                tip: leg.link_name("distal"),
+                why: format!("expected the 4 joints abduction, flexion, knee, ankle, found {}", chain.dof()),
+            }));
+        }
+        let track = model.joint(&leg.joint_name(LegJoint::Track)).map_err(GaitError::Model)?;
+        let tip_in_distal = track.origin.translation.vector;
+        let mut limits = [(0.0, 0.0); 4];
+        for (i, l) in chain.links.iter().take(4).enumerate() {
+            limits[i] = match l.kind {
+                JointKind::Revolute { lower, upper } => (lower, upper),
+                JointKind::Continuous => (f64::NEG_INFINITY, f64::INFINITY),
+            };
+        }
+        let home = [0, 1, 2, 3].map(|i| match chain.links[i].kind {
+            JointKind::Revolute { lower, upper } => 0.5 * (lower + upper),
+            JointKind::Continuous => 0.0,
+        });
+        Ok(WalkingLeg { leg, chain, tip_in_distal, limits, home })
+    }
+
+    /// The chain (for masses and centres of mass).
+    pub fn chain(&self) -> &SerialChain {
+        &self.chain
+    }
+
+    /// Link frames and tip in the body frame for angles `q` [rad].
+    pub fn frames(&self, q: &LegAngles) -> LegFrames {
+        let vals = *q;
+        let mut t = Isometry3::identity();
+        let mut links = [Isometry3::identity(); 4];
+        for (i, l) in self.chain.links.iter().enumerate() {
+            t = t * l.origin * nalgebra::UnitQuaternion::from_axis_angle(&l.axis, vals[i]);
+            links[i] = t;
+        }
+        let tip = links[3] * Point3::from(self.tip_in_distal);
+        LegFrames { links, tip }
+    }
+
+    /// Tip position in the body frame [m].
+    pub fn tip(&self, q: &LegAngles) -> Point3<f64> {
+        self.frames(q).tip
+    }
+
+    /// Residual of the four conditions: tip error [m] and the closure's error.
+    fn residual(&self, q: &LegAngles, target: &Point3<f64>, closure: Closure, held: f64) -> nalgebra::Vector4<f64> {
+        let f = self.frames(q);
+        let e = f.tip - target;
+        let c = match closure {
+            Closure::Level { body_pitch } => {
+                // World up expressed in the body frame: R_y(−pitch)ᵀ ẑ = (sin pitch, 0, cos pitch).
+                let up = Vector3::new(body_pitch.sin(), 0.0, body_pitch.cos());
+                let axis = f.links[3].rotation * Vector3::x();
+                // Scaled by the track length so both parts are metres.
+                self.tip_in_distal.norm() * axis.dot(&up)
+            }
+            Closure::HeldAnkle => 0.2 * (q[3] - held),
+        };
+        nalgebra::Vector4::new(e.x, e.y, e.z, c)
+    }
+
+    /// Angles that put the tip at `target` (body frame) [m] under `closure`, starting from
+    /// `guess` [rad] (Newton iterations with a forward-difference Jacobian). Refused when
+    /// out of reach or when the solution is within `guard` [rad] of a joint limit.
+    pub fn solve(&self, target: &Point3<f64>, guess: &LegAngles, closure: Closure, guard: f64) -> Result<LegAngles, GaitError> {
+        if !(target.coords.iter().all(|v| v.is_finite())) {
+            return Err(GaitError::NotFinite("tip target"));
+        }
+        let held = guess[3];
+        let mut q = *guess;
+        let mut converged = false;
+        let h = 1e-7;
+        for _ in 0..IK_MAX_ITER {
+            let r = self.residual(&q, target, closure, held);
+            if r.norm() < IK_TOL_M {
+                converged = true;
+                break;
+            }
+            let mut j = nalgebra::Matrix4::zeros();
+            for k in 0..4 {
+                let mut qk = q;
+                qk[k] += h;
+                j.set_column(k, &((self.residual(&qk, target, closure, held) - r) / h));
+            }
+            let Some(dq) = j.lu().solve(&(-r)) else { break };
+            if !dq.iter().all(|v| v.is_finite()) {
+                break;
+            }
+            let scale = (0.3 / dq.amax().max(1e-300)).min(1.0);
+            for k in 0..4 {
+                q[k] += scale * dq[k];
+            }
+        }
+        if !converged {
+            return Err(GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] });
+        }
+        for k in 0..4 {
+            let (lo, hi) = self.limits[k];
+            if q[k] < lo + guard || q[k] > hi - guard {
+                return Err(GaitError::JointLimit {
+                    leg: self.leg,
+                    joint: ["abduction", "flexion", "knee", "ankle"][k],
+                    value: q[k],
+                    lower: lo,
+                    upper: hi,
+                });
+            }
+        }
+        Ok(q)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::default_urdf_path;
+
+    fn model() -> RobotModel {
+        RobotModel::from_urdf_file(&default_urdf_path()).unwrap()
+    }
+
+    #[test]
+    fn tip_matches_the_whole_robot_forward_kinematics() {
+        // Second method: the model's whole-tree link poses at the home pose.
+        let m = model();
+        let q = m.home_pose();
+        let poses = m.link_poses(&q, &Isometry3::identity()).unwrap();
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg).unwrap();
+            let sprocket = m.link_idx(&leg.link_name("sprocket")).unwrap();
+            let expected = poses[sprocket] * Point3::origin();
+            let got = w.tip(&w.home);
+            assert!((got - expected).norm() < 1e-12, "{leg}: {got} vs {expected}");
+        }
+    }
+
+    #[test]
+    fn home_tip_is_where_the_urdf_header_says() {
+        // Header of urdf/cricket.urdf: track bottoms 0.3281 m below the shoulders, i.e. the
+        // tip axis h_t/2 = 0.049 above that; tip x = 0.2 + a2 sin(pi/4) + a4.
+        let m = model();
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg).unwrap();
+            let p = w.tip(&w.home);
+            let x = leg.longitudinal_sign() * (0.2 + 0.133 * std::f64::consts::FRAC_1_SQRT_2 + 0.2196);
+            assert!((p.x - x).abs() < 1e-9, "{leg} x {}", p.x);
+            assert!((p.z + (0.3281 - 0.049)).abs() < 2e-4, "{leg} z {}", p.z);
+            assert!((p.y - leg.lateral_sign() * (0.1 + 0.102 + 0.0185 + 0.0285)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn ik_inverts_fk_and_refuses_what_is_out_of_reach() {
+        let m = model();
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg).unwrap();
+            // Held ankle: a pose with the ankle off home is recovered from a guess holding it.
+            let q = [0.1, w.home[1] + 0.2, w.home[2] - 0.15, w.home[3] + 0.1];
+            let p = w.tip(&q);
+            let guess = [w.home[0], w.home[1], w.home[2], q[3]];
+            let s = w.solve(&p, &guess, Closure::HeldAnkle, 0.0).unwrap();
+            assert!((w.tip(&s) - p).norm() < 1e-8);
+            for k in 0..4 {
+                assert!((s[k] - q[k]).abs() < 1e-6, "{leg} joint {k}: {} vs {}", s[k], q[k]);
+            }
+            // Level track at a pitched body: the distal axis is horizontal in the world.
+            let pitch = 0.1;
+            let p = w.tip(&w.home) + Vector3::new(0.03, 0.0, 0.02);
+            let s = w.solve(&p, &w.home, Closure::Level { body_pitch: pitch }, 0.0).unwrap();
+            let f = w.frames(&s);
+            let axis_body = f.links[3].rotation * Vector3::x();
+            let world = nalgebra::UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -pitch) * axis_body;
+            assert!(world.z.abs() < 1e-8, "{leg}: {world}");
+            assert!((f.tip - p).norm() < 1e-8);
+            let far = Point3::new(p.x, p.y, p.z - 1.0);
+            assert!(w.solve(&far, &w.home, Closure::HeldAnkle, 0.0).is_err());
+        }
+    }
+}

@@ -1,0 +1,56 @@
+//! The climbing gaits of thesis chapter 8, ROS-free: from the step (height, riser position)
+//! and the robot model, a validated, timed sequence of body moves and leg swings.
+//!
+//! - [`params`]: `params/gait.yaml` (strides, margins, accelerations, search ranges).
+//! - [`leg`]: one leg's tip FK / IK with the ankle held (7.3.1, Appendix C).
+//! - [`robot`]: body pose, gait state, whole-robot centre of mass, terrain clearance.
+//! - the static stability margin S_SM (8.1) is [`crate::stability`]'s.
+//! - [`terrain`]: the step.
+//! - [`planner`]: body-first move building with validation and the body-pose search.
+//! - [`plan`]: the timed plan and its sampling (quintic swings, eq. 5.41-5.52).
+//! - [`climbing`]: the whole-body (8.2) and rear-body (8.3) sequences.
+pub mod climbing;
+pub mod leg;
+pub mod params;
+pub mod plan;
+pub mod planner;
+pub mod robot;
+pub mod terrain;
+
+pub use climbing::{plan_rear_body, plan_whole_body, rear_body_start, whole_body_start};
+pub use params::GaitParams;
+pub use plan::{GaitKind, GaitSample, Plan};
+pub use robot::{BodyPose, GaitRobot, GaitState};
+pub use terrain::Step;
+
+use crate::model::{Leg, ModelError};
+use crate::params::ParamError;
+use crate::trajectory::TrajectoryError;
+
+/// Why a gait cannot be planned or sampled. Every planning error happens before the robot
+/// moves: a plan is validated whole before it is handed out.
+#[derive(Debug, thiserror::Error)]
+pub enum GaitError {
+    #[error("gait parameters: {0}")]
+    Param(ParamError),
+    #[error("robot model: {0}")]
+    Model(ModelError),
+    #[error("robot geometry: {0}")]
+    Geometry(String),
+    #[error("{0} is not finite")]
+    NotFinite(&'static str),
+    #[error("bad step: {0}")]
+    BadStep(String),
+    #[error("cannot start the gait: {0}")]
+    BadStart(String),
+    #[error("step of {height_m:.3} m is too high: a leg's tip reaches {reach_m:.3} m vertically at most")]
+    StepTooHigh { height_m: f64, reach_m: f64 },
+    #[error("{leg} tip target ({:.3}, {:.3}, {:.3}) m is out of reach", target[0], target[1], target[2])]
+    Unreachable { leg: Leg, target: [f64; 3] },
+    #[error("{leg} {joint} would be at {value:.3} rad, outside [{lower:.3}, {upper:.3}] rad less the guard")]
+    JointLimit { leg: Leg, joint: &'static str, value: f64, lower: f64, upper: f64 },
+    #[error("phase {phase}: no safe move for {what}")]
+    NoSafeMove { phase: &'static str, what: String },
+    #[error("trajectory: {0}")]
+    Trajectory(TrajectoryError),
+}

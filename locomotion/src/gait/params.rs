@@ -1,0 +1,92 @@
+//! Gait parameters, `params/gait.yaml` section `gait`. Every number is documented there.
+
+use serde::Deserialize;
+
+use crate::params::{ParamError, load_default};
+
+use super::GaitError;
+
+/// Parameters of the climbing gaits (thesis chapter 8). Lengths [m], angles [rad], times [s].
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GaitParams {
+    pub safety_margin_m: f64,
+    pub target_margin_m: f64,
+    pub front_stride_m: f64,
+    pub rear_stride_m: f64,
+    pub front_landing_past_riser_m: f64,
+    pub rear_landing_past_riser_m: f64,
+    pub swing_clearance_m: f64,
+    pub terrain_clearance_m: f64,
+    pub joint_acceleration_rad_per_s2: f64,
+    pub body_acceleration_m_per_s2: f64,
+    pub min_swing_segment_s: f64,
+    pub min_body_move_s: f64,
+    pub max_body_pitch_rad: f64,
+    pub pitch_step_rad: f64,
+    pub max_body_shift_x_m: f64,
+    pub max_body_shift_z_m: f64,
+    pub max_body_shift_y_m: f64,
+    pub search_step_m: f64,
+    pub sideways_shift_min_height_m: f64,
+    pub check_step_s: f64,
+    pub joint_limit_guard_rad: f64,
+    pub start_gap_m: f64,
+}
+
+impl GaitParams {
+    /// `params/gait.yaml` of this repository.
+    pub fn load_default() -> Result<Self, GaitError> {
+        let set = load_default("gait.yaml", "/cricket_gait").map_err(GaitError::Param)?;
+        let p: GaitParams = set.section("gait").map_err(GaitError::Param)?;
+        p.validate()?;
+        Ok(p)
+    }
+
+    /// Every value finite; lengths, times and steps positive where zero makes no sense.
+    pub fn validate(&self) -> Result<(), GaitError> {
+        let positive = [
+            ("safety_margin_m", self.safety_margin_m),
+            ("front_stride_m", self.front_stride_m),
+            ("rear_stride_m", self.rear_stride_m),
+            ("front_landing_past_riser_m", self.front_landing_past_riser_m),
+            ("rear_landing_past_riser_m", self.rear_landing_past_riser_m),
+            ("swing_clearance_m", self.swing_clearance_m),
+            ("joint_acceleration_rad_per_s2", self.joint_acceleration_rad_per_s2),
+            ("body_acceleration_m_per_s2", self.body_acceleration_m_per_s2),
+            ("min_swing_segment_s", self.min_swing_segment_s),
+            ("min_body_move_s", self.min_body_move_s),
+            ("pitch_step_rad", self.pitch_step_rad),
+            ("search_step_m", self.search_step_m),
+            ("check_step_s", self.check_step_s),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(GaitError::Param(ParamError::Invalid {
+                    name: format!("gait.{name}"),
+                    message: format!("must be a positive finite number, got {v}"),
+                }));
+            }
+        }
+        let non_negative = [
+            ("target_margin_m", self.target_margin_m),
+            ("terrain_clearance_m", self.terrain_clearance_m),
+            ("max_body_pitch_rad", self.max_body_pitch_rad),
+            ("max_body_shift_x_m", self.max_body_shift_x_m),
+            ("max_body_shift_z_m", self.max_body_shift_z_m),
+            ("max_body_shift_y_m", self.max_body_shift_y_m),
+            ("sideways_shift_min_height_m", self.sideways_shift_min_height_m),
+            ("joint_limit_guard_rad", self.joint_limit_guard_rad),
+            ("start_gap_m", self.start_gap_m),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(GaitError::Param(ParamError::Invalid {
+                    name: format!("gait.{name}"),
+                    message: format!("must be a finite number >= 0, got {v}"),
+                }));
+            }
+        }
+        Ok(())
+    }
+}

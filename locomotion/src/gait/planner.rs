@@ -1,0 +1,387 @@
+//! Building a static gait move by move (thesis 8.1-8.2): before a leg lifts, the body moves
+//! so that the centre of gravity lies inside the support polygon of the other three feet
+//! with at least the target margin; then the leg swings. Every move is validated at
+//! `check_step_s` before it is accepted: all standing legs' IK solvable within their limits
+//! (less a guard), the stability margin never below the safety margin, no leg or body point
+//! in the terrain. A move that fails is not added: the plan fails with a [`GaitError`],
+//! before anything has moved.
+//!
+//! Body pose choice: a grid search around the current pose (x, z and pitch; y as well in the
+//! phase 3 sideways shift), pitch first held, candidates reaching the target margin ranked
+//! by how little the body moves (|Δx| + |Δy| + |Δz| + 0.3 m/rad |Δpitch|), otherwise by
+//! margin. Deterministic: same inputs, same plan.
+
+use nalgebra::Point3;
+
+use crate::trajectory::{JointState, Quintic};
+
+use super::GaitError;
+use super::leg::LegAngles;
+use super::params::GaitParams;
+use super::plan::{Motion, Segment, TIME_LAW_PEAK_ACC, time_law};
+use super::robot::{BodyPose, GaitRobot, GaitState};
+use super::terrain::Step;
+
+/// Weight of pitch against translation in the body-move cost [m/rad]: about the distance
+/// from the body centre to a shoulder (0.2 m) plus margin, so a pitch moves the shoulders
+/// about as much as its cost says.
+const PITCH_COST_M_PER_RAD: f64 = 0.3;
+/// How many ranked candidates are fully validated before a move is declared impossible.
+const MAX_VALIDATED_CANDIDATES: usize = 16;
+
+/// Incremental builder of a plan.
+pub struct Planner<'a> {
+    pub robot: &'a GaitRobot,
+    pub params: &'a GaitParams,
+    pub step: Step,
+    pub state: GaitState,
+    pub segments: Vec<Segment>,
+    pub t: f64,
+}
+
+impl<'a> Planner<'a> {
+    pub fn new(robot: &'a GaitRobot, params: &'a GaitParams, step: Step, start: GaitState) -> Self {
+        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0 }
+    }
+
+    fn world_tips(&self) -> [Point3<f64>; 4] {
+        self.robot.tips_world(&self.state)
+    }
+
+    /// Angles of every standing leg for a body pose, by IK from `guess` [rad].
+    fn stance_ik(&self, pose: &BodyPose, guess: &[LegAngles; 4], guard: f64) -> Result<[LegAngles; 4], GaitError> {
+        let tips = self.world_tips();
+        let inv = pose.isometry().inverse();
+        let mut q = *guess;
+        for i in 0..4 {
+            if self.state.stance[i] {
+                q[i] = self.robot.legs[i].solve(&(inv * tips[i]), &guess[i], self.state.closure(i, pose.pitch), guard)?;
+            }
+        }
+        Ok(q)
+    }
+
+    fn duration_for(&self, joint_delta: f64, body_delta: f64) -> f64 {
+        let p = self.params;
+        let tq = (TIME_LAW_PEAK_ACC * joint_delta / p.joint_acceleration_rad_per_s2).sqrt();
+        let tb = (TIME_LAW_PEAK_ACC * body_delta / p.body_acceleration_m_per_s2).sqrt();
+        tq.max(tb)
+    }
+
+    /// Validate and add a body move to `to`. Returns the segment's smallest margin.
+    pub fn body_move(&mut self, phase: &'static str, description: String, to: BodyPose) -> Result<(), GaitError> {
+        let seg = self.try_body_move(phase, description, to)?;
+        self.t += seg.duration_s;
+        self.state = seg.end;
+        self.segments.push(seg);
+        Ok(())
+    }
+
+    fn try_body_move(&self, phase: &'static str, description: String, to: BodyPose) -> Result<Segment, GaitError> {
+        let p = self.params;
+        let from = self.state.body;
+        let q_end = self.stance_ik(&to, &self.state.q, p.joint_limit_guard_rad)?;
+        let dq = (0..4)
+            .flat_map(|i| (0..4).map(move |j| (i, j)))
+            .map(|(i, j)| (q_end[i][j] - self.state.q[i][j]).abs())
+            .fold(0.0, f64::max);
+        let dpos = ((to.x - from.x).powi(2) + (to.y - from.y).powi(2) + (to.z - from.z).powi(2)).sqrt();
+        let dur = self.duration_for(dq.max((to.pitch - from.pitch).abs()), dpos).max(p.min_body_move_s);
+        let n = ((dur / p.check_step_s).ceil() as usize).max(2);
+        let mut q = self.state.q;
+        let mut samples = Vec::with_capacity(n + 1);
+        let mut min_margin = f64::INFINITY;
+        for k in 0..=n {
+            let tl = dur * k as f64 / n as f64;
+            let (s, _, _) = time_law(tl / dur);
+            let pose = from.lerp(&to, s);
+            q = self.stance_ik(&pose, &q, p.joint_limit_guard_rad).map_err(|e| GaitError::NoSafeMove {
+                phase,
+                what: format!("{description}: {e}"),
+            })?;
+            let frames = self.robot.frames(&q);
+            let m = self.robot.margin_with(&pose, &frames, &self.state.stance, &self.step);
+            if m < p.safety_margin_m {
+                return Err(GaitError::NoSafeMove {
+                    phase,
+                    what: format!("{description}: stability margin {m:.4} m below the safety margin {} m", p.safety_margin_m),
+                });
+            }
+            if let Some(v) = self.robot.terrain_violation(&pose, &frames, &self.step, p.terrain_clearance_m, 1e-3) {
+                return Err(GaitError::NoSafeMove { phase, what: format!("{description}: {v}") });
+            }
+            min_margin = min_margin.min(m);
+            samples.push((tl, q));
+        }
+        let end = GaitState { body: to, q, ..self.state };
+        Ok(Segment {
+            phase,
+            description,
+            start_s: self.t,
+            duration_s: dur,
+            start: self.state,
+            end,
+            motion: Motion::Body { from, to },
+            min_margin_m: min_margin,
+            samples,
+        })
+    }
+
+    /// Swing knots in the world for leg `leg` from its tip now to `target`: lift straight up
+    /// to the clearance height, carry level to above the target, place.
+    fn swing_via(&self, leg: usize, target: &Point3<f64>) -> [Point3<f64>; 3] {
+        let start = self.world_tips()[leg];
+        let r = self.robot.roller_radius_m;
+        let top = self.step.ground_z(start.x).max(self.step.ground_z(target.x)).max(
+            if (start.x < self.step.riser_x_m) != (target.x < self.step.riser_x_m) { self.step.height_m } else { 0.0 },
+        );
+        let z = top + r + self.params.swing_clearance_m;
+        [Point3::new(start.x, start.y, z.max(start.z)), Point3::new(target.x, target.y, z.max(target.z)), *target]
+    }
+
+    /// Validate a swing of `leg` to world `target` from the current state.
+    fn try_swing(&self, phase: &'static str, description: &str, leg: usize, target: &Point3<f64>) -> Result<Segment, GaitError> {
+        let p = self.params;
+        let no = |what: String| GaitError::NoSafeMove { phase, what: format!("{description}: {what}") };
+        let via = self.swing_via(leg, target);
+        let inv = self.state.body.isometry().inverse();
+        let mut knots = vec![self.state.q[leg]];
+        for v in &via {
+            let prev = *knots.last().unwrap();
+            let closure = self.state.closure(leg, self.state.body.pitch);
+            knots.push(self.robot.legs[leg].solve(&(inv * v), &prev, closure, p.joint_limit_guard_rad).map_err(|e| no(e.to_string()))?);
+        }
+        let mut durations = Vec::new();
+        let mut trajectories = Vec::new();
+        for w in knots.windows(2) {
+            let d = (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max);
+            let dur = self.duration_for(d, 0.0).max(p.min_swing_segment_s);
+            let tr = [0, 1, 2, 3].map(|j| Quintic::new(JointState::at_rest(w[0][j]), JointState::at_rest(w[1][j]), dur));
+            let [a, b, c, e] = tr;
+            trajectories.push([
+                a.map_err(GaitError::Trajectory)?,
+                b.map_err(GaitError::Trajectory)?,
+                c.map_err(GaitError::Trajectory)?,
+                e.map_err(GaitError::Trajectory)?,
+            ]);
+            durations.push(dur);
+        }
+        let mut stance = self.state.stance;
+        stance[leg] = false;
+        let total: f64 = durations.iter().sum();
+        let mut min_margin = f64::INFINITY;
+        let mut q = self.state.q;
+        let mut t0 = 0.0;
+        for (d, tr) in durations.iter().zip(&trajectories) {
+            let n = ((d / p.check_step_s).ceil() as usize).max(2);
+            for k in 0..=n {
+                let tl = d * k as f64 / n as f64;
+                for j in 0..4 {
+                    q[leg][j] = tr[j].at(tl).map_err(GaitError::Trajectory)?.pos;
+                    let (lo, hi) = self.robot.legs[leg].limits[j];
+                    if q[leg][j] < lo || q[leg][j] > hi {
+                        return Err(no(format!("joint {j} leaves its range during the swing")));
+                    }
+                }
+                let frames = self.robot.frames(&q);
+                let m = self.robot.margin_with(&self.state.body, &frames, &stance, &self.step);
+                if m < p.safety_margin_m {
+                    return Err(no(format!("stability margin {m:.4} m below the safety margin {} m", p.safety_margin_m)));
+                }
+                if let Some(v) = self.robot.terrain_violation(&self.state.body, &frames, &self.step, p.terrain_clearance_m, 1e-3) {
+                    return Err(no(v));
+                }
+                min_margin = min_margin.min(m);
+            }
+            t0 += d;
+        }
+        debug_assert!((t0 - total).abs() < 1e-9);
+        let mut q_end = self.state.q;
+        q_end[leg] = *knots.last().unwrap();
+        let end = GaitState { q: q_end, ..self.state };
+        Ok(Segment {
+            phase,
+            description: description.to_string(),
+            start_s: self.t,
+            duration_s: total,
+            start: self.state,
+            end,
+            motion: Motion::Swing { leg, knots, durations, trajectories },
+            min_margin_m: min_margin,
+            samples: Vec::new(),
+        })
+    }
+
+    /// Candidate body poses around the current one, with their quick checks: stance IK,
+    /// swing knots reachable, margin of the other three feet, terrain. Returns (cost,
+    /// margin, pose).
+    fn candidates(&self, leg: usize, target: &Point3<f64>, sideways: bool, pitch_free: bool) -> Vec<(f64, f64, BodyPose)> {
+        let p = self.params;
+        let c = self.state.body;
+        let step = p.search_step_m * 2.0;
+        let nx = (p.max_body_shift_x_m / step).round() as i64;
+        let nz = (p.max_body_shift_z_m / step).round() as i64;
+        let ny = if sideways { (p.max_body_shift_y_m / p.search_step_m / 2.0).round() as i64 } else { 0 };
+        let np = if pitch_free { (p.max_body_pitch_rad / p.pitch_step_rad).round() as i64 } else { 0 };
+        let via = self.swing_via(leg, target);
+        let mut stance3 = self.state.stance;
+        stance3[leg] = false;
+        let mut out = Vec::new();
+        for ip in -np..=np {
+            let pitch = if pitch_free { ip as f64 * p.pitch_step_rad } else { c.pitch };
+            if pitch.abs() > p.max_body_pitch_rad + 1e-12 && pitch_free {
+                continue;
+            }
+            for iy in -ny..=ny {
+                for ix in -nx..=nx {
+                    for iz in -nz..=nz {
+                        let pose = BodyPose {
+                            x: c.x + ix as f64 * step,
+                            y: if sideways { iy as f64 * p.search_step_m * 2.0 } else { c.y },
+                            z: c.z + iz as f64 * step,
+                            pitch,
+                        };
+                        let Ok(q) = self.stance_ik(&pose, &self.state.q, p.joint_limit_guard_rad) else { continue };
+                        let inv = pose.isometry().inverse();
+                        let mut prev = q[leg];
+                        let mut ok = true;
+                        for v in &via {
+                            match self.robot.legs[leg].solve(&(inv * v), &prev, self.state.closure(leg, pose.pitch), p.joint_limit_guard_rad) {
+                                Ok(s) => prev = s,
+                                Err(_) => {
+                                    ok = false;
+                                    break;
+                                }
+                            }
+                        }
+                        if !ok {
+                            continue;
+                        }
+                        let frames = self.robot.frames(&q);
+                        let m = self.robot.margin_with(&pose, &frames, &stance3, &self.step);
+                        if m < p.safety_margin_m {
+                            continue;
+                        }
+                        if self.robot.terrain_violation(&pose, &frames, &self.step, p.terrain_clearance_m, 1e-3).is_some() {
+                            continue;
+                        }
+                        let cost = (pose.x - c.x).abs()
+                            + (pose.y - c.y).abs()
+                            + (pose.z - c.z).abs()
+                            + PITCH_COST_M_PER_RAD * (pose.pitch - c.pitch).abs();
+                        out.push((cost, m, pose));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Move the body so `leg` can lift safely, then swing it to the world point `target`
+    /// (thesis 8.2: "the body is always moved first").
+    pub fn body_then_swing(
+        &mut self,
+        phase: &'static str,
+        leg: usize,
+        target: Point3<f64>,
+        sideways: bool,
+    ) -> Result<(), GaitError> {
+        let name = self.robot.legs[leg].leg;
+        let description = format!("{name} to ({:.3}, {:.3}, {:.3})", target.x, target.y, target.z);
+        let mut last_err = None;
+        for pitch_free in [false, true] {
+            let mut cands = self.candidates(leg, &target, sideways, pitch_free);
+            if cands.is_empty() {
+                continue;
+            }
+            let target_m = self.params.target_margin_m;
+            cands.sort_by(|a, b| {
+                let (ga, gb) = (a.1 >= target_m, b.1 >= target_m);
+                gb.cmp(&ga).then_with(|| if ga { a.0.total_cmp(&b.0) } else { b.1.total_cmp(&a.1) })
+            });
+            for (cost, _, pose) in cands.into_iter().take(MAX_VALIDATED_CANDIDATES) {
+                let body = if cost > 0.0 {
+                    match self.try_body_move(phase, format!("body before {description}"), pose) {
+                        Ok(s) => Some(s),
+                        Err(e) => {
+                            last_err = Some(e);
+                            continue;
+                        }
+                    }
+                } else {
+                    None
+                };
+                // Try the swing from the state after the body move.
+                let saved = (self.state, self.t);
+                if let Some(s) = &body {
+                    self.state = s.end;
+                    self.t += s.duration_s;
+                }
+                match self.try_swing(phase, &description, leg, &target) {
+                    Ok(sw) => {
+                        if let Some(s) = body {
+                            self.segments.push(s);
+                        }
+                        self.t += sw.duration_s;
+                        self.state = sw.end;
+                        self.segments.push(sw);
+                        return Ok(());
+                    }
+                    Err(e) => {
+                        (self.state, self.t) = saved;
+                        last_err = Some(e);
+                    }
+                }
+            }
+        }
+        Err(last_err.unwrap_or(GaitError::NoSafeMove {
+            phase,
+            what: format!(
+                "{description}: no body pose within the search range keeps every leg in reach with a margin of at least {} m",
+                self.params.safety_margin_m
+            ),
+        }))
+    }
+
+    /// Final body move: level, centred over the four tips, at the home height above the
+    /// ground under the body; the closest valid pose on the search grid if that is not valid.
+    pub fn settle(&mut self, phase: &'static str) -> Result<(), GaitError> {
+        let tips = self.world_tips();
+        let cx = tips.iter().map(|p| p.x).sum::<f64>() / 4.0;
+        let cy = tips.iter().map(|p| p.y).sum::<f64>() / 4.0;
+        let ground = tips.iter().map(|p| p.z).sum::<f64>() / 4.0 - self.robot.roller_radius_m;
+        let ideal = BodyPose { x: cx, y: cy, z: ground + self.robot.home_body_height_m, pitch: 0.0 };
+        let p = self.params;
+        let step = p.search_step_m;
+        let mut cands = Vec::new();
+        for ix in -10i64..=10 {
+            for iz in -10i64..=10 {
+                let pose = BodyPose { x: ideal.x + ix as f64 * step, z: ideal.z + iz as f64 * step, ..ideal };
+                let cost = (ix.abs() + iz.abs()) as f64;
+                cands.push((cost, pose));
+            }
+        }
+        cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut last = None;
+        let mut tried = 0;
+        for (_, pose) in cands {
+            if self.stance_ik(&pose, &self.state.q, p.joint_limit_guard_rad).is_err() {
+                continue;
+            }
+            tried += 1;
+            match self.try_body_move(phase, "settle the body over the four tracks".into(), pose) {
+                Ok(s) => {
+                    self.t += s.duration_s;
+                    self.state = s.end;
+                    self.segments.push(s);
+                    return Ok(());
+                }
+                Err(e) => last = Some(e),
+            }
+            if tried >= MAX_VALIDATED_CANDIDATES {
+                break;
+            }
+        }
+        Err(last.unwrap_or(GaitError::NoSafeMove { phase, what: "no level body pose over the four tracks is reachable".into() }))
+    }
+}

@@ -1,0 +1,72 @@
+# Climbing gaits of thesis chapter 8 (whole-body 8.2, rear-body 8.3), read by
+# `locomotion::gait::GaitParams` (section `gait`) for every node that plans a gait (the gait
+# node, `cricket calibrate`). The thesis gives the gait's structure (phases 1a-c, 2a-e, 3,
+# strides counted in units of a front and a rear stride, body first, static stability) but no
+# numbers; each number below says why it was chosen. Lengths [m], angles [rad], times [s].
+/**:
+  ros__parameters:
+    gait:
+      # Safety margin [m]: a planned body or leg move whose static stability margin (distance
+      # of the centre of gravity's ground projection to the nearest support-polygon edge,
+      # thesis 8.1 S_SM) would fall below this is not executed. 0.02 m is about 10 % of the
+      # body half-width (0.1 m) and several times the ~5 mm a foot slips or a track sags
+      # under load in the sim.
+      safety_margin_m: 0.02
+      # Margin the body move before a lift aims for [m] (thesis 8.2: "the body is always
+      # moved first ... to gain more stability margin"). The planner picks the smallest body
+      # move reaching it and falls back to the largest margin above `safety_margin_m`.
+      target_margin_m: 0.04
+      # Front and rear stride lengths [m] (thesis 8.2: the unit green and blue arrows). The
+      # thesis's sequence moves the front feet 1+1+2+2+2 strides after the first touchdown and
+      # the rear feet 1+1+1 strides before they step up. 0.07 m front stride: 7 front strides
+      # (0.49 m) carry the front feet from just past the riser to where the body can follow
+      # them; 0.1 m rear stride: three of them bring the rear tips from their start to within
+      # one leg reach of the riser (front-to-rear tip distance 1.03 m in the home pose).
+      front_stride_m: 0.07
+      rear_stride_m: 0.1
+      # Where a front / rear track tip first lands on the step top, past the riser [m]: the
+      # tip roller radius (h_t/2 = 0.049) plus 0.03 m so the roller is wholly on the top
+      # with room for the few millimetres the landing can be off.
+      front_landing_past_riser_m: 0.08
+      rear_landing_past_riser_m: 0.08
+      # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
+      # under its start and end before it moves across (the tip roller must clear the step
+      # edge with room for the PD lag).
+      swing_clearance_m: 0.04
+      # Clearance [m] kept between any leg or body point and the terrain (step top, riser,
+      # ground) other than a standing foot's own contact.
+      terrain_clearance_m: 0.01
+      # Largest joint acceleration of a swing [rad/s^2] and largest body acceleration of a
+      # body move [m/s^2]: thesis 9.3, "the joint accelerations are held constant between
+      # tests", so higher steps (longer moves) take longer. A rest-to-rest quintic over
+      # distance D in time T peaks at 10 sqrt(3)/3 D / T^2; these values, with the minimum
+      # durations below, give whole-body gaits of roughly the 36-42 s the authors report.
+      joint_acceleration_rad_per_s2: 0.5
+      body_acceleration_m_per_s2: 0.02
+      # Shortest swing segment and body move [s], so small moves are not jerked.
+      min_swing_segment_s: 0.8
+      min_body_move_s: 1.2
+      # Body pitch the planner may use [rad] (nose up > 0) and its search step: the body is
+      # a parallel manipulator (thesis 7.3.1) and pitching it is what lets the shoulders
+      # follow the feet up a step taller than the legs' vertical reach. 0.35 rad = 20 deg.
+      max_body_pitch_rad: 0.35
+      pitch_step_rad: 0.05
+      # Body translation search [m]: how far a single body move may go along x and z, the
+      # sideways reach of the phase 3 shift (thesis 8.2, Fig. 8-13) and the search grid step.
+      max_body_shift_x_m: 0.2
+      max_body_shift_z_m: 0.2
+      max_body_shift_y_m: 0.06
+      search_step_m: 0.01
+      # Sideways shift in phase 3 only for steps at or above this height [m] (thesis 8.2:
+      # "when obstacle height was high (bigger than 3 h_t)"; h_t = 0.098 m).
+      sideways_shift_min_height_m: 0.294
+      # Validation sampling: every move is checked (IK of every stance leg within limits,
+      # margin, terrain clearance) at this time step [s].
+      check_step_s: 0.05
+      # Highest joint-limit use allowed [rad]: solutions closer than this to a limit are
+      # refused so the PD controller has room to correct.
+      joint_limit_guard_rad: 0.02
+      # Gap [m] between the front track tips' rollers and the riser when the whole-body
+      # gait starts (thesis Fig. 8-3: "starts right in the front of the negotiating step").
+      # Used by `cricket calibrate` to place the robot; the gait node uses the measured gap.
+      start_gap_m: 0.03
