@@ -43,3 +43,30 @@
         kind: "off"
         duration_s: 1.0
         distance_m: 0.05
+
+# `cricket negotiate` (nodes/src/cli/negotiate.rs): how the four nodes are run and supervised.
+/cricket_negotiate:
+  ros__parameters:
+    negotiate:
+      # A run that has not finished after this much simulated time [s] is a failure: the
+      # whole-body gait takes about 36-42 s (AIM 2016 / CLAWAR 2016, thesis-map notes), plus
+      # the approach, the preparation and rolling over the step: 3x that is generous.
+      sim_time_limit_s: 150.0
+      # Wall-clock limit of a run [s] (lockstep runs far faster than real time; this only
+      # catches a graph that stopped advancing).
+      wall_time_limit_s: 600.0
+      # Time [s, wall] for the graph to come up: the first locomotion mode and energy state
+      # received. DDS discovery takes about 0.1-1 s here (platform facts).
+      startup_timeout_s: 30.0
+      # After SIGTERM a node gets this long [s, wall] to exit before SIGKILL.
+      stop_grace_s: 3.0
+      # After the negotiation is finished, keep listening this long [s, wall] for the last
+      # energy state (the monitor publishes one on the FINISHED event).
+      settle_s: 0.5
+      # Extra `--ros-args` arguments of each node, so the launch contract can follow the
+      # nodes without code changes. The step height is passed to the sim as
+      # `-p sim.step.height_m:=H` and every node gets `-p use_sim_time:=true`.
+      sim_args: ["-p", "lockstep:=true"]
+      energy_monitor_args: []
+      gait_args: []
+      transition_args: []

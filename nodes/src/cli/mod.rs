@@ -7,9 +7,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 pub mod bag;
-pub mod dynamics;
-pub mod kinematics;
-pub mod model;
+pub mod negotiate;
 pub mod params;
 
 #[derive(Debug, Parser)]
@@ -25,12 +23,11 @@ enum Command {
     Params(params::Args),
     /// Record, inspect and replay rosbag2 bags (MCAP, Jazzy).
     Bag(bag::Args),
-    /// Leg forward / inverse kinematics (D-H, URDF chain, Appendix C), JSON in and out.
-    Kinematics(kinematics::Args),
-    /// Summary of the robot model: links, joints, masses, home pose, FK and IK checks.
-    Model(model::Args),
-    /// DeNOC dynamics of the robot with its body fixed: inverse, forward, mass matrix (JSON).
-    Dynamics(dynamics::Args),
+    /// Run one step negotiation through the whole node graph (sim, energy monitor, gait,
+    /// transition) in lockstep and summarize it.
+    Negotiate(negotiate::Args),
+    /// Run the node graph live in real time until Ctrl-C (for rclpy echo / plot / record).
+    Launch(negotiate::LaunchArgs),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -50,9 +47,8 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Params(a) => params::run(a),
         Command::Bag(a) => bag::run(a),
-        Command::Kinematics(a) => kinematics::run(a),
-        Command::Model(a) => model::run(a),
-        Command::Dynamics(a) => dynamics::run(a),
+        Command::Negotiate(a) => negotiate::run(a),
+        Command::Launch(a) => negotiate::launch(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

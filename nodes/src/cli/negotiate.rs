@@ -1,0 +1,797 @@
+//! `cricket negotiate` and `cricket launch`: the four nodes of the transition method
+//! (sim, energy monitor, gait, transition) as separate processes on a private DDS domain.
+//!
+//! `cricket negotiate --step-height H [--no-transition] [--record DIR] [--json]` runs one
+//! step negotiation in lockstep to its end or to failure, stops every node, and prints the
+//! summary: the mode timeline with sim times, E_Rw, E_Rr, T_wb, T_rb (thesis 9.2), the
+//! trigger, total energy, duration and success. Heights are metres (`0.196`, `0.196m`) or
+//! multiples of the track height h_t of `params/robot.yaml` (`2ht`, `2h_t`, `ht`).
+//!
+//! Before anything moves it loads `params/thresholds.yaml` (or `--thresholds FILE`) and
+//! looks the height up: a missing or malformed table or a height outside it is an error
+//! (exit 2). Exit statuses after the run: 0 the step was negotiated; 1 the negotiation
+//! failed (stalled, a gait failed, time limit); 3 cannot negotiate (no gait can climb the
+//! step: the gait node refused it, the robot stopped safely); 4 a node died (named, the sim
+//! told to stop the tracks, the others stopped); 130 interrupted (Ctrl-C).
+//!
+//! Nodes are children of this process with `PR_SET_PDEATHSIG`, so none outlives it even
+//! if it is killed; they are stopped with SIGTERM, then SIGKILL after a grace time. Their
+//! stderr and stdout go to `<tmp>/cricket-negotiate-<pid>/<node>.log`, and the last line
+//! of a dead node's log is quoted in the fault message.
+//!
+//! `cricket launch` runs the same graph in real time until Ctrl-C, on `ROS_DOMAIN_ID` (or
+//! 0), so rclpy tools can echo, plot and record its topics while it runs.
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::os::unix::process::CommandExt;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::time::{Duration, Instant};
+
+use cricket_msgs::cricket::{EnergyState, LocomotionMode, NegotiationEvent};
+use cricket_msgs::geometry_msgs::Twist;
+use cricket_msgs::rosgraph_msgs::Clock;
+use locomotion::params::{ParamSet, load_default};
+use locomotion::thresholds::{ThresholdTable, Thresholds};
+use serde::Deserialize;
+
+use super::{CliError, CliResult};
+use crate::ros::{NodeSpec, RosNode, qos};
+
+pub const EXIT_FAILED: i32 = 1;
+pub const EXIT_CANNOT_NEGOTIATE: i32 = 3;
+pub const EXIT_NODE_DIED: i32 = 4;
+pub const EXIT_INTERRUPTED: i32 = 130;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Step height: metres (0.196, 0.196m) or multiples of the track height (2ht, 2h_t).
+    #[arg(long)]
+    step_height: String,
+    /// Roll only (no switch to walking), for the thesis's comparison.
+    #[arg(long)]
+    no_transition: bool,
+    /// Record every topic into a bag in this directory (must not exist).
+    #[arg(long)]
+    record: Option<PathBuf>,
+    /// Print exactly one JSON object instead of the text summary.
+    #[arg(long)]
+    json: bool,
+    /// Threshold table (default: params/thresholds.yaml).
+    #[arg(long)]
+    thresholds: Option<PathBuf>,
+    /// Where to write the energy plot (default: negotiate_<height>_<mode>.png here).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct LaunchArgs {
+    /// Step height, as for `negotiate` (default: the sim's parameter file).
+    #[arg(long)]
+    step_height: Option<String>,
+    /// Roll only.
+    #[arg(long)]
+    no_transition: bool,
+    /// Threshold table (default: params/thresholds.yaml).
+    #[arg(long)]
+    thresholds: Option<PathBuf>,
+}
+
+/// `negotiate.*` of `params/transition.yaml` (node `/cricket_negotiate`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NegotiateParams {
+    pub sim_time_limit_s: f64,
+    pub wall_time_limit_s: f64,
+    pub startup_timeout_s: f64,
+    pub stop_grace_s: f64,
+    pub settle_s: f64,
+    pub sim_args: Vec<String>,
+    pub energy_monitor_args: Vec<String>,
+    pub gait_args: Vec<String>,
+    pub transition_args: Vec<String>,
+}
+
+impl NegotiateParams {
+    pub fn load() -> Result<Self, CliError> {
+        let set = load_default("transition.yaml", "/cricket_negotiate")?;
+        let p: Self = set.section("negotiate")?;
+        for (n, v) in [
+            ("sim_time_limit_s", p.sim_time_limit_s),
+            ("wall_time_limit_s", p.wall_time_limit_s),
+            ("startup_timeout_s", p.startup_timeout_s),
+            ("stop_grace_s", p.stop_grace_s),
+            ("settle_s", p.settle_s),
+        ] {
+            if !v.is_finite() || v <= 0.0 {
+                return Err(CliError(format!("parameter `negotiate.{n}` = {v}: must be finite and > 0")));
+            }
+        }
+        Ok(p)
+    }
+}
+
+/// The track height h_t [m] of `params/robot.yaml`.
+pub fn track_height_m() -> Result<f64, CliError> {
+    Ok(load_default("robot.yaml", "/cricket")?.double("robot.track_height_m")?)
+}
+
+/// A step height in metres from `0.2`, `0.2m`, `2ht`, `2h_t`, `ht` (h_t = `track_height_m`).
+pub fn parse_height(text: &str, track_height_m: f64) -> Result<f64, String> {
+    let t = text.trim().to_ascii_lowercase();
+    let bad = || format!("step height `{text}` is not metres (0.196, 0.196m) or a multiple of the track height (2ht)");
+    let (number, factor) = if let Some(n) = t.strip_suffix("h_t").or_else(|| t.strip_suffix("ht")) {
+        (if n.is_empty() { "1" } else { n }, track_height_m)
+    } else if let Some(n) = t.strip_suffix('m') {
+        (n, 1.0)
+    } else {
+        (t.as_str(), 1.0)
+    };
+    let v: f64 = number.trim().parse().map_err(|_| bad())?;
+    let h = v * factor;
+    if !h.is_finite() || h < 0.0 {
+        return Err(format!("step height `{text}` = {h} m: must be finite and >= 0"));
+    }
+    Ok(h)
+}
+
+/// Pick a DDS domain for a private run: 100..=229 from the process id, away from the
+/// default 0 and the low ids people set by hand.
+pub fn private_domain() -> u16 {
+    100 + (std::process::id() % 130) as u16
+}
+
+/// Child processes, named, stopped on drop (SIGTERM, then SIGKILL after the grace time).
+pub struct Supervisor {
+    children: Vec<(String, Child)>,
+    log_dir: PathBuf,
+    grace: Duration,
+}
+
+impl Supervisor {
+    pub fn new(log_dir: PathBuf, grace: Duration) -> Result<Self, CliError> {
+        std::fs::create_dir_all(&log_dir)
+            .map_err(|e| CliError(format!("cannot create log directory {}: {e}", log_dir.display())))?;
+        Ok(Self { children: vec![], log_dir, grace })
+    }
+
+    pub fn log_path(&self, name: &str) -> PathBuf {
+        self.log_dir.join(format!("{name}.log"))
+    }
+
+    /// Start `program args` as child `name` with `env`, its output to `<log_dir>/<name>.log`.
+    pub fn spawn(&mut self, name: &str, program: &Path, args: &[String], env: &[(&str, String)]) -> Result<(), CliError> {
+        let log = File::create(self.log_path(name))
+            .map_err(|e| CliError(format!("cannot create {}: {e}", self.log_path(name).display())))?;
+        let log2 = log.try_clone().map_err(|e| CliError(e.to_string()))?;
+        let mut cmd = Command::new(program);
+        cmd.args(args).stdin(Stdio::null()).stdout(log).stderr(log2);
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        // SAFETY: prctl is async-signal-safe; it only sets a flag of the new process.
+        unsafe {
+            cmd.pre_exec(|| {
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM);
+                Ok(())
+            });
+        }
+        let child = cmd
+            .spawn()
+            .map_err(|e| CliError(format!("cannot start {name} ({}): {e}", program.display())))?;
+        self.children.push((name.to_string(), child));
+        Ok(())
+    }
+
+    /// The first child that has exited, with its status (and it is forgotten).
+    pub fn poll_exited(&mut self) -> Option<(String, ExitStatus)> {
+        for i in 0..self.children.len() {
+            if let Ok(Some(status)) = self.children[i].1.try_wait() {
+                let (name, _) = self.children.remove(i);
+                return Some((name, status));
+            }
+        }
+        None
+    }
+
+    /// Names of the children still running.
+    pub fn running(&self) -> Vec<String> {
+        self.children.iter().map(|(n, _)| n.clone()).collect()
+    }
+
+    /// Process ids of the children still running.
+    pub fn pids(&self) -> Vec<u32> {
+        self.children.iter().map(|(_, c)| c.id()).collect()
+    }
+
+    /// The last non-empty line of a child's log, for fault messages.
+    pub fn last_log_line(&self, name: &str) -> Option<String> {
+        let text = std::fs::read_to_string(self.log_path(name)).ok()?;
+        text.lines().rev().find(|l| !l.trim().is_empty()).map(|l| l.trim().to_string())
+    }
+
+    /// Stop one child now (SIGTERM, grace, SIGKILL).
+    pub fn stop(&mut self, name: &str) {
+        if let Some(i) = self.children.iter().position(|(n, _)| n == name) {
+            let (_, mut c) = self.children.remove(i);
+            terminate(&mut c, self.grace);
+        }
+    }
+
+    /// Stop every child: SIGTERM to all, wait up to the grace time, SIGKILL the rest.
+    pub fn stop_all(&mut self) {
+        for (_, c) in &self.children {
+            // SAFETY: kill(2) on our own child's pid.
+            unsafe {
+                libc::kill(c.id() as libc::pid_t, libc::SIGTERM);
+            }
+        }
+        let deadline = Instant::now() + self.grace;
+        while Instant::now() < deadline && self.children.iter_mut().any(|(_, c)| matches!(c.try_wait(), Ok(None))) {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        for (_, c) in &mut self.children {
+            if matches!(c.try_wait(), Ok(None)) {
+                let _ = c.kill();
+            }
+            let _ = c.wait();
+        }
+        self.children.clear();
+    }
+}
+
+fn terminate(c: &mut Child, grace: Duration) {
+    // SAFETY: kill(2) on our own child's pid.
+    unsafe {
+        libc::kill(c.id() as libc::pid_t, libc::SIGTERM);
+    }
+    let deadline = Instant::now() + grace;
+    while Instant::now() < deadline && matches!(c.try_wait(), Ok(None)) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    if matches!(c.try_wait(), Ok(None)) {
+        let _ = c.kill();
+    }
+    let _ = c.wait();
+}
+
+impl Drop for Supervisor {
+    fn drop(&mut self) {
+        self.stop_all();
+    }
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    Succeeded,
+    Failed(String),
+    CannotNegotiate(String),
+    NodeDied(String),
+    Interrupted,
+}
+
+impl Outcome {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Outcome::Succeeded => 0,
+            Outcome::Failed(_) => EXIT_FAILED,
+            Outcome::CannotNegotiate(_) => EXIT_CANNOT_NEGOTIATE,
+            Outcome::NodeDied(_) => EXIT_NODE_DIED,
+            Outcome::Interrupted => EXIT_INTERRUPTED,
+        }
+    }
+    pub fn describe(&self) -> String {
+        match self {
+            Outcome::Succeeded => "step negotiated".into(),
+            Outcome::Failed(m) => format!("negotiation failed: {m}"),
+            Outcome::CannotNegotiate(m) => format!("cannot negotiate: {m}"),
+            Outcome::NodeDied(m) => format!("node died: {m}"),
+            Outcome::Interrupted => "interrupted".into(),
+        }
+    }
+}
+
+/// One entry of the mode timeline.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimelineEntry {
+    pub t_s: f64,
+    pub mode: &'static str,
+    pub gait: &'static str,
+    pub reason: String,
+}
+
+/// An energy sample for the plot: sim time [s], E_Rw, E_Rr, total [J].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnergyPoint {
+    pub t_s: f64,
+    pub e_rw_j: f64,
+    pub e_rr_j: f64,
+    pub total_j: f64,
+}
+
+/// What a run observed.
+#[derive(Debug, Clone, Default)]
+pub struct Observed {
+    pub timeline: Vec<TimelineEntry>,
+    pub energy: Vec<EnergyPoint>,
+    pub events: Vec<(f64, u8)>,
+    pub trigger: Option<&'static str>,
+    pub e_rw_j: f64,
+    pub e_rr_j: f64,
+    pub total_energy_j: f64,
+    pub sim_time_s: f64,
+}
+
+impl Observed {
+    fn event_time(&self, code: u8) -> Option<f64> {
+        self.events.iter().find(|(_, c)| *c == code).map(|(t, _)| *t)
+    }
+    /// Sim time from the front legs reaching the step to the negotiation's end (FINISHED, or
+    /// the last time seen) [s]; 0 if the step was never reached.
+    pub fn duration_s(&self) -> f64 {
+        match self.event_time(NegotiationEvent::FRONT_REACHED) {
+            None => 0.0,
+            Some(t0) => self.event_time(NegotiationEvent::FINISHED).unwrap_or(self.sim_time_s) - t0,
+        }
+    }
+    pub fn transitioned(&self) -> bool {
+        self.timeline.iter().any(|e| e.mode == "walking")
+    }
+}
+
+fn mode_name(m: u8) -> &'static str {
+    match m {
+        LocomotionMode::ROLLING => "rolling",
+        LocomotionMode::PREPARING => "preparing",
+        LocomotionMode::WALKING => "walking",
+        LocomotionMode::STOPPED => "stopped",
+        _ => "unknown",
+    }
+}
+
+fn gait_name(g: u8) -> &'static str {
+    match g {
+        LocomotionMode::GAIT_WHOLE_BODY => "whole_body",
+        LocomotionMode::GAIT_REAR_BODY => "rear_body",
+        _ => "none",
+    }
+}
+
+/// The criterion behind a switch to preparing, from its numbers: E_Rr > T_rb is the
+/// rear-body trigger (it is checked first by the machine), else E_Rw > T_wb.
+fn trigger_of(m: &LocomotionMode) -> &'static str {
+    if m.t_rb_j > 0.0 && m.e_rr_j > m.t_rb_j { "rear_body" } else { "whole_body" }
+}
+
+struct Setup {
+    height_m: f64,
+    thresholds: Thresholds,
+    table_path: PathBuf,
+    params: NegotiateParams,
+}
+
+fn setup(step_height: &str, thresholds: &Option<PathBuf>) -> Result<Setup, CliError> {
+    let h_t = track_height_m()?;
+    let height_m = parse_height(step_height, h_t).map_err(CliError)?;
+    let table_path =
+        thresholds.clone().unwrap_or_else(|| locomotion::params::default_params_dir().join("thresholds.yaml"));
+    let table = ThresholdTable::from_file(&table_path, "/cricket_transition")?;
+    let th = table.lookup(height_m)?;
+    Ok(Setup { height_m, thresholds: th, table_path, params: NegotiateParams::load()? })
+}
+
+fn node_args(extra: &[String], more: &[String]) -> Vec<String> {
+    let mut v = vec!["--ros-args".to_string(), "-p".into(), "use_sim_time:=true".into()];
+    v.extend(extra.iter().filter(|s| !s.is_empty()).cloned());
+    v.extend(more.iter().cloned());
+    v
+}
+
+/// Start the graph: the recorder (if any) first, then sim, energy monitor, gait, transition.
+fn start_graph(
+    sup: &mut Supervisor,
+    s: &Setup,
+    no_transition: bool,
+    domain: u16,
+    record: Option<&Path>,
+    sim_extra: &[String],
+) -> Result<(), CliError> {
+    let exe = std::env::current_exe().map_err(|e| CliError(format!("cannot find the cricket binary: {e}")))?;
+    let dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
+    let env = [("ROS_DOMAIN_ID", domain.to_string())];
+    if let Some(bag) = record {
+        let args = vec!["bag".into(), "record".into(), "-o".into(), bag.display().to_string(), "--all".into()];
+        sup.spawn("bag_recorder", &exe, &args, &env)?;
+    }
+    let p = &s.params;
+    let height = format!("sim.step.height_m:={}", s.height_m);
+    sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &["-p".into(), height]), &env)?;
+    sup.spawn("cricket_energy_monitor", &dir.join("cricket_energy_monitor"), &node_args(&p.energy_monitor_args, &[]), &env)?;
+    sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &[]), &env)?;
+    let mut tr = vec!["-p".to_string(), format!("thresholds_file:={}", s.table_path.display())];
+    if no_transition {
+        tr.extend(["-p".to_string(), "transition.enabled:=false".to_string()]);
+    }
+    sup.spawn("cricket_transition", &dir.join("cricket_transition"), &node_args(&p.transition_args, &tr), &env)?;
+    Ok(())
+}
+
+/// Watch the graph until the negotiation ends; returns the outcome and what was seen.
+async fn watch(sup: &mut Supervisor, p: &NegotiateParams, run_to_end: bool) -> Result<(Outcome, Observed), CliError> {
+    let argv: Vec<String> = ["cricket_negotiate", "--ros-args", "-p", "use_sim_time:=true"].iter().map(|s| s.to_string()).collect();
+    let spec = NodeSpec { name: "cricket_negotiate", default_param_files: &[], params: vec![] };
+    let mut node = RosNode::start_with_args(spec, &argv)?;
+    let modes = node.subscription::<LocomotionMode>("locomotion_mode", qos::latched())?;
+    let energy = node.subscription::<EnergyState>("energy_state", qos::reliable())?;
+    let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
+    let clock = node.subscription::<Clock>("/clock", qos::clock_subscription())?;
+    let cmd = node.publisher::<Twist>("cmd_vel", qos::reliable())?;
+    let mut seen = Observed::default();
+    let start = Instant::now();
+    let mut finished_at: Option<Instant> = None;
+    let mut first_mode = false;
+    let mut tick = tokio::time::interval(Duration::from_millis(100));
+    let outcome = loop {
+        tokio::select! {
+            _ = node.shutdown_requested() => break Outcome::Interrupted,
+            c = clock.recv() => seen.sim_time_s = c.clock.as_secs(),
+            m = modes.recv() => {
+                first_mode = true;
+                let t = m.header.stamp.as_secs();
+                if m.mode == LocomotionMode::PREPARING && seen.trigger.is_none() {
+                    seen.trigger = Some(trigger_of(&m));
+                }
+                seen.timeline.push(TimelineEntry { t_s: t, mode: mode_name(m.mode), gait: gait_name(m.gait), reason: m.reason.clone() });
+                if m.mode == LocomotionMode::STOPPED && run_to_end {
+                    break if m.reason.starts_with("cannot negotiate") {
+                        Outcome::CannotNegotiate(m.reason.trim_start_matches("cannot negotiate: ").to_string())
+                    } else {
+                        Outcome::Failed(m.reason.clone())
+                    };
+                }
+            }
+            e = energy.recv() => {
+                let t = e.header.stamp.as_secs();
+                seen.e_rw_j = e.whole_energy_j;
+                seen.e_rr_j = e.rear_energy_j;
+                seen.total_energy_j = e.total_energy_j;
+                seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
+            }
+            e = events.recv() => {
+                seen.events.push((e.header.stamp.as_secs(), e.event));
+                if e.event == NegotiationEvent::FINISHED && run_to_end {
+                    finished_at = Some(Instant::now());
+                }
+            }
+            _ = tick.tick() => {
+                if let Some((name, status)) = sup.poll_exited() {
+                    let last = sup.last_log_line(&name).map(|l| format!(" (its last words: {l})")).unwrap_or_default();
+                    let msg = format!("{name} exited with {status} during the run{last}");
+                    // Safe state: stop the tracks (the sim's watchdog holds the joints when
+                    // the commands stop), before the others are stopped.
+                    cmd.publish(Twist::default());
+                    break Outcome::NodeDied(msg);
+                }
+                if let Some(f) = finished_at
+                    && f.elapsed().as_secs_f64() >= p.settle_s
+                {
+                    break Outcome::Succeeded;
+                }
+                let wall = start.elapsed().as_secs_f64();
+                if !first_mode && wall > p.startup_timeout_s {
+                    cmd.publish(Twist::default());
+                    break Outcome::Failed(format!("the graph did not come up within {} s (no locomotion mode heard)", p.startup_timeout_s));
+                }
+                if run_to_end && seen.sim_time_s > p.sim_time_limit_s {
+                    cmd.publish(Twist::default());
+                    break Outcome::Failed(format!("not finished after {} s of simulated time", p.sim_time_limit_s));
+                }
+                if run_to_end && wall > p.wall_time_limit_s {
+                    cmd.publish(Twist::default());
+                    break Outcome::Failed(format!("not finished after {} s of wall time", p.wall_time_limit_s));
+                }
+            }
+        }
+    };
+    if outcome != Outcome::Succeeded {
+        cmd.publish(Twist::default());
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    Ok((outcome, seen))
+}
+
+/// The `--json` object.
+pub fn summary_json(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, wall_s: f64) -> serde_json::Value {
+    let transitioned = seen.transitioned();
+    serde_json::json!({
+        "step_height": height_m,
+        "transitioned": transitioned,
+        "trigger": if transitioned { seen.trigger } else { None },
+        "succeeded": *o == Outcome::Succeeded,
+        "total_energy_j": seen.total_energy_j,
+        "e_rw_j": seen.e_rw_j,
+        "e_rr_j": seen.e_rr_j,
+        "t_wb_j": th.t_wb_j(),
+        "t_rb_j": th.t_rb_j(),
+        "duration_s": seen.duration_s(),
+        "bag": bag.map(|b| b.display().to_string()),
+        "outcome": o.describe(),
+        "sim_time_s": seen.sim_time_s,
+        "wall_time_s": wall_s,
+        "timeline": seen.timeline.iter().map(|e| serde_json::json!({"t_s": e.t_s, "mode": e.mode, "gait": e.gait, "reason": e.reason})).collect::<Vec<_>>(),
+    })
+}
+
+/// The text summary.
+pub fn summary_text(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, plot: Option<&Path>, wall_s: f64) -> String {
+    let mut s = format!("step {height_m:.4} m: {}\n", o.describe());
+    s.push_str("mode timeline (sim time):\n");
+    for e in &seen.timeline {
+        let g = if e.gait == "none" { String::new() } else { format!(" ({})", e.gait) };
+        s.push_str(&format!("  {:>9.3} s  {:<9}{g}  {}\n", e.t_s, e.mode, e.reason));
+    }
+    let t_rb = th.t_rb_j().map_or("n/a (rear-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
+    s.push_str(&format!("E_Rw {:.1} J   T_wb {:.1} J\n", seen.e_rw_j, th.t_wb_j()));
+    s.push_str(&format!("E_Rr {:.1} J   T_rb {t_rb}\n", seen.e_rr_j));
+    let trig = if seen.transitioned() { seen.trigger.unwrap_or("?") } else { "none (stayed rolling)" };
+    s.push_str(&format!("trigger: {trig}\n"));
+    s.push_str(&format!("total energy {:.1} J, negotiation {:.2} s, run {:.2} s sim in {wall_s:.2} s wall\n", seen.total_energy_j, seen.duration_s(), seen.sim_time_s));
+    s.push_str(&format!("success: {}\n", if *o == Outcome::Succeeded { "yes" } else { "no" }));
+    if let Some(b) = bag {
+        s.push_str(&format!("bag: {}\n", b.display()));
+    }
+    if let Some(p) = plot {
+        s.push_str(&format!("plot: {}\n", p.display()));
+    }
+    s
+}
+
+fn runtime() -> Result<tokio::runtime::Runtime, CliError> {
+    tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .map_err(|e| CliError(format!("cannot start the tokio runtime: {e}")))
+}
+
+fn set_domain(domain: u16) {
+    // SAFETY: called before any thread of this process is started (the runtime is built
+    // after it), so nothing reads the environment concurrently.
+    unsafe { std::env::set_var("ROS_DOMAIN_ID", domain.to_string()) };
+}
+
+pub fn run(a: Args) -> CliResult {
+    let s = setup(&a.step_height, &a.thresholds)?;
+    if let Some(dir) = &a.record
+        && dir.exists()
+    {
+        return Err(CliError(format!("bag directory {} already exists", dir.display())));
+    }
+    let domain = private_domain();
+    set_domain(domain);
+    let log_dir = std::env::temp_dir().join(format!("cricket-negotiate-{}", std::process::id()));
+    let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;
+    let wall = Instant::now();
+    start_graph(&mut sup, &s, a.no_transition, domain, a.record.as_deref(), &s.params.sim_args)?;
+    let rt = runtime()?;
+    let result = rt.block_on(watch(&mut sup, &s.params, true));
+    // Stop the nodes first (the recorder last, so it gets everything), then report.
+    for n in ["cricket_transition", "cricket_gait", "cricket_sim", "cricket_energy_monitor"] {
+        sup.stop(n);
+    }
+    sup.stop_all();
+    rt.shutdown_timeout(Duration::from_millis(200));
+    let (outcome, seen) = result?;
+    let wall_s = wall.elapsed().as_secs_f64();
+    let mode = if a.no_transition { "rolling_only" } else { "transition" };
+    let plot = a.plot.clone().unwrap_or_else(|| PathBuf::from(format!("negotiate_{:.3}m_{mode}.png", s.height_m)));
+    let plot_written = match write_plot(&plot, s.height_m, &s.thresholds, &seen) {
+        Ok(()) => Some(plot),
+        Err(e) => {
+            eprintln!("warning: no plot: {e}");
+            None
+        }
+    };
+    if a.json {
+        println!("{}", summary_json(s.height_m, &s.thresholds, &outcome, &seen, a.record.as_deref(), wall_s));
+    } else {
+        print!("{}", summary_text(s.height_m, &s.thresholds, &outcome, &seen, a.record.as_deref(), plot_written.as_deref(), wall_s));
+    }
+    if outcome == Outcome::Succeeded {
+        return Ok(());
+    }
+    eprintln!("error: {}", outcome.describe());
+    std::process::exit(outcome.exit_code());
+}
+
+/// Energy over sim time with the two thresholds (what Fig. 9-6..9-8 show).
+fn write_plot(path: &Path, height_m: f64, th: &Thresholds, seen: &Observed) -> Result<(), String> {
+    if seen.energy.is_empty() {
+        return Err("no energy state was received".into());
+    }
+    let mut series: BTreeMap<&str, Vec<(f64, f64)>> = BTreeMap::new();
+    for p in &seen.energy {
+        series.entry("E_Rw (whole negotiation)").or_default().push((p.t_s, p.e_rw_j));
+        series.entry("E_Rr (rear body)").or_default().push((p.t_s, p.e_rr_j));
+    }
+    plot_energy(path, height_m, th, &series)
+}
+
+/// Fonts for the plot's text: the first of these that exists (plotters' ab_glyph backend
+/// needs a TrueType file; DejaVu ships with most Linux systems).
+const FONT_CANDIDATES: &[&str] = &[
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+];
+
+// A local plot until a shared `nodes/src/plot.rs` exists: energy curves over sim time and
+// the thresholds as horizontal lines, as PNG.
+fn plot_energy(path: &Path, height_m: f64, th: &Thresholds, series: &BTreeMap<&str, Vec<(f64, f64)>>) -> Result<(), String> {
+    use plotters::prelude::*;
+    use std::sync::OnceLock;
+    static FONT: OnceLock<Result<(), String>> = OnceLock::new();
+    FONT.get_or_init(|| {
+        let file = FONT_CANDIDATES.iter().find(|f| Path::new(f).exists()).ok_or("no TrueType font found for the plot")?;
+        let bytes: &'static [u8] = Box::leak(std::fs::read(file).map_err(|e| e.to_string())?.into_boxed_slice());
+        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).map_err(|_| "bad font".to_string())
+    })
+    .clone()?;
+    let (mut t0, mut t1, mut e1) = (f64::INFINITY, f64::NEG_INFINITY, th.t_wb_j().max(th.t_rb_j().unwrap_or(0.0)));
+    for pts in series.values() {
+        for (t, e) in pts {
+            t0 = t0.min(*t);
+            t1 = t1.max(*t);
+            e1 = e1.max(*e);
+        }
+    }
+    if t1 <= t0 {
+        t1 = t0 + 1.0;
+    }
+    let err = |e: &dyn std::fmt::Display| e.to_string();
+    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("Step negotiation energy, h = {height_m:.3} m (cf. thesis Fig. 9-6..9-8)"), ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(t0..t1, 0.0..e1 * 1.1)
+        .map_err(|e| err(&e))?;
+    chart.configure_mesh().x_desc("sim time [s]").y_desc("energy [J]").draw().map_err(|e| err(&e))?;
+    let colors = [BLUE, RED, GREEN, MAGENTA];
+    for (i, (name, pts)) in series.iter().enumerate() {
+        let c = colors[i % colors.len()];
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+            .map_err(|e| err(&e))?
+            .label(*name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    let mut lines = vec![("T_wb", th.t_wb_j(), colors[0])];
+    if let Some(t) = th.t_rb_j() {
+        lines.push(("T_rb", t, colors[1]));
+    }
+    for (name, v, c) in lines {
+        chart
+            .draw_series(LineSeries::new([(t0, v), (t1, v)], c.mix(0.5).stroke_width(1)))
+            .map_err(|e| err(&e))?
+            .label(format!("{name} = {v:.1} J"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.mix(0.5)));
+    }
+    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+pub fn launch(a: LaunchArgs) -> CliResult {
+    let h = a.step_height.clone().unwrap_or_else(|| {
+        ParamSet::from_file(&locomotion::params::default_params_dir().join("sim.yaml"), "/cricket_sim")
+            .ok()
+            .and_then(|p| p.double("sim.step.height_m").ok())
+            .map_or("0".into(), |h| h.to_string())
+    });
+    let s = setup(&h, &a.thresholds)?;
+    let domain = crate::ros::domain_id_from_env()?;
+    set_domain(domain);
+    let log_dir = std::env::temp_dir().join(format!("cricket-launch-{}", std::process::id()));
+    let mut sup = Supervisor::new(log_dir.clone(), Duration::from_secs_f64(s.params.stop_grace_s))?;
+    // Real time: the sim's own default mode (no lockstep argument).
+    let sim_extra: Vec<String> = vec![];
+    start_graph(&mut sup, &s, a.no_transition, domain, None, &sim_extra)?;
+    eprintln!(
+        "cricket launch: sim, energy monitor, gait and transition running on ROS_DOMAIN_ID={domain} (logs in {}); Ctrl-C stops them",
+        log_dir.display()
+    );
+    let rt = runtime()?;
+    let result = rt.block_on(watch(&mut sup, &s.params, false));
+    sup.stop_all();
+    rt.shutdown_timeout(Duration::from_millis(200));
+    let (outcome, _) = result?;
+    match outcome {
+        Outcome::Interrupted => Ok(()),
+        o => {
+            eprintln!("error: {}", o.describe());
+            std::process::exit(o.exit_code())
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn heights_in_metres_and_track_heights() {
+        let ht = 0.098;
+        assert_eq!(parse_height("0.2", ht).unwrap(), 0.2);
+        assert_eq!(parse_height("0.2m", ht).unwrap(), 0.2);
+        assert!((parse_height("2ht", ht).unwrap() - 0.196).abs() < 1e-15);
+        assert!((parse_height("3h_t", ht).unwrap() - 0.294).abs() < 1e-15);
+        assert_eq!(parse_height("ht", ht).unwrap(), 0.098);
+        assert_eq!(parse_height(" 1.5HT ", ht).unwrap(), 1.5 * 0.098);
+        for bad in ["", "abc", "2 meters", "-1", "nan", "xht", "inf"] {
+            assert!(parse_height(bad, ht).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn shipped_negotiate_parameters_load() {
+        let p = NegotiateParams::load().unwrap();
+        assert!(p.sim_time_limit_s > 42.0, "longer than the slowest whole-body gait");
+        assert!(track_height_m().unwrap() > 0.0);
+    }
+
+    #[test]
+    fn outcomes_have_distinct_exit_statuses() {
+        let codes: Vec<i32> = [
+            Outcome::Succeeded,
+            Outcome::Failed(String::new()),
+            Outcome::CannotNegotiate(String::new()),
+            Outcome::NodeDied(String::new()),
+            Outcome::Interrupted,
+        ]
+        .iter()
+        .map(Outcome::exit_code)
+        .collect();
+        let mut d = codes.clone();
+        d.sort();
+        d.dedup();
+        assert_eq!(d.len(), codes.len());
+        assert!(!codes.contains(&2), "2 is the usage/input error status");
+    }
+
+    #[test]
+    fn supervisor_names_the_child_that_exits_and_stops_the_rest() {
+        let dir = std::env::temp_dir().join(format!("cricket-sup-test-{}", std::process::id()));
+        let mut sup = Supervisor::new(dir.clone(), Duration::from_millis(500)).unwrap();
+        let sh = Path::new("/bin/sh");
+        sup.spawn("long", sh, &["-c".into(), "sleep 30".into()], &[]).unwrap();
+        sup.spawn("ignores_term", sh, &["-c".into(), "trap '' TERM; sleep 30".into()], &[]).unwrap();
+        sup.spawn("dies", sh, &["-c".into(), "echo 'fatal: it broke' >&2; exit 7".into()], &[("X", "1".into())]).unwrap();
+        let pids = sup.pids();
+        let t0 = Instant::now();
+        let (name, status) = loop {
+            if let Some(x) = sup.poll_exited() {
+                break x;
+            }
+            assert!(t0.elapsed() < Duration::from_secs(5));
+            std::thread::sleep(Duration::from_millis(10));
+        };
+        assert_eq!(name, "dies");
+        assert_eq!(status.code(), Some(7));
+        assert_eq!(sup.last_log_line("dies").as_deref(), Some("fatal: it broke"));
+        assert_eq!(sup.running(), ["long", "ignores_term"]);
+        sup.stop_all();
+        assert!(sup.running().is_empty());
+        // No child is left: each pid is gone (kill(pid, 0) fails once reaped).
+        for pid in pids {
+            let alive = unsafe { libc::kill(pid as libc::pid_t, 0) } == 0;
+            assert!(!alive, "pid {pid} still alive");
+        }
+        assert!(sup.spawn("missing", Path::new("/nonexistent/bin"), &[], &[]).unwrap_err().0.contains("cannot start missing"));
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
