@@ -7,6 +7,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 pub mod bag;
+pub mod dynamics;
+pub mod kinematics;
+pub mod model;
 pub mod negotiate;
 pub mod params;
 
@@ -28,6 +31,12 @@ enum Command {
     Negotiate(negotiate::Args),
     /// Run the node graph live in real time until Ctrl-C (for rclpy echo / plot / record).
     Launch(negotiate::LaunchArgs),
+    /// Leg forward / inverse kinematics (D-H, URDF chain, Appendix C), JSON in and out.
+    Kinematics(kinematics::Args),
+    /// Summary of the robot model: links, joints, masses, home pose, FK and IK checks.
+    Model(model::Args),
+    /// DeNOC dynamics of the robot with its body fixed: inverse, forward, mass matrix (JSON).
+    Dynamics(dynamics::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -49,6 +58,9 @@ pub fn main() -> ExitCode {
         Command::Bag(a) => bag::run(a),
         Command::Negotiate(a) => negotiate::run(a),
         Command::Launch(a) => negotiate::launch(a),
+        Command::Kinematics(a) => kinematics::run(a),
+        Command::Model(a) => model::run(a),
+        Command::Dynamics(a) => dynamics::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
