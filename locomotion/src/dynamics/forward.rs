@@ -45,8 +45,8 @@ pub fn forward_dynamics<'w>(
     ws.update_kinematics(chain, q);
     recurse(ws, qd, None, gravity, tip);
     let n = ws.n;
-    for i in 0..n {
-        ws.bias[i] = tau[i] - p_dot(&ws.kin[i], &ws.wrench[i]);
+    for (i, t) in tau.iter().enumerate() {
+        ws.bias[i] = t - p_dot(&ws.kin[i], &ws.wrench[i]);
     }
     // Step 1 and 2: backward over the articulated bodies.
     let mut m_carried = Inertia6::default();
@@ -61,7 +61,7 @@ pub fn forward_dynamics<'w>(
         let psi_hat = m_hat.mul(&p);
         let m_hat_scalar = p.dot(&psi_hat);
         let scale = m_hat.norm() * p.dot(&p);
-        if !(m_hat_scalar > SINGULAR_TOLERANCE * scale) {
+        if m_hat_scalar.is_nan() || m_hat_scalar <= SINGULAR_TOLERANCE * scale {
             return Err(DynamicsError::Singular { joint: chain.links[i].joint_name.clone(), value: m_hat_scalar });
         }
         let inv_m = 1.0 / m_hat_scalar;

@@ -43,10 +43,10 @@ pub(crate) fn check_inputs(gravity: &Vector3<f64>, tip: Option<&TipWrench>) -> R
     if !gravity.iter().all(|x| x.is_finite()) {
         return Err(DynamicsError::NotFiniteVector { name: "gravity" });
     }
-    if let Some(w) = tip {
-        if !(w.force.iter().chain(w.moment.iter()).chain(w.point.iter())).all(|x| x.is_finite()) {
-            return Err(DynamicsError::NotFiniteVector { name: "tip wrench" });
-        }
+    if let Some(w) = tip
+        && !(w.force.iter().chain(w.moment.iter()).chain(w.point.iter())).all(|x| x.is_finite())
+    {
+        return Err(DynamicsError::NotFiniteVector { name: "tip wrench" });
     }
     Ok(())
 }
@@ -85,12 +85,12 @@ pub(crate) fn recurse(
     for i in (0..n).rev() {
         let k = &ws.kin[i];
         let mut w = newton_euler(k, &ws.twist[i], &ws.twist_rate[i]);
-        if i == n - 1 {
-            if let Some(tw) = tip {
-                // w_n^W about C_n: the force acts at `point` of the last link.
-                let at = k.joint_origin + k.rotation * tw.point;
-                w = w - Vec6::new(tw.moment + (at - k.com).cross(&tw.force), tw.force);
-            }
+        if i == n - 1
+            && let Some(tw) = tip
+        {
+            // w_n^W about C_n: the force acts at `point` of the last link.
+            let at = k.joint_origin + k.rotation * tw.point;
+            w = w - Vec6::new(tw.moment + (at - k.com).cross(&tw.force), tw.force);
         }
         let w_tilde = w + carried;
         ws.wrench[i] = w_tilde;
