@@ -9,7 +9,7 @@
   readable (checked against the `mcap` stream reader), nothing panics.
 
 Needs rclpy (Jazzy wheels), rosbags, mcap, mcap-ros2-support, and the `cricket` binary
-(`CRICKET_BIN`, default target/debug/cricket).
+(in `CRICKET_BIN_DIR`, default target/debug).
 """
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ from rosbags.rosbag2 import Reader, StoragePlugin, Writer  # noqa: E402
 from rosbags.typesys import Stores, get_typestore  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-CRICKET = Path(os.environ.get("CRICKET_BIN", ROOT / "target" / "debug" / "cricket"))
+CRICKET = Path(os.environ.get("CRICKET_BIN_DIR", ROOT / "target" / "debug")) / "cricket"
 TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
 JOINTS = [f"j{k}" for k in range(12)]
 
@@ -49,6 +49,7 @@ def domain():
     """A DDS domain of our own, so parallel suites do not hear each other."""
     old = os.environ.get("ROS_DOMAIN_ID")
     os.environ["ROS_DOMAIN_ID"] = str(random.Random(os.getpid()).randint(60, 99))
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     rclpy.init()
     yield
     rclpy.shutdown()
