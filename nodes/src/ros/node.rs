@@ -137,8 +137,12 @@ impl RosNode {
                 }
             }));
         }
-        for n in unknown {
-            me.log.warn(&format!("parameter `{n}` is given but this node does not declare it; ignored"));
+        if !unknown.is_empty() {
+            me.log.warn(&format!(
+                "ignoring {} parameter(s) given that this node does not declare: {}",
+                unknown.len(),
+                unknown.join(", ")
+            ));
         }
         me.log.info(&format!(
             "started on domain {domain}{}",

@@ -1,0 +1,125 @@
+//! Energy-monitor node (thesis 3.3.2, 9.1-9.2): integrates the energy every motor draws,
+//! from measured voltage and current (eq. 6.2/6.3), and the two windows the transition
+//! rule compares with its thresholds: E_Rw from the front legs reaching the step, E_Rr
+//! from the rear legs reaching it, both until the negotiation is finished.
+//!
+//! Topics (relative names, remappable with `-r`):
+//! - in  `motor_states` (cricket_msgs/msg/MotorStates, reliable keep last 200);
+//! - in  `negotiation_events` (cricket_msgs/msg/NegotiationEvent, reliable keep last 10);
+//! - out `energy_state` (cricket_msgs/msg/EnergyState, reliable keep last 10) at
+//!   `publish_rate_hz` on the node's clock and on every event.
+//!
+//! Parameters: `params/energy_monitor.yaml`, resistances from `params/motors.yaml`.
+//! The logic is `locomotion::energy_monitor`; this file only wires it to topics.
+use std::time::Duration;
+
+use cricket_msgs::builtin_interfaces::Time;
+use cricket_msgs::cricket::{EnergyState, MotorStates, NegotiationEvent};
+use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
+use locomotion::energy_monitor::{EnergyMonitor, Event, EventOutcome, MonitorConfig, MotorSample, Snapshot};
+use ros2_client::qos::History;
+
+fn main() -> std::process::ExitCode {
+    ros::run(energy_monitor)
+}
+
+async fn energy_monitor() -> Result<(), RosError> {
+    let mut node = RosNode::start(NodeSpec {
+        name: "cricket_energy_monitor",
+        default_param_files: &["motors.yaml", "energy_monitor.yaml"],
+        params: vec![
+            ParamDecl::double("publish_rate_hz", "energy state publish rate [Hz]").range(0.1, 10_000.0),
+            ParamDecl::double("max_gap_s", "motor-sample gap reported [s]").range(1e-6, 3600.0),
+            ParamDecl::double("event_lookback_s", "how late an event may be [s]").range(1e-3, 3600.0),
+            ParamDecl::string("track_motor_match", "substring naming track motors"),
+            ParamDecl::double("motor.leg.resistance_ohm", "leg motor armature resistance [ohm]").range(1e-6, 1e3),
+            ParamDecl::double("motor.track.resistance_ohm", "track motor armature resistance [ohm]").range(1e-6, 1e3),
+        ],
+    })?;
+    let p = node.params();
+    let rate_hz = p.double("publish_rate_hz")?;
+    let cfg = MonitorConfig {
+        resistance_rules: vec![(p.string("track_motor_match")?, p.double("motor.track.resistance_ohm")?)],
+        default_resistance_ohm: p.double("motor.leg.resistance_ohm")?,
+        max_gap_s: p.double("max_gap_s")?,
+        event_lookback_s: p.double("event_lookback_s")?,
+    };
+    let mut monitor = EnergyMonitor::new(cfg).map_err(|e| RosError::Param(e.to_string()))?;
+
+    let motor_qos = ros2_client::QosProfile { history: History::KeepLast { depth: 200 }, ..qos::reliable() };
+    let motors = node.subscription::<MotorStates>("motor_states", motor_qos)?;
+    let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
+    let out = node.publisher::<EnergyState>("energy_state", qos::reliable())?;
+    let log = node.log().clone();
+    log.info(&format!("integrating {} into {} at {rate_hz} Hz", motors.topic(), out.topic()));
+
+    let mut timer = node.clock().timer(Duration::from_secs_f64(1.0 / rate_hz));
+    loop {
+        tokio::select! {
+            _ = node.shutdown_requested() => break,
+            m = motors.recv() => {
+                let sample = MotorSample {
+                    stamp_s: m.header.stamp.as_secs(),
+                    names: &m.name,
+                    voltage: &m.voltage,
+                    current: &m.current,
+                    torque: &m.torque,
+                    speed: &m.speed,
+                };
+                match monitor.add_sample(&sample) {
+                    Ok(a) => {
+                        if let Some(gap) = a.gap_s {
+                            log.warn(&format!("no motor state for {gap:.3} s before {:.3} s; integrated across the gap", sample.stamp_s));
+                        }
+                    }
+                    Err(why) => {
+                        log.warn_throttled("rejected", Duration::from_secs(2), &format!("dropped a motor state at {:.6} s: {why}", sample.stamp_s));
+                    }
+                }
+            }
+            e = events.recv() => {
+                let ev = match e.event {
+                    NegotiationEvent::FRONT_REACHED => Event::FrontReached,
+                    NegotiationEvent::REAR_REACHED => Event::RearReached,
+                    NegotiationEvent::FINISHED => Event::Finished,
+                    NegotiationEvent::RESET => Event::Reset,
+                    other => {
+                        log.warn(&format!("ignored a negotiation event with unknown code {other}"));
+                        continue;
+                    }
+                };
+                let t = e.header.stamp.as_secs();
+                match monitor.event(ev, t) {
+                    EventOutcome::Ignored(why) => log.warn(&format!("{ev:?} at {t:.3} s ignored: {why}")),
+                    o => log.info(&format!("{ev:?} at {t:.3} s: {o:?}")),
+                }
+                out.publish(energy_state(&node, &monitor.snapshot(), EnergyState::TRIGGER_EVENT, &motors));
+            }
+            _ = timer.tick() => {
+                out.publish(energy_state(&node, &monitor.snapshot(), EnergyState::TRIGGER_PERIODIC, &motors));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn energy_state(node: &RosNode, s: &Snapshot, trigger: u8, motors: &ros::Sub<MotorStates>) -> EnergyState {
+    let t = |secs: f64| Time::from_secs(secs).unwrap_or_default();
+    EnergyState {
+        header: node.header(""),
+        trigger,
+        negotiation: s.negotiation,
+        whole_window_open: s.whole.open,
+        whole_window_start: t(s.whole.start_s),
+        whole_energy_j: s.whole.energy_j,
+        rear_window_open: s.rear.open,
+        rear_window_start: t(s.rear.start_s),
+        rear_energy_j: s.rear.energy_j,
+        total_energy_j: s.total_energy_j,
+        power_w: s.power_w,
+        motor_names: s.motors.iter().map(|(n, _)| n.clone()).collect(),
+        motor_energy_j: s.motors.iter().map(|(_, e)| *e).collect(),
+        last_sample: s.last_sample_s.map(t).unwrap_or_default(),
+        dropped_messages: u32::try_from(s.dropped + motors.undecodable()).unwrap_or(u32::MAX),
+    }
+}
