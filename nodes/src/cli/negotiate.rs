@@ -19,6 +19,8 @@
 //! stderr and stdout go to `<tmp>/cricket-negotiate-<pid>/<node>.log`, and the last line
 //! of a dead node's log is quoted in the fault message.
 //!
+//! The node binaries are looked up beside the `cricket` binary, or in `$CRICKET_NODE_DIR`.
+//!
 //! `cricket launch` runs the same graph in real time until Ctrl-C, on `ROS_DOMAIN_ID` (or
 //! 0), so rclpy tools can echo, plot and record its topics while it runs.
 use std::collections::BTreeMap;
@@ -399,7 +401,11 @@ fn start_graph(
     sim_extra: &[String],
 ) -> Result<(), CliError> {
     let exe = std::env::current_exe().map_err(|e| CliError(format!("cannot find the cricket binary: {e}")))?;
-    let dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
+    // The node binaries sit beside `cricket` (one cargo target directory); `CRICKET_NODE_DIR`
+    // points elsewhere (an install prefix, or stand-in nodes in tests).
+    let dir = std::env::var_os("CRICKET_NODE_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| exe.parent().map(Path::to_path_buf).unwrap_or_default());
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
     if let Some(bag) = record {
         let args = vec!["bag".into(), "record".into(), "-o".into(), bag.display().to_string(), "--all".into()];

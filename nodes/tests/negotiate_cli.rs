@@ -1,0 +1,107 @@
+//! `cricket negotiate` as a user runs it: bad input is refused before any node starts, and
+//! a node that dies mid-run is named, gives its own exit status, and leaves no process
+//! behind. Stand-in nodes (shell scripts in `CRICKET_NODE_DIR`) play the sim, energy
+//! monitor and gait; the transition node is the real binary.
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Duration;
+
+fn cricket() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_cricket"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cricket-negotiate-test-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn table(dir: &Path) -> PathBuf {
+    let p = dir.join("thresholds.yaml");
+    std::fs::write(
+        &p,
+        "/**:\n  ros__parameters:\n    thresholds:\n      method: test\n      heights_m: [0.098, 0.392]\n      \
+         whole_body_energy_j: [800.0, 900.0]\n      whole_body_duration_s: [36.0, 42.0]\n      \
+         whole_body_min_margin_m: [0.02, 0.02]\n      rear_body_energy_j: [300.0, 350.0]\n      \
+         rear_body_duration_s: [15.0, 18.0]\n      rear_body_min_margin_m: [0.02, 0.02]\n",
+    )
+    .unwrap();
+    p
+}
+
+fn alive(pid: i32) -> bool {
+    // Zombies count as gone: look at the state in /proc.
+    match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
+        Err(_) => false,
+        Ok(s) => !s.split(") ").nth(1).is_some_and(|r| r.starts_with('Z')),
+    }
+}
+
+#[test]
+fn bad_input_is_refused_before_anything_starts() {
+    let dir = scratch("bad");
+    let t = table(&dir);
+    // An empty node dir: if anything tried to start, the error would be "cannot start".
+    let nodes = dir.join("no-nodes");
+    std::fs::create_dir_all(&nodes).unwrap();
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (vec!["--step-height".into(), "5ht".into(), "--thresholds".into(), t.display().to_string()], "outside the thresholds table"),
+        (vec!["--step-height".into(), "0.05".into(), "--thresholds".into(), t.display().to_string()], "outside the thresholds table"),
+        (vec!["--step-height".into(), "two".into(), "--thresholds".into(), t.display().to_string()], "is not metres"),
+        (vec!["--step-height".into(), "2ht".into(), "--thresholds".into(), dir.join("none.yaml").display().to_string()], "none.yaml"),
+        (vec!["--step-height".into(), "2ht".into(), "--thresholds".into(), dir.display().to_string()], "thresholds file"),
+    ];
+    for (args, want) in cases {
+        let out = cricket().arg("negotiate").args(&args).env("CRICKET_NODE_DIR", &nodes).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.starts_with("error: ") && err.contains(want), "{args:?}: want `{want}` in {err}");
+        assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+        assert!(!err.contains("cannot start"), "nothing may start: {err}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn a_node_dying_is_named_and_nothing_is_left_behind() {
+    let dir = scratch("die");
+    let t = table(&dir);
+    let nodes = dir.join("nodes");
+    std::fs::create_dir_all(&nodes).unwrap();
+    let script = |name: &str, body: &str| {
+        let p = nodes.join(name);
+        std::fs::write(&p, format!("#!/bin/sh\necho $$ > {}/{name}.pid\n{body}\n", dir.display())).unwrap();
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o755)).unwrap();
+    };
+    script("cricket_sim", "exec sleep 60");
+    script("cricket_energy_monitor", "exec sleep 60");
+    script("cricket_gait", "sleep 2; echo 'gait: joint limit table corrupt' >&2; exit 9");
+    std::os::unix::fs::symlink(Path::new(env!("CARGO_BIN_EXE_cricket_transition")), nodes.join("cricket_transition")).unwrap();
+    let out = cricket()
+        .args(["negotiate", "--step-height", "2ht", "--json", "--thresholds"])
+        .arg(&t)
+        .arg("--plot")
+        .arg(dir.join("p.png"))
+        .env("CRICKET_NODE_DIR", &nodes)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(4), "stderr: {err}\nstdout: {stdout}");
+    assert!(err.contains("cricket_gait exited") && err.contains("joint limit table corrupt"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).expect("one JSON object");
+    assert_eq!(v["succeeded"], false);
+    assert_eq!(v["transitioned"], false);
+    assert!((v["step_height"].as_f64().unwrap() - 0.196).abs() < 1e-12);
+    // T_wb interpolated a third of the way from 0.098 m to 0.392 m.
+    assert!((v["t_wb_j"].as_f64().unwrap() - (800.0 + 100.0 / 3.0)).abs() < 1e-9, "{v}");
+    assert!(v["bag"].is_null());
+    std::thread::sleep(Duration::from_millis(100));
+    for n in ["cricket_sim", "cricket_energy_monitor", "cricket_gait"] {
+        let pid: i32 = std::fs::read_to_string(dir.join(format!("{n}.pid"))).unwrap().trim().parse().unwrap();
+        assert!(!alive(pid), "{n} (pid {pid}) left behind");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
