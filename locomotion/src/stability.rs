@@ -234,7 +234,7 @@ mod tests {
 
     #[test]
     fn cricket_home_pose_is_stable_and_a_lifted_leg_costs_margin() {
-        use crate::model::{Leg, LegJoint, RobotModel, default_urdf_path};
+        use crate::model::{Leg, RobotModel, default_urdf_path};
         let m = RobotModel::from_urdf_file(&default_urdf_path()).unwrap();
         let home = m.home_pose();
         let body = Isometry3::identity();
@@ -257,6 +257,5 @@ mod tests {
         let back = Isometry3::translation(-0.1, 0.0, 0.0);
         let s3b = robot_stability_margin(&m, &home, &back, &three).unwrap();
         assert!(s3b > 0.03, "{s3b}");
-        let _ = LegJoint::Knee;
     }
 }

@@ -218,7 +218,7 @@ mod tests {
     use super::*;
     use crate::kinematics::chain_fk::ChainFk;
     use crate::model::{LegJoint, default_urdf_path};
-    use nalgebra::{Rotation3, Translation3, UnitQuaternion};
+    use nalgebra::{Rotation3, Translation3};
     use rand::{Rng, SeedableRng, rngs::StdRng};
 
     fn model() -> RobotModel {
@@ -291,6 +291,25 @@ mod tests {
             }
         }
         assert!(worst < 1e-9, "worst tip difference {worst} m");
+    }
+
+    /// The comparison above can fail: a URDF whose FL knee sits 1 mm off Table 7-1 is caught.
+    #[test]
+    fn a_urdf_off_the_dh_table_is_caught() {
+        let text = std::fs::read_to_string(default_urdf_path()).unwrap();
+        let i = text.find("<joint name=\"FL_knee\"").unwrap();
+        let j = i + text[i..].find("<origin xyz=\"0.133 0 0.102\"").unwrap();
+        let shifted = format!("{}<origin xyz=\"0.134 0 0.102\"{}", &text[..j], &text[j + "<origin xyz=\"0.133 0 0.102\"".len()..]);
+        let m = RobotModel::from_urdf_str(&shifted).unwrap();
+        let dh = DhLeg::from_model(&m, Leg::FL, DhParams::load_default().unwrap()).unwrap();
+        let chain = m.leg(Leg::FL).unwrap();
+        let mut fk = ChainFk::new(&chain);
+        let q = [0.1, -0.5, 0.6, -1.2];
+        let urdf_tip = fk.compute(&chain, &nalgebra::Isometry3::identity(), &[q[0], q[1], q[2], q[3], 0.0]).unwrap()[4]
+            .translation
+            .vector;
+        let d = (urdf_tip - dh.tip_in_body(&q).unwrap()).norm();
+        assert!((d - 1e-3).abs() < 1e-9, "{d}");
     }
 
     #[test]
@@ -385,6 +404,5 @@ mod tests {
         assert!(e.contains("FL_shoulder_abduction") && e.contains("not +-z"), "{e}");
         let dh = DhLeg::from_model(&model(), Leg::FL, DhParams::load_default().unwrap()).unwrap();
         assert!(dh.tip_in_body(&[0.0, f64::NAN, 0.0, 0.0]).unwrap_err().to_string().contains("FL_shoulder_flexion"));
-        let _ = UnitQuaternion::<f64>::identity();
     }
 }

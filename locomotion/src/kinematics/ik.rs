@@ -336,7 +336,7 @@ mod tests {
         assert!(e.to_string().contains("abduction 0"), "{e}");
         // A reachable point that every branch reaches only beyond the limits: the tip straight
         // above the shoulder at full stretch needs flexion −π (limit −3π/4) or abduction ±π.
-        let mut q = [0.0, -PI, 0.0, -FRAC_PI_2];
+        let q = [0.0, -PI, 0.0, -FRAC_PI_2];
         let t = {
             let th = dh.dh_angles(&q);
             let tip = crate::kinematics::dh::dh_chain_fk(&p, &th);
@@ -345,7 +345,5 @@ mod tests {
         let sols = solve(&dh, &t, fixed).unwrap();
         assert!(!sols.is_empty() && sols.iter().all(|s| !s.within_limits), "{sols:?}");
         assert!(matches!(choose(&sols, &q), Err(KinematicsError::OutsideLimits(_))));
-        q[1] = 0.0;
-        let _ = q;
     }
 }
