@@ -17,6 +17,7 @@ pub mod model;
 pub mod motor;
 pub mod ode;
 pub mod params;
+pub mod rolling;
 pub mod stability;
 pub mod thresholds;
 pub mod transition;
