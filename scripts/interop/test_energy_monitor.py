@@ -1,5 +1,6 @@
 """Real rclpy (Jazzy, Fast DDS) against the Rust energy monitor."""
 import math
+import os
 import random
 import signal
 import time
@@ -274,3 +275,15 @@ def test_sigterm_shuts_down_cleanly(ros, start_node, tmp_path):
     assert "SIGTERM" in node.output()
     ros.spin_until(lambda: "cricket_energy_monitor" not in [n for n, _ in ros.node.get_node_names_and_namespaces()],
                    timeout=10, what="the node to leave the graph")
+
+
+def test_bad_domain_id_is_one_clear_line(tmp_path):
+    import subprocess
+
+    from conftest import BIN_DIR
+
+    env = dict(os.environ, ROS_DOMAIN_ID="999")
+    r = subprocess.run([str(BIN_DIR / BIN), "--ros-args", "--params-file", params_file(tmp_path)],
+                       env=env, capture_output=True, text=True, timeout=10)
+    assert r.returncode == 2
+    assert r.stderr.strip().splitlines()[-1].startswith("error: ") and "ROS_DOMAIN_ID" in r.stderr

@@ -29,13 +29,33 @@ pub struct NodeSpec {
 
 /// The DDS domain: `ROS_DOMAIN_ID` (0 when unset), 0-232 as ROS 2 allows.
 pub fn domain_id_from_env() -> Result<u16, RosError> {
-    match std::env::var("ROS_DOMAIN_ID") {
-        Err(_) => Ok(0),
-        Ok(s) if s.trim().is_empty() => Ok(0),
-        Ok(s) => match s.trim().parse::<u16>() {
+    parse_domain_id(std::env::var("ROS_DOMAIN_ID").ok().as_deref())
+}
+
+/// The value of `ROS_DOMAIN_ID` as a domain (unset or empty: 0).
+pub fn parse_domain_id(value: Option<&str>) -> Result<u16, RosError> {
+    match value.map(str::trim) {
+        None | Some("") => Ok(0),
+        Some(s) => match s.parse::<u16>() {
             Ok(d) if d <= 232 => Ok(d),
             _ => Err(RosError::Args(format!("ROS_DOMAIN_ID=`{s}` is not a domain id in 0..=232"))),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn domain_ids() {
+        assert_eq!(parse_domain_id(None).unwrap(), 0);
+        assert_eq!(parse_domain_id(Some(" 42 ")).unwrap(), 42);
+        assert_eq!(parse_domain_id(Some("")).unwrap(), 0);
+        for bad in ["233", "-1", "abc", "1.5"] {
+            let e = parse_domain_id(Some(bad)).unwrap_err().to_string();
+            assert!(e.contains("ROS_DOMAIN_ID") && e.contains(bad), "{e}");
+        }
     }
 }
 
