@@ -14,7 +14,9 @@
 //!
 //! The thesis's printed formulas (θ1 = 2 atan(...), θ2 = atan(k / ±√...) − atan(m / n)) are
 //! the same solutions; here every angle comes from `atan2` so that all quadrants are right and
-//! no branch divides by zero. Targets and angles are in the body frame and in URDF joint values
+//! no branch divides by zero. Two printed formulas of Appendix C have typos, found by the
+//! tests (which check the solutions against UU, XX and CCC): in XX, m = ±2 a2 √(p_x² + p_y² −
+//! B²) (the factor a2 is missing), and in BBB / CCC the a4 term is + a4 sin θ3, not − a4 sin θ3. Targets and angles are in the body frame and in URDF joint values
 //! (the D-H angles are derived through [`DhLeg`]); lengths in metres, angles in radians.
 //! A target that no joint values reach is [`KinematicsError::Unreachable`], never NaN.
 
@@ -268,6 +270,47 @@ mod tests {
         assert!(worst < 1e-9, "FK(IK(p)) off by {worst} m");
         // Generic targets have four distinct solutions (2 abduction roots x 2 knee signs).
         assert!(counts[4] > 1000, "{counts:?}");
+    }
+
+    /// The solutions satisfy Appendix C's own equations for θ4 = −π/2 (D-H angles, frame 1):
+    /// UU, the thesis's θ1 = 2 atan((p_x ± √(p_x² + p_y² − B²)) / (B − p_y)), XX, and CCC.
+    /// XX as printed has m = ±2√(p_x² + p_y² − B²); squaring ZZ and VV(3) gives
+    /// m = ±2 a2 √(...), so the printed m lacks the factor a2 (a second typo, like eq. 7.7's).
+    /// BBB / CCC as printed read a3 cos θ3 − a4 sin θ3; ZZ·cos θ2 + VV(3)·sin θ2 gives
+    /// a2 + a3 cos θ3 + a4 sin θ3 (sign typo): the corrected form holds, the printed does not.
+    #[test]
+    fn solutions_satisfy_the_appendix_c_equations() {
+        let (m, p) = setup();
+        let (a2, a3, a4, b) = (p.a[1], p.a[2], p.a[3], p.lateral_offset());
+        let mut rng = StdRng::seed_from_u64(13);
+        let mut printed_ccc_differs = false;
+        // FL and RR have D-H angles = joint values (axes +z), so θ4 = −π/2 there.
+        for leg in [Leg::FL, Leg::RR] {
+            let dh = DhLeg::from_model(&m, leg, p).unwrap();
+            for _ in 0..200 {
+                let mut q = random_q(&mut rng, &dh);
+                q[3] = -FRAC_PI_2;
+                let target = urdf_tip(&m, leg, &q);
+                let pt = (dh.mount.inverse() * nalgebra::Point3::from(target)).coords;
+                let (px, py, pz) = (pt.x, pt.y, pt.z);
+                let root = (px * px + py * py - b * b).sqrt();
+                let thesis_t1 = [1.0, -1.0].map(|sg: f64| 2.0 * ((px + sg * root) / (b - py)).atan());
+                for s in solve(&dh, &target, IkCase::FixedAnkle { ankle: -FRAC_PI_2 }).unwrap() {
+                    let [t1, t2, t3, _] = dh.dh_angles(&s.q);
+                    let (s1, c1, s2, c2) = (t1.sin(), t1.cos(), t2.sin(), t2.cos());
+                    assert!((px * s1 - py * c1 - b).abs() < 1e-12, "UU");
+                    assert!(thesis_t1.iter().any(|t| wrap(t - t1).abs() < 1e-9), "θ1 {t1} vs {thesis_t1:?}");
+                    let reach = px * c1 + py * s1;
+                    let k = px * px + py * py + pz * pz + a2 * a2 - a3 * a3 - a4 * a4 - b * b;
+                    assert!((2.0 * a2 * reach * c2 + 2.0 * pz * a2 * s2 - k).abs() < 1e-12, "XX");
+                    assert!((reach.abs() - root).abs() < 1e-12, "m = ±2 a2 sqrt(...)");
+                    let rhs = px * c1 * c2 + py * s1 * c2 + pz * s2 - a2;
+                    assert!((a3 * t3.cos() + a4 * t3.sin() - rhs).abs() < 1e-12, "CCC");
+                    printed_ccc_differs |= (a3 * t3.cos() - a4 * t3.sin() - rhs).abs() > 1e-3;
+                }
+            }
+        }
+        assert!(printed_ccc_differs);
     }
 
     #[test]
