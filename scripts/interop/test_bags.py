@@ -45,7 +45,7 @@ JOINTS = [f"j{k}" for k in range(12)]
 
 
 @pytest.fixture(scope="module", autouse=True)
-def domain():
+def bag_domain():
     """A DDS domain of our own, so parallel suites do not hear each other."""
     old = os.environ.get("ROS_DOMAIN_ID")
     os.environ["ROS_DOMAIN_ID"] = str(random.Random(os.getpid()).randint(60, 99))
@@ -336,3 +336,96 @@ def test_sigkilled_recorder_leaves_a_bag_readable_to_its_last_chunk(tmp_path):
     info = json.loads(r.stdout)
     assert info["messages"] == expected
     assert any("no metadata.yaml" in p for p in info["problems"])
+
+
+ENERGY_FIELDS = ("trigger", "negotiation", "whole_window_open", "whole_window_start", "whole_energy_j",
+                 "rear_window_open", "rear_window_start", "rear_energy_j", "total_energy_j", "power_w",
+                 "motor_names", "motor_energy_j", "last_sample", "dropped_messages")
+
+
+def energy_key(s):
+    """Every field of an EnergyState but its header (stamped by the node's clock)."""
+    def norm(v):
+        if hasattr(v, "sec") and hasattr(v, "nanosec"):
+            return (v.sec, v.nanosec)
+        if isinstance(v, (list, tuple)) or type(v).__name__ == "array":
+            return tuple(v)
+        return v
+    return tuple(norm(getattr(s, f)) for f in ENERGY_FIELDS)
+
+
+def test_replay_into_a_fresh_energy_monitor_reproduces_its_energy_states(ros, start_node, domain, tmp_path):
+    """Record a negotiation's inputs and the energy monitor's output; play the inputs into a
+    fresh monitor: its event-triggered states and its final state equal the recorded ones."""
+    msgs = pytest.importorskip("cricket_msgs.msg")
+    from rclpy.serialization import deserialize_message
+    from std_msgs.msg import Header
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    pf = tmp_path / "monitor.yaml"
+    pf.write_text("/**:\n  ros__parameters:\n    motor:\n      leg: {resistance_ohm: 0.5}\n"
+                  "      track: {resistance_ohm: 0.2}\n")
+    names = ["FL_knee", "FL_track", "RR_knee", "RR_track"]
+    first = start_node("cricket_energy_monitor", "--ros-args", "--params-file", str(pf))
+    bag = tmp_path / "negotiation"
+    topics = ["/motor_states", "/negotiation_events", "/energy_state"]
+    rec = subprocess.Popen([str(CRICKET), "bag", "record", "-o", str(bag), *topics], env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    n = ros.node
+    motors = n.create_publisher(msgs.MotorStates, "/motor_states", QoSProfile(depth=1000))
+    events = n.create_publisher(msgs.NegotiationEvent, "/negotiation_events", 10)
+    try:
+        ros.spin_until(lambda: motors.get_subscription_count() >= 2 and events.get_subscription_count() >= 2
+                       and n.count_subscribers("/energy_state") >= 1 and n.count_publishers("/energy_state") >= 1,
+                       timeout=20, what="the monitor and the recorder on every topic")
+        ros.spin_for(1.0)  # the recorder subscribes to /energy_state at its next discovery tick
+        rng = random.Random(8)
+        dt, count = 0.005, 400
+        plan = {100: msgs.NegotiationEvent.FRONT_REACHED, 200: msgs.NegotiationEvent.REAR_REACHED,
+                360: msgs.NegotiationEvent.FINISHED}
+        t0 = time.monotonic()
+        for k in range(count):
+            t = 20.0 + k * dt
+            m = msgs.MotorStates()
+            m.header.stamp.sec, m.header.stamp.nanosec = int(t), int(round((t - int(t)) * 1e9))
+            m.name = names
+            m.voltage = [rng.uniform(-24, 24) for _ in names]
+            m.current = [rng.uniform(-3, 3) for _ in names]
+            motors.publish(m)
+            if k in plan:
+                time.sleep(dt / 2)  # events well apart from samples, in the recording and the replay
+                e = msgs.NegotiationEvent(header=Header(), event=plan[k], detail="bag test")
+                e.header.stamp.sec, e.header.stamp.nanosec = int(t), int(round((t - int(t)) * 1e9)) + 1000
+                events.publish(e)
+            while time.monotonic() < t0 + (k + 1) * dt:
+                pass
+        ros.spin_for(1.5)
+    finally:
+        rec.send_signal(signal.SIGINT)
+        out, err = rec.communicate(timeout=30)
+    assert rec.returncode == 0, err
+    first.stop()
+    recorded = []
+    with Reader(bag) as r:
+        for conn, t, raw in r.messages():
+            if conn.topic == "/energy_state":
+                recorded.append(deserialize_message(raw, msgs.EnergyState))
+    assert json.loads(out)["topics"]["/motor_states"] == 400
+    rec_events = [energy_key(s) for s in recorded if s.trigger == msgs.EnergyState.TRIGGER_EVENT]
+    assert len(rec_events) == 3, rec_events
+    final = energy_key(recorded[-1])
+
+    got = []
+    n.create_subscription(msgs.EnergyState, "/energy_state", got.append, 100)
+    start_node("cricket_energy_monitor", "--ros-args", "--params-file", str(pf))
+    ros.spin_until(lambda: len(got) > 0, timeout=15, what="the fresh monitor")
+    player = subprocess.Popen([str(CRICKET), "bag", "play", str(bag), "--topics", "/motor_states",
+                               "/negotiation_events", "--wait-for-subscribers", "--delay", "0.5"],
+                              env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    ros.spin_until(lambda: player.poll() is not None, timeout=60, what="the player to finish")
+    ros.spin_for(1.5)
+    out, err = player.communicate(timeout=10)
+    assert player.returncode == 0, err
+    assert json.loads(out)["published"] == 403
+    replayed_events = [energy_key(s) for s in got if s.trigger == msgs.EnergyState.TRIGGER_EVENT]
+    assert replayed_events == rec_events
+    assert energy_key(got[-1])[1:] == final[1:]
