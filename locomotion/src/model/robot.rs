@@ -294,6 +294,10 @@ impl RobotModel {
             let lim = &j.limit;
             let kind = match j.joint_type {
                 urdf_rs::JointType::Revolute => {
+                    // urdf-rs gives all zeros for a missing <limit>, which URDF requires here.
+                    if lim.lower == 0.0 && lim.upper == 0.0 && lim.effort == 0.0 && lim.velocity == 0.0 {
+                        return Err(invalid("a revolute joint needs <limit lower upper effort velocity>".into()));
+                    }
                     if !lim.lower.is_finite() || !lim.upper.is_finite() || lim.lower > lim.upper {
                         return Err(invalid(format!(
                             "revolute limits [{}, {}] are not finite and ordered",
@@ -822,6 +826,8 @@ mod tests {
         assert!(e.contains("positive semi-definite"), "{e}");
         let e = err(&SMALL.replace("lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\""));
         assert!(e.contains("j1") && e.contains("ordered"), "{e}");
+        let e = err(&SMALL.replace("<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>", ""));
+        assert!(e.contains("j1") && e.contains("needs <limit"), "{e}");
         let e = err(&SMALL.replace("type=\"continuous\"", "type=\"prismatic\""));
         assert!(e.contains("prismatic"), "{e}");
         let e = err(&SMALL.replace("<link name=\"d\">", "<link name=\"a\">"));
