@@ -478,6 +478,14 @@ impl TransitionMachine {
             Input::Event(e) => self.on_event(t_s, e, &mut out),
             Input::Energy(e) => {
                 self.energy = e;
+                // The monitor's windows are opened by the same events; if an event message
+                // was lost, the open window still says where the negotiation is.
+                if e.whole_open && self.phase == Phase::Approaching {
+                    self.on_event(t_s, NegotiationEvent::FrontReached, &mut out);
+                }
+                if e.rear_open && self.phase == Phase::FrontOn {
+                    self.on_event(t_s, NegotiationEvent::RearReached, &mut out);
+                }
                 self.decide(t_s, &mut out);
             }
             Input::Odometry { x_m } => {
@@ -1048,6 +1056,19 @@ mod tests {
         let mut r = Run::new(params(), 0.2);
         let rep = r.at(0.1, Input::Stop("cricket_gait died".into())).report.unwrap();
         assert_eq!(rep.reason, "stopped: cricket_gait died");
+    }
+
+    #[test]
+    fn open_windows_stand_in_for_lost_events() {
+        // No FRONT_REACHED / REAR_REACHED message arrives, but the monitor's windows are
+        // open: the rear-body rule still applies, with the rear-body gait.
+        let mut r = Run::new(params(), 0.2);
+        r.go(0.1, 0.05);
+        assert!(r.energy(Some(100.0), None).report.is_none());
+        assert_eq!(r.m.phase(), Phase::FrontOn);
+        let rep = r.energy(Some(600.0), Some(401.0)).report.expect("switch");
+        assert_eq!(r.m.phase(), Phase::RearOn);
+        assert_eq!(rep.mode, Mode::Preparing(Gait::RearBody));
     }
 
     #[test]
