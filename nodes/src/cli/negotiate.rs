@@ -21,6 +21,18 @@
 //!
 //! The node binaries are looked up beside the `cricket` binary, or in `$CRICKET_NODE_DIR`.
 //!
+//! The graph (relative topic names; every node can be remapped through the `*_args`
+//! parameters of `params/transition.yaml`):
+//! - `cricket_sim`: /clock, `odom`, `step_description` (latched), `negotiation_events`,
+//!   `motor_states`, `joint_states`; takes `cmd_vel` (track speed, `linear.x` [m/s]) and
+//!   the gait node's joint targets;
+//! - `cricket_energy_monitor`: `motor_states` + `negotiation_events` -> `energy_state`;
+//! - `cricket_gait`: `gait_command` -> joint targets, `gait_status`;
+//! - `cricket_transition`: `energy_state`, `step_description`, `negotiation_events`,
+//!   `gait_status`, `odom` -> `locomotion_mode` (latched), `cmd_vel`, `gait_command`.
+//! This command listens to /clock, `locomotion_mode`, `energy_state` and
+//! `negotiation_events`, and on a fault publishes a zero `cmd_vel` before stopping the nodes.
+//!
 //! `cricket launch` runs the same graph in real time until Ctrl-C, on `ROS_DOMAIN_ID` (or
 //! 0), so rclpy tools can echo, plot and record its topics while it runs.
 use std::collections::BTreeMap;
