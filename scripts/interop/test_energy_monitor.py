@@ -172,12 +172,29 @@ def test_params_file_value_is_honoured_and_visible(ros, start_node, tmp_path):
     assert 2.5 < rate < 6.0, f"{len(periodic)} periodic states in {elapsed:.2f} s: not the file's 4 Hz"
 
     cli = ros.node.create_client(GetParameters, "/cricket_energy_monitor/get_parameters")
-    assert cli.wait_for_service(timeout_sec=10.0) or True
     ros.spin_until(cli.service_is_ready, timeout=10, what="the parameter service")
     fut = cli.call_async(GetParameters.Request(names=["publish_rate_hz", "motor.track.resistance_ohm"]))
     ros.spin_until(fut.done, timeout=10, what="get_parameters")
     values = [v.double_value for v in fut.result().values]
     assert values == [4.0, R_TRACK]
+
+    # `ros2 param set` is checked against the declaration; values are read at start-up.
+    from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+
+    setp = ros.node.create_client(SetParameters, "/cricket_energy_monitor/set_parameters")
+    ros.spin_until(setp.service_is_ready, timeout=10, what="the set_parameters service")
+
+    def set_rate(value):
+        v = (ParameterValue(type=ParameterType.PARAMETER_STRING, string_value=value) if isinstance(value, str)
+             else ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=value))
+        f = setp.call_async(SetParameters.Request(parameters=[Parameter(name="publish_rate_hz", value=v)]))
+        ros.spin_until(f.done, timeout=10, what="set_parameters")
+        return f.result().results[0]
+
+    for value, why in [("fast", ""), (50000.0, "out of range"), (8.0, "restart it with -p publish_rate_hz:=8")]:
+        r = set_rate(value)
+        assert not r.successful and why in r.reason, (value, r.reason)
 
 
 @pytest.mark.parametrize("arg,expect", [
