@@ -9,7 +9,8 @@
 # sprocket 0.2 kg of urdf/cricket.urdf) horizontally needs
 #   g (1.1*0.0665 + 1.1*0.2255 + 1.6*0.4278 + 0.2*0.5376) = 10.9 N m,
 # the leg kind below gives 21.2 N m at its current limit (x1.9). A test checks the figure
-# against the URDF (locomotion/src/kinematics tests, `leg_motor_holds_a_stretched_leg`).
+# against the URDF (test `urdf_limits_come_from_the_motors_and_hold_a_stretched_leg` in
+# locomotion/src/kinematics/dh.rs).
 #
 # urdf/cricket.urdf repeats the derived limits (URDF needs them): effort = n K_t I_max,
 # velocity = U_max / (n K_emf); a test checks they agree with this file.
