@@ -13,8 +13,9 @@
 //! | C_i: mass centre of link i | `origin · R(axis, θ) · com` | m |
 //! | e_i: unit vector of joint i | URDF `<axis>` turned into the base frame | - |
 //! | d_i = C_i − O_i, r_{i−1} = O_i − C_{i−1}, c_{i,i−1} = −d_i − r_{i−1} | [`denoc::LinkKinematics`] | m |
-//! | t_i = [ω_i; v_i] (5.1), v_i at C_i | `omega[i]`, `vel[i]` of the workspace | rad/s, m/s |
-//! | w_i = [n_i; f_i], n_i about C_i | `moment[i]`, `force[i]` | N·m, N |
+//! | t_i = [ω_i; v_i] (5.1), v_i at C_i | [`denoc::Vec6`] `ang`, `lin` (workspace `twist[i]`, ṫ_i in `twist_rate[i]`) | rad/s, m/s |
+//! | w_i = [n_i; f_i], n_i about C_i; w̃_i of eq. 5.31-5.33 | [`denoc::Vec6`] (workspace `wrench[i]` holds w̃_i) | N·m, N |
+//! | M̃_i (App. B eq. T), M̂_i (eq. 5.37) | [`denoc::Inertia6`] | kg·m², kg·m, kg |
 //! | M_i = diag(I_i, m_i 1), W_i = diag(ω_i×1, 0) (5.2) | applied by [`denoc::newton_euler`] | kg·m², kg |
 //! | B_{i,i−1} = [1 0; c_{i,i−1}×1 1], p_i = [e_i; e_i×d_i] (5.6) | [`denoc::b_mul`], [`denoc::b_t_mul`], [`denoc::p_dot`] | |
 //! | N = N_l N_d (5.10-5.11) | never formed: N_d is the p_i, N_l the products of B, applied by the recursions | |
