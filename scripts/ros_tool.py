@@ -51,6 +51,11 @@ def echo(node, args):
         rclpy.spin_once(node, timeout_sec=0.1)
     if not types:
         sys.exit(f"error: no publisher of {args.topic} seen in 10 s")
+    if len(types) > 1:
+        # Rust nodes (ros2-client) declare a reader of /clock typed builtin_interfaces/Time;
+        # take the type someone publishes.
+        published = [i.topic_type for i in node.get_publishers_info_by_topic(args.topic)]
+        types = [t for t in types if t in published] or types
     cls = get_message(types[0])
     seen = [0]
 
