@@ -165,3 +165,33 @@ fn every_subcommand_has_help() {
         assert!(r.stdout.contains("--input") && r.stdout.contains("--urdf"), "{}", r.stdout);
     }
 }
+
+#[test]
+fn a_pendulum_urdf_needs_m_g_l_sin_q() {
+    // Bob of 2 kg at 0.5 m below a joint about y (inertial origin), tiny own inertia:
+    // τ = m g l sin q + (m l² + I) q̈, and forward gives back q̈.
+    let dir = std::env::temp_dir().join(format!("cricket-dyn-pend-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = dir.join("pendulum.urdf");
+    std::fs::write(
+        &urdf,
+        r#"<robot name="pendulum"><link name="base"/>
+        <link name="bob"><inertial><origin xyz="0 0 -0.5"/><mass value="2"/>
+        <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+        <joint name="swing" type="revolute"><parent link="base"/><child link="bob"/><axis xyz="0 1 0"/>
+        <limit lower="-3" upper="3" effort="100" velocity="10"/></joint></robot>"#,
+    )
+    .unwrap();
+    let (q, qdd) = (0.3_f64, 1.5);
+    let state = json!({"q": {"swing": q}, "qd": {"swing": 0.7}, "qdd": {"swing": qdd}});
+    let r = cricket(&["dynamics", "inverse", "--urdf", urdf.to_str().unwrap(), "--input", "-"], &state.to_string());
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let tau = serde_json::from_str::<Value>(&r.stdout).unwrap()["tau"]["swing"].as_f64().unwrap();
+    let expect = 2.0 * 9.81 * 0.5 * q.sin() + (2.0 * 0.25 + 0.001) * qdd;
+    assert!((tau - expect).abs() < 1e-12, "{tau} vs {expect}");
+    let state = json!({"q": {"swing": q}, "qd": {"swing": 0.7}, "tau": {"swing": tau}});
+    let r = cricket(&["dynamics", "forward", "--urdf", urdf.to_str().unwrap(), "--input", "-"], &state.to_string());
+    let back = serde_json::from_str::<Value>(&r.stdout).unwrap()["qdd"]["swing"].as_f64().unwrap();
+    assert!((back - qdd).abs() < 1e-12);
+    std::fs::remove_dir_all(&dir).ok();
+}
