@@ -429,3 +429,38 @@ def test_replay_into_a_fresh_energy_monitor_reproduces_its_energy_states(ros, st
     replayed_events = [energy_key(s) for s in got if s.trigger == msgs.EnergyState.TRIGGER_EVENT]
     assert replayed_events == rec_events
     assert energy_key(got[-1])[1:] == final[1:]
+
+
+def test_record_with_sim_time_logs_on_the_clock_timeline(tmp_path):
+    out = tmp_path / "simtime"
+    rec = subprocess.Popen([str(CRICKET), "bag", "record", "-o", str(out), "--use-sim-time", "/energy"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    node = rclpy.create_node("bag_test_sim")
+    clock = node.create_publisher(Clock, "/clock", 10)
+    energy = node.create_publisher(Float64, "/energy", 100)
+    sent = []
+    try:
+        assert spin_until(node, lambda: energy.get_subscription_count() > 0 and clock.get_subscription_count() > 0, 20.0)
+        time.sleep(0.5)
+        for k in range(200):
+            ns = 100 * 10**9 + k * 10_000_000
+            c = Clock()
+            c.clock.sec, c.clock.nanosec = ns // 10**9, ns % 10**9
+            clock.publish(c)
+            time.sleep(0.002)
+            energy.publish(Float64(data=float(k)))
+            sent.append(ns)
+            time.sleep(0.003)
+        time.sleep(0.5)
+    finally:
+        rec.send_signal(signal.SIGINT)
+        stdout, stderr = rec.communicate(timeout=30)
+        node.destroy_node()
+    assert rec.returncode == 0, stderr
+    with Reader(out) as r:
+        got = [(t, TYPESTORE.deserialize_cdr(raw, c.msgtype).data) for c, t, raw in r.messages()]
+    assert len(got) == 200
+    for t, k in got:
+        k = int(k)
+        # The latest clock when the message arrived: its own, or (racing) the one before.
+        assert t in (sent[k], sent[k - 1] if k else sent[k]), (k, t, sent[k])

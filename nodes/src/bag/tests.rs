@@ -284,20 +284,29 @@ fn garbage_and_missing_inputs_give_errors_not_panics() {
 #[test]
 fn chunks_close_by_age_so_quiet_topics_reach_the_disk() {
     let dir = tmp("age");
-    let opts = WriterOptions { chunk_size_bytes: 1 << 20, max_chunk_age_s: 0.1, ..small_chunks() };
+    let opts = WriterOptions { chunk_size_bytes: 1 << 20, max_chunk_age_s: 0.2, ..small_chunks() };
     let mut w = BagWriter::create(&dir, &opts).unwrap();
     let e = w.add_topic(&float64_topic()).unwrap();
-    for i in 0..100u64 {
-        let t = T0 + i * 10_000_000; // every 10 ms
-        w.write(e, t, t, &cdr_f64(i as f64)).unwrap();
+    // Five bursts of 10 messages, 0.25 s apart (wall clock): each burst's chunk is older than
+    // 0.2 s when the next burst starts, whatever the log times say (here 1 ms apart).
+    for burst in 0..5u64 {
+        for i in 0..10u64 {
+            let t = T0 + (burst * 10 + i) * 1_000_000;
+            w.write(e, t, t, &cdr_f64(i as f64)).unwrap();
+        }
+        std::thread::sleep(std::time::Duration::from_millis(250));
     }
+    // A stale chunk is flushed without a new message too (the recorder's timer).
+    let before = std::fs::metadata(w.mcap_path()).unwrap().len();
+    w.flush_if_stale().unwrap();
+    assert!(std::fs::metadata(w.mcap_path()).unwrap().len() > before);
     let meta = w.finish().unwrap();
     let bytes = std::fs::read(dir.join(&meta.relative_file_paths[0])).unwrap();
     let s = mcap::read::Summary::read(&bytes).unwrap().unwrap();
-    // A chunk closes when a message arrives 100 ms after its first: 10 messages per chunk.
-    assert_eq!(s.chunk_indexes.len(), 10);
-    for ci in &s.chunk_indexes {
-        assert_eq!(ci.message_end_time - ci.message_start_time, 90_000_000);
+    assert_eq!(s.chunk_indexes.len(), 5);
+    for (k, ci) in s.chunk_indexes.iter().enumerate() {
+        assert_eq!(ci.message_start_time, T0 + k as u64 * 10_000_000);
+        assert_eq!(ci.message_end_time - ci.message_start_time, 9_000_000);
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -2,7 +2,8 @@
 //!
 //! Memory is bounded by one chunk: messages go into the current MCAP chunk, which is closed
 //! and written out (with its message indexes) when it reaches `chunk_size_bytes` of
-//! uncompressed data or when its oldest message is `max_chunk_age_s` old. A process killed
+//! uncompressed data or when its first message was written `max_chunk_age_s` ago (wall
+//! clock, whether log times are system or sim time). A process killed
 //! without a chance to finish (SIGKILL) thus loses at most the open chunk; every chunk before
 //! it is complete on disk and [`super::BagReader`] reads it. [`BagWriter::finish`] writes the
 //! `rosbag2` metadata record, the summary (schemas, channels, Statistics, chunk indexes,
@@ -49,7 +50,8 @@ pub struct TopicSpec {
 pub struct WriterOptions {
     /// Uncompressed bytes after which a chunk is closed.
     pub chunk_size_bytes: u64,
-    /// A chunk whose first message is this old (bag time, s) is closed and flushed to the OS.
+    /// A chunk whose first message was written this long ago (wall clock, s) is closed and
+    /// handed to the OS.
     pub max_chunk_age_s: f64,
     /// `zstd`, `lz4` or `none`.
     pub compression: String,
@@ -114,8 +116,8 @@ pub struct BagWriter {
     topics: Vec<TopicState>,
     by_name: HashMap<String, usize>,
     bounds: Option<(u64, u64)>,
-    chunk_first_ns: Option<u64>,
-    max_chunk_age_ns: u64,
+    chunk_opened: Option<std::time::Instant>,
+    max_chunk_age: std::time::Duration,
     sequence: u32,
 }
 
@@ -156,8 +158,8 @@ impl BagWriter {
             topics: Vec::new(),
             by_name: HashMap::new(),
             bounds: None,
-            chunk_first_ns: None,
-            max_chunk_age_ns: (options.max_chunk_age_s * 1e9) as u64,
+            chunk_opened: None,
+            max_chunk_age: std::time::Duration::from_secs_f64(options.max_chunk_age_s),
             sequence: 0,
         })
     }
@@ -211,7 +213,7 @@ impl BagWriter {
             .get(topic.0)
             .map(|t| t.channel_id)
             .ok_or(BagError::Invalid { path: path.display().to_string(), message: format!("unknown topic id {}", topic.0) })?;
-        self.flush_if_older_than(log_time_ns)?;
+        self.flush_if_stale()?;
         let sequence = self.sequence;
         let w = self.writer()?;
         let header = mcap::records::MessageHeader { channel_id, sequence, log_time: log_time_ns, publish_time: publish_time_ns };
@@ -222,17 +224,15 @@ impl BagWriter {
             None => (log_time_ns, log_time_ns),
             Some((a, b)) => (a.min(log_time_ns), b.max(log_time_ns)),
         });
-        self.chunk_first_ns.get_or_insert(log_time_ns);
+        self.chunk_opened.get_or_insert_with(std::time::Instant::now);
         Ok(())
     }
 
-    /// Closes the open chunk and hands it to the OS if its first message is older than
-    /// `max_chunk_age_s` at bag time `now_ns`. Recorders call this on a timer so that a quiet
-    /// topic does not keep data in memory.
-    pub fn flush_if_older_than(&mut self, now_ns: u64) -> BagResult<()> {
-        if let Some(first) = self.chunk_first_ns
-            && now_ns.saturating_sub(first) >= self.max_chunk_age_ns
-        {
+    /// Closes the open chunk and hands it to the OS if its first message was written
+    /// `max_chunk_age_s` ago or more (wall clock, whatever time base the log times use).
+    /// Recorders call this on a timer so that a quiet topic does not keep data in memory.
+    pub fn flush_if_stale(&mut self) -> BagResult<()> {
+        if self.chunk_opened.is_some_and(|t| t.elapsed() >= self.max_chunk_age) {
             self.flush()?;
         }
         Ok(())
@@ -242,7 +242,7 @@ impl BagWriter {
     pub fn flush(&mut self) -> BagResult<()> {
         let path = self.mcap_path.clone();
         self.writer()?.flush().map_err(mcap_err(&path))?;
-        self.chunk_first_ns = None;
+        self.chunk_opened = None;
         Ok(())
     }
 

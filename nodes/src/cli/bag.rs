@@ -45,6 +45,10 @@ pub struct RecordArgs {
     /// Stop by itself after this many seconds.
     #[arg(short, long)]
     duration: Option<f64>,
+    /// Log times from /clock (rosgraph_msgs/Clock) instead of the system clock, so the bag
+    /// has the simulation's time line.
+    #[arg(long)]
+    use_sim_time: bool,
     /// Parameter file for the writer and recorder (default: params/bag.yaml).
     #[arg(long)]
     params_file: Option<PathBuf>,

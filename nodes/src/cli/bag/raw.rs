@@ -187,6 +187,19 @@ pub fn publisher_qos(recorded: &[BagQos], depth: i32) -> QosPolicies {
     b.build()
 }
 
+/// The time in a serialized rosgraph_msgs/Clock (or builtin_interfaces/Time), ns; None if
+/// the bytes are too short or the time is negative.
+pub fn clock_ns(cdr: &[u8]) -> Option<u64> {
+    let f: [u8; 4] = cdr.get(4..8)?.try_into().ok()?;
+    let g: [u8; 4] = cdr.get(8..12)?.try_into().ok()?;
+    let (sec, nsec) = match cdr.get(..2)? {
+        [0x00, 0x01] => (i32::from_le_bytes(f), u32::from_le_bytes(g)),
+        [0x00, 0x00] => (i32::from_be_bytes(f), u32::from_be_bytes(g)),
+        _ => return None,
+    };
+    u64::try_from(sec).ok().map(|s| s * 1_000_000_000 + u64::from(nsec))
+}
+
 /// System time now, ns since the epoch.
 pub fn now_ns() -> u64 {
     SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_nanos() as u64).unwrap_or(0)
@@ -222,6 +235,23 @@ mod tests {
         let be = RawDecoder.decode_bytes(&payload, RepresentationIdentifier::CDR_BE).unwrap();
         assert!(!playable(&be.0) && RawAdapter::to_bytes(&be).is_err());
         assert!(RawAdapter::to_bytes(&RawCdr(vec![0])).is_err());
+    }
+
+    #[test]
+    fn clock_messages_decode_in_both_byte_orders() {
+        let mut le = vec![0, 1, 0, 0];
+        le.extend_from_slice(&12i32.to_le_bytes());
+        le.extend_from_slice(&345u32.to_le_bytes());
+        assert_eq!(clock_ns(&le), Some(12_000_000_345));
+        let mut be = vec![0, 0, 0, 0];
+        be.extend_from_slice(&12i32.to_be_bytes());
+        be.extend_from_slice(&345u32.to_be_bytes());
+        assert_eq!(clock_ns(&be), Some(12_000_000_345));
+        assert_eq!(clock_ns(&le[..10]), None);
+        let mut neg = vec![0, 1, 0, 0];
+        neg.extend_from_slice(&(-1i32).to_le_bytes());
+        neg.extend_from_slice(&0u32.to_le_bytes());
+        assert_eq!(clock_ns(&neg), None);
     }
 
     #[test]

@@ -7,6 +7,8 @@
 //! chunks by size and age. SIGINT, SIGTERM or `--duration` finish the bag; a SIGKILL leaves
 //! it readable up to its last complete chunk.
 use std::collections::{BTreeMap, HashMap, HashSet};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use futures::{StreamExt, pin_mut};
@@ -103,7 +105,7 @@ pub fn run(a: RecordArgs) -> CliResult {
         a.topics.iter().map(|t| if t.starts_with('/') { t.clone() } else { format!("/{t}") }).collect();
     let out = a.output.clone().unwrap_or_else(default_output);
     let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build()?;
-    let result = rt.block_on(record(out, wanted, a.all, a.duration, wopts, rp));
+    let result = rt.block_on(record(out, wanted, a.all, a.duration, a.use_sim_time, wopts, rp));
     rt.shutdown_timeout(Duration::from_millis(200));
     result
 }
@@ -113,6 +115,7 @@ async fn record(
     wanted: Vec<String>,
     all: bool,
     duration: Option<f64>,
+    use_sim_time: bool,
     wopts: WriterOptions,
     rp: RecorderParams,
 ) -> CliResult {
@@ -127,6 +130,36 @@ async fn record(
     eprintln!("recording to {} (SIGINT or SIGTERM to stop)", out.display());
 
     let (tx, mut rx) = tokio::sync::mpsc::channel::<Incoming>(rp.queue_capacity);
+    // Log times: the system clock, or with --use-sim-time the latest /clock (0 before the
+    // first one, as rosbag2 does).
+    let sim_now: Option<Arc<AtomicU64>> = if use_sim_time {
+        let now = Arc::new(AtomicU64::new(0));
+        let qos = QosPolicyBuilder::new()
+            .history(rustdds::policy::History::KeepLast { depth: 1 })
+            .best_effort()
+            .build();
+        let t = dp
+            .create_topic("rt/clock".into(), "rosgraph_msgs::msg::dds_::Clock_".into(), &qos, TopicKind::NoKey)
+            .map_err(|e| CliError(format!("topic /clock: {e:?}")))?;
+        let reader = subscriber
+            .create_simple_datareader_no_key::<RawCdr, RawAdapter>(&t, Some(qos))
+            .map_err(|e| CliError(format!("subscription /clock: {e:?}")))?;
+        let feed = now.clone();
+        tokio::spawn(async move {
+            let stream = reader.as_async_stream();
+            pin_mut!(stream);
+            while let Some(r) = stream.next().await {
+                if let Ok(s) = r
+                    && let Some(ns) = raw::clock_ns(&s.into_value().0)
+                {
+                    feed.store(ns, Ordering::Relaxed);
+                }
+            }
+        });
+        Some(now)
+    } else {
+        None
+    };
     let mut subscribed: HashMap<String, TopicId> = HashMap::new();
     let mut warned: HashSet<String> = HashSet::new();
     let mut tasks = Vec::new();
@@ -142,7 +175,7 @@ async fn record(
                 writer.write(m.topic, m.log_ns, m.publish_ns, &m.data)?;
             }
             _ = tick.tick() => {
-                writer.flush_if_older_than(raw::now_ns())?;
+                writer.flush_if_stale()?;
                 for (topic, (ty, offered)) in discovered(&dp) {
                     if subscribed.contains_key(&topic) || (!all && !wanted.contains(&topic)) {
                         continue;
@@ -175,13 +208,17 @@ async fn record(
                         .map_err(|e| CliError(format!("subscription {topic}: {e:?}")))?;
                     let tx = tx.clone();
                     let name = topic.clone();
+                    let sim_now = sim_now.clone();
                     tasks.push(tokio::spawn(async move {
                         let stream = reader.as_async_stream();
                         pin_mut!(stream);
                         while let Some(r) = stream.next().await {
                             match r {
                                 Ok(s) => {
-                                    let log_ns = raw::now_ns();
+                                    let log_ns = match &sim_now {
+                                        Some(c) => c.load(Ordering::Relaxed),
+                                        None => raw::now_ns(),
+                                    };
                                     let publish_ns = s.source_timestamp().map(raw::timestamp_ns).unwrap_or(log_ns);
                                     let m = Incoming { topic: id, log_ns, publish_ns, data: s.into_value().0 };
                                     if tx.send(m).await.is_err() {
