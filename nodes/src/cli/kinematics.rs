@@ -36,8 +36,19 @@ pub struct Args {
 #[derive(Debug, clap::Subcommand)]
 enum Sub {
     /// Leg tip position for joint values, by D-H and by the URDF chain.
+    ///
+    /// Input: {"q": {joint: rad}} (this leg's URDF joint names; left out = 0), or an array.
+    /// Output: {"position": [x, y, z] (m, body frame, D-H eq. 7.7), "position_urdf",
+    /// "dh_urdf_difference_m", "position_shoulder" (D-H frame 1), "rotation", "q", "leg"}.
     Fk(Io),
     /// All joint solutions for a tip target (Appendix C), and the one chosen.
+    ///
+    /// Input: {"target": [x, y, z] (m, body frame), "case": "fixed-ankle" (default) |
+    /// "zero-abduction", "ankle": rad (fixed-ankle; default -pi/2), "track_pitch": rad
+    /// (zero-abduction, q2+q3+q4; default -pi/2 = track level), "seed": {joint: rad}
+    /// (default home pose)}, or an array. Output: {"solutions": [{"q", "branch",
+    /// "within_limits", "position_error_m"}], "chosen": the solution within the limits nearest
+    /// the seed, "case", "target", "leg"}. No solution within the limits: exit 2.
     Ik(Io),
 }
 
