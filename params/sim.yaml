@@ -59,3 +59,12 @@ cricket_sim:
         # A track counts as "on the step top" when its lowest point is above the step
         # height minus this margin [m] (chosen: belt contact skin and settling).
         on_top_margin_m: 0.01
+      study:
+        # Rolling study (README table): belt speed of all tracks (chosen: the 0.25 m/s of the
+        # climbing rig in platform-facts.md; the motors allow 1.5 m/s), the thesis's step
+        # heights h_t, 2h_t, 3h_t (9.3, 9.5) and 4h_t (above what rolling climbed there), and
+        # the sim time after which a run counts as failed (chosen: 8x the ~2.5 s a run-up
+        # and climb take at that speed).
+        speed_m_s: 0.25
+        heights_in_track_heights: [1.0, 2.0, 3.0, 4.0]
+        timeout_s: 20.0

@@ -12,6 +12,7 @@ pub mod kinematics;
 pub mod model;
 pub mod negotiate;
 pub mod params;
+pub mod sim;
 
 #[derive(Debug, Parser)]
 #[command(name = "cricket", version, about = "Cricket: autonomous locomotion mode transition of a track-legged quadruped")]
@@ -37,6 +38,8 @@ enum Command {
     Model(model::Args),
     /// DeNOC dynamics of the robot with its body fixed: inverse, forward, mass matrix (JSON).
     Dynamics(dynamics::Args),
+    /// The simulated world without ROS: bench (speed, memory) and the rolling study.
+    Sim(sim::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -61,6 +64,7 @@ pub fn main() -> ExitCode {
         Command::Kinematics(a) => kinematics::run(a),
         Command::Model(a) => model::run(a),
         Command::Dynamics(a) => dynamics::run(a),
+        Command::Sim(a) => sim::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -51,6 +51,18 @@ pub struct EventParams {
     pub on_top_margin_m: f64,
 }
 
+/// The rolling study of the README (`cricket sim rolling-study`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyParams {
+    /// Commanded belt speed of all tracks [m/s].
+    pub speed_m_s: f64,
+    /// Step heights as multiples of the track height h_t [-].
+    pub heights_in_track_heights: Vec<f64>,
+    /// Sim time after which a run counts as failed [s].
+    pub timeout_s: f64,
+}
+
 /// Everything under `sim.` in `params/sim.yaml`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -82,6 +94,7 @@ pub struct SimParams {
     pub step: StepParams,
     pub joint_control: JointControlParams,
     pub events: EventParams,
+    pub study: StudyParams,
 }
 
 fn positive(name: &str, v: f64) -> Result<(), SimError> {
@@ -106,6 +119,13 @@ impl SimParams {
         positive("joint_control.kp_nm_per_rad", self.joint_control.kp_nm_per_rad)?;
         positive("joint_control.kd_nm_s_per_rad", self.joint_control.kd_nm_s_per_rad)?;
         positive("events.on_top_margin_m", self.events.on_top_margin_m)?;
+        positive("study.speed_m_s", self.study.speed_m_s)?;
+        positive("study.timeout_s", self.study.timeout_s)?;
+        for h in &self.study.heights_in_track_heights {
+            if !h.is_finite() || *h < 0.0 {
+                return Err(SimError::Param(format!("`sim.study.heights_in_track_heights` has {h}: need finite >= 0")));
+            }
+        }
         if self.solver_substeps == 0 {
             return Err(SimError::Param("`sim.solver_substeps` = 0: must be at least 1".into()));
         }

@@ -70,8 +70,16 @@ pub fn track_drive(
     dt: f64,
 ) -> (OperatingPoint, f64) {
     let requested = (inertia * (speed_target - speed) - load_impulse) / dt;
-    let op = motor.operating_point(requested, speed);
-    let next = speed + (op.torque * dt + load_impulse) / inertia;
+    // The torque acts while the speed goes from ω to ω⁺: the operating point is taken at
+    // the mean speed (ω + ω⁺)/2, so U I dt is the work τ (ω + ω⁺)/2 dt that changes the
+    // belt's kinetic energy plus the Joule heat. ω⁺ depends on τ: a fixed point, reached
+    // in a few passes since dt is small (the change of ω⁺ shrinks by dt K_t K_emf/(2 R J)).
+    let mut op = motor.operating_point(requested, speed);
+    let mut next = speed + (op.torque * dt + load_impulse) / inertia;
+    for _ in 0..4 {
+        op = motor.operating_point(requested, 0.5 * (speed + next));
+        next = speed + (op.torque * dt + load_impulse) / inertia;
+    }
     (op, next)
 }
 
@@ -112,8 +120,10 @@ mod tests {
         let (p, next) = track_drive(&m, 0.01, 20.0, 0.0, 0.0, 0.002);
         assert!((p.torque - 10.0).abs() < 1e-12 && (next - 2.0).abs() < 1e-12);
         // At speed the voltage limit binds, and the point still satisfies U = K_emf ω + I R.
-        let (p, _) = track_drive(&m, 0.01, 20.0, 11.0, 0.0, 0.002);
+        let (p, next) = track_drive(&m, 0.01, 20.0, 11.0, 0.0, 0.002);
         assert!(p.voltage <= m.voltage_limit_v + 1e-12);
-        assert!((m.voltage(p.current, 11.0) - p.voltage).abs() < 1e-12);
+        assert!((m.voltage(p.current, p.speed) - p.voltage).abs() < 1e-12);
+        // Taken at the mean speed of the step.
+        assert!((p.speed - 0.5 * (11.0 + next)).abs() < 1e-9);
     }
 }

@@ -4,9 +4,11 @@
 //! - signed electrical energy U I dt (what the supply gives, negative when braking);
 //! - the thesis's drawn energy (eq. 6.3): (max(τω, 0) + I² R) dt, braking not recovered;
 //! - Joule heat I² R dt and mechanical work τ ω dt (U I = τ ω + I² R, eq. 4.4-4.5).
-//! The contacts add the energy they dissipate, −Σ_c P_c · v_c, with P_c the impulse on the
-//! robot at contact c and v_c the robot's surface velocity there (the belt's included)
-//! after the step, relative to the ground.
+//! The contacts add the energy they dissipate, −Σ_c P_c · (v⁻_c + v⁺_c)/2, with P_c the
+//! impulse on the robot at contact c and v⁻_c, v⁺_c the robot's surface velocity there (the
+//! belt's included) at the start and the end of the step, relative to the ground: the work
+//! of an impulse that takes a velocity from v⁻ to v⁺ (with only v⁺ or only v⁻ the sliding
+//! phases of a leg motion were off by ±50 %, measured).
 //!
 //! The balance the checks close: signed electrical energy = Δ(kinetic + potential energy
 //! of bodies, rotors and belts) + Joule heat + contact dissipation + residual. The residual

@@ -35,6 +35,7 @@ pub mod control;
 pub mod energy;
 pub mod events;
 pub mod load;
+pub mod scenario;
 pub mod urdf_check;
 pub mod watchdog;
 pub mod world;

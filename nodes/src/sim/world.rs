@@ -135,6 +135,7 @@ pub struct World {
     soft_bodies: SoftBodySet,
     ccd: CCDSolver,
     hooks: BeltHooks,
+    link_bodies: HashMap<String, RigidBodyHandle>,
     owners: HashMap<ColliderHandle, Owner>,
     robot_bodies: Vec<RigidBodyHandle>,
     root: RigidBodyHandle,
@@ -454,6 +455,7 @@ impl World {
             soft_bodies: SoftBodySet::new(),
             ccd: CCDSolver::new(),
             hooks,
+            link_bodies: rb_of_link,
             owners,
             robot_bodies,
             root,
@@ -482,6 +484,7 @@ impl World {
         for j in &mut self.joints {
             let (_, link_id) = self.multibodies.get(j.mb_handle).expect("joint");
             let link = mb.link(link_id).expect("link");
+            j.dof = link.assembly_id();
             j.q = link.joint().coords()[3] as f64;
             j.qd = v[j.dof] as f64;
         }
@@ -548,6 +551,14 @@ impl World {
             }
         }
 
+        let before: HashMap<RigidBodyHandle, (Vector, Vector, Vector)> = self
+            .robot_bodies
+            .iter()
+            .map(|h| {
+                let rb = &self.bodies[*h];
+                (*h, (rb.linvel(), rb.angvel(), rb.center_of_mass()))
+            })
+            .collect();
         self.pipeline.step(
             self.gravity,
             &self.integration,
@@ -601,7 +612,15 @@ impl World {
                         v += e * b.speed;
                         belt_impulse[t] += p_robot.dot(e) as f64;
                     }
-                    dissipated -= p_robot.dot(v) as f64;
+                    // The work of an impulse that takes a velocity from v⁻ to v⁺ is
+                    // P·(v⁻ + v⁺)/2; v⁻ is taken at the start of the step.
+                    let (lv, av, c) = before[&rb_h];
+                    let mut v0 = lv + av.cross(x - c);
+                    if belt.is_some() {
+                        let b = self.hooks.belts[&robot_c];
+                        v0 += b.axis_world.cross(n * sign) * b.speed;
+                    }
+                    dissipated -= 0.5 * (p_robot.dot(v) as f64 + p_robot.dot(v0) as f64);
                 }
             }
             if touching {
@@ -625,7 +644,7 @@ impl World {
             let (op, next) = track_drive(&t.motor, t.inertia, t.omega_target, t.omega, load, dt);
             t.op = op;
             self.ledger.add_motor(&t.op, t.motor.resistance_ohm, dt, true);
-            t.angle += t.omega * dt;
+            t.angle += t.op.speed * dt;
             t.omega = next;
         }
         self.read_joint_state();
@@ -909,9 +928,48 @@ impl World {
         out
     }
 
+    /// World pose of a URDF link's frame: position [m] and rotation (x, y, z, w).
+    pub fn link_pose(&self, name: &str) -> Option<([f64; 3], [f64; 4])> {
+        let rb = &self.bodies[*self.link_bodies.get(name)?];
+        let p = rb.position();
+        let q = p.rotation;
+        Some((v3(p.translation), [q.x as f64, q.y as f64, q.z as f64, q.w as f64]))
+    }
+
+    /// World centre of mass [m] and mass [kg] of a URDF link's body, as the solver has them.
+    pub fn link_mass_and_com(&self, name: &str) -> Option<(f64, [f64; 3])> {
+        let rb = &self.bodies[*self.link_bodies.get(name)?];
+        Some((rb.mass() as f64, v3(rb.center_of_mass())))
+    }
+
     /// Make the robot's root body fixed in the world (for bench-top checks of one leg).
     pub fn fix_root(&mut self) {
         self.bodies[self.root].set_body_type(RigidBodyType::Fixed, true);
+        // A zero-length step applies the change (the multibody loses its 6 root dofs and
+        // rebuilds its per-dof vectors), then the damping and armature are set again.
+        let mut ip = self.integration;
+        ip.dt = 0.0;
+        self.pipeline.step(
+            self.gravity,
+            &ip,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibodies,
+            &mut self.soft_bodies,
+            &mut self.ccd,
+            &self.hooks,
+            &(),
+        );
+        self.read_joint_state();
+        let (mb, _) = self.multibodies.get_mut(self.mb_handle).expect("multibody");
+        mb.damping_mut().fill(0.0);
+        for j in &self.joints {
+            mb.armature_mut()[j.dof] = j.armature as Real;
+        }
     }
 }
 

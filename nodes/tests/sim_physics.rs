@@ -1,0 +1,228 @@
+//! Physical checks of the sim world (issue 5). Each builds the robot from
+//! `urdf/cricket.urdf` and `params/*.yaml` and checks it against something computed
+//! outside the solver: statics from the URDF masses, the energy balance, rest.
+
+use cricket_nodes::sim::load::default_spec_with;
+use cricket_nodes::sim::{JointTarget, SimNotice, World, WorldSpec};
+use locomotion::model::RobotModel;
+use locomotion::params::{ParamSet, ParamValue};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+fn spec(step_height: f64) -> WorldSpec {
+    let mut o = ParamSet::new();
+    o.set("sim.step.height_m", ParamValue::Double(step_height));
+    default_spec_with(o).unwrap()
+}
+
+/// The robot spawned 0.3 m above the floor: with its body fixed, no leg reaches the ground.
+fn spec_in_the_air() -> WorldSpec {
+    let mut s = spec(0.0);
+    s.sim.spawn_clearance_m = 0.3;
+    s
+}
+
+fn run(w: &mut World, steps: usize, mut each: impl FnMut(&mut World, usize)) {
+    for k in 0..steps {
+        each(w, k);
+        w.step();
+    }
+}
+
+/// The ankle holds the distal segment (track) and its sprocket horizontal, body fixed in
+/// the air: its motor torque must equal the gravity torque of those links about the ankle
+/// axis, computed from the URDF masses and centres of mass (parsed by `RobotModel`, not
+/// by rapier) at the link poses the sim reached.
+#[test]
+fn held_segment_reads_its_gravity_torque() {
+    let s = spec_in_the_air();
+    let model = RobotModel::from_urdf_str(&s.urdf).unwrap();
+    let mut w = World::new(&s).unwrap();
+    w.fix_root();
+    run(&mut w, 500, |w, _| w.hold_joints());
+    let g = Vector3::new(0.0, 0.0, -s.sim.gravity_m_s2);
+    for leg in ["FL", "RR"] {
+        let (anchor, axis) = w.joint_frame(&format!("{leg}_ankle")).unwrap();
+        let anchor = Vector3::from(anchor);
+        let axis = Vector3::from(axis);
+        let mut tau_g = 0.0;
+        for link in [format!("{leg}_distal"), format!("{leg}_sprocket")] {
+            let l = model.link(&link).unwrap();
+            let (p, q) = w.link_pose(&link).unwrap();
+            let rot = UnitQuaternion::from_quaternion(Quaternion::new(q[3], q[0], q[1], q[2]));
+            let com = Vector3::from(p) + rot * l.inertial.com;
+            tau_g += (com - anchor).cross(&(g * l.inertial.mass)).dot(&axis);
+        }
+        let name = format!("{leg}_ankle");
+        let js = w.joint_states();
+        let effort = js.iter().find(|j| j.name == name).unwrap().effort;
+        let rel = (effort + tau_g).abs() / tau_g.abs();
+        println!("{leg}: motor {effort:.5} N·m, gravity {tau_g:.5} N·m, rel {rel:.2e}");
+        assert!(tau_g.abs() > 1.0, "the check needs a real load");
+        assert!(rel < 0.01, "{leg}: motor torque {effort} vs gravity torque {tau_g}");
+        // The track is horizontal: the lever is the distal segment's, m g L/2-like.
+        let m = w.motor_states().into_iter().find(|m| m.name == name).unwrap();
+        let mp = w.motor_params()[w.leg_joint_names().iter().position(|n| *n == name).unwrap()];
+        assert!((m.current - m.torque / mp.joint_torque_constant()).abs() < 1e-9);
+        assert!((m.voltage - mp.voltage(m.current, m.speed)).abs() < 1e-9);
+    }
+}
+
+/// Standing still on flat ground for 60 s of sim time: the body drifts less than 1 mm and
+/// the motor currents stay constant (no jitter).
+#[test]
+fn standing_still_for_a_minute() {
+    let mut w = World::new(&spec(0.0)).unwrap();
+    let settle = 500; // 1 s
+    run(&mut w, settle, |w, _| w.hold_joints());
+    let p0 = w.body_state().position;
+    let n = 30_000; // 60 s
+    let window = 5000; // last 10 s
+    let mut currents: Vec<Vec<f64>> = vec![];
+    run(&mut w, n, |w, k| {
+        if k % 5 == 0 {
+            w.hold_joints();
+        }
+        if k >= n - window {
+            currents.push(w.motor_states().iter().map(|m| m.current).collect());
+        }
+    });
+    let p1 = w.body_state().position;
+    let drift = ((p1[0] - p0[0]).powi(2) + (p1[1] - p0[1]).powi(2) + (p1[2] - p0[2]).powi(2)).sqrt();
+    println!("drift over 60 s: {:.3e} m", drift);
+    assert!(drift < 1e-3, "drift {drift} m");
+    let m = currents[0].len();
+    let mut worst = 0.0f64;
+    for i in 0..m {
+        let (lo, hi) = currents.iter().map(|c| c[i]).fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+        worst = worst.max(hi - lo);
+    }
+    println!("largest peak-to-peak current over the last 10 s: {worst:.3e} A");
+    assert!(worst < 1e-3, "current jitter {worst} A");
+    assert!(w.drain_notices().iter().all(|n| !matches!(n, SimNotice::Watchdog(_))));
+}
+
+/// Rolling then a leg motion: signed electrical energy in = Δ mechanical energy + Joule
+/// heat + contact dissipation (measured from the contact impulses and velocities), 2 %.
+#[test]
+fn energy_balance_rolling_and_leg_motion() {
+    let mut w = World::new(&spec(0.0)).unwrap();
+    run(&mut w, 500, |w, _| w.hold_joints());
+    let e0 = w.energy().clone();
+    let m0 = w.mechanical_energy();
+    let knee = "FL_knee";
+    let q0 = w.joint_target(knee).unwrap().position;
+    let (a, om) = (0.3, std::f64::consts::PI); // 0.3 rad, half a hertz
+    run(&mut w, 2500, |w, k| {
+        let t = k as f64 * 0.002;
+        if k % 5 == 0 {
+            w.hold_joints();
+            w.set_belt_speed_all(if t < 2.0 { 0.2 } else { 0.0 }).unwrap();
+        }
+        if t >= 2.0 {
+            // Knee: a raised-cosine swing with exact velocity and acceleration feed-forward.
+            let tt = t - 2.0;
+            let target = JointTarget {
+                position: q0 + a * (1.0 - (om * tt).cos()),
+                velocity: a * om * (om * tt).sin(),
+                acceleration: a * om * om * (om * tt).cos(),
+            };
+            w.set_joint_target(knee, target).unwrap();
+        }
+    });
+    let e = w.energy();
+    let m1 = w.mechanical_energy();
+    let elec = e.electrical_j - e0.electrical_j;
+    let joule = e.joule_j - e0.joule_j;
+    let diss = e.contact_dissipation_j - e0.contact_dissipation_j;
+    let dmech = m1.total() - m0.total();
+    let residual = elec - (dmech + joule + diss);
+    println!(
+        "electrical {elec:.4} J = Δmech {dmech:.4} + Joule {joule:.4} + contact {diss:.4} + residual {residual:.4} ({:.3} %)",
+        100.0 * residual / elec
+    );
+    assert!(elec > 1.0);
+    assert!(residual.abs() < 0.02 * elec, "residual {residual} J of {elec} J");
+    // The knee moved: the leg did mechanical work, not only Joule heat.
+    assert!((e.mechanical_j - e0.mechanical_j).abs() > 0.05);
+}
+
+/// Two runs with the same inputs give identical outputs.
+#[test]
+fn runs_are_deterministic() {
+    let go = || {
+        let mut w = World::new(&spec(0.098)).unwrap();
+        run(&mut w, 600, |w, k| {
+            if k % 5 == 0 {
+                w.hold_joints();
+                w.set_belt_speed_all(0.2).unwrap();
+            }
+        });
+        (w.body_state(), w.motor_states(), *w.energy())
+    };
+    assert_eq!(go(), go());
+}
+
+/// Commands stop: tracks stop and joints hold with a warning; commands resume: it goes on.
+#[test]
+fn watchdog_stops_and_resumes() {
+    let mut w = World::new(&spec(0.0)).unwrap();
+    let timeout = w.params().watchdog_timeout_s;
+    run(&mut w, 1000, |w, k| {
+        if k % 5 == 0 {
+            w.hold_joints();
+            w.set_belt_speed_all(0.2).unwrap();
+        }
+    });
+    assert!(w.body_state().linear_velocity[0] > 0.15);
+    w.drain_notices();
+    // Silence for the timeout plus 1 s.
+    run(&mut w, ((timeout + 1.0) / 0.002) as usize, |_, _| {});
+    let n = w.drain_notices();
+    assert!(n.iter().any(|n| matches!(n, SimNotice::Watchdog(cricket_nodes::sim::watchdog::WatchdogChange::Tripped { .. }))), "{n:?}");
+    assert!(w.watchdog_tripped());
+    assert!(w.body_state().linear_velocity[0].abs() < 0.01, "tracks stopped");
+    run(&mut w, 1000, |w, k| {
+        if k % 5 == 0 {
+            w.hold_joints();
+            w.set_belt_speed_all(0.2).unwrap();
+        }
+    });
+    let n = w.drain_notices();
+    assert!(n.iter().any(|n| matches!(n, SimNotice::Watchdog(cricket_nodes::sim::watchdog::WatchdogChange::Resumed))));
+    assert!(w.body_state().linear_velocity[0] > 0.15, "rolling again");
+}
+
+/// Bad input: clear one-line errors, and for commands a warning with the last safe target.
+#[test]
+fn bad_input_is_refused_clearly() {
+    let good = spec(0.0);
+    let mut s = good.clone();
+    s.urdf = s.urdf.replacen("<parent link=\"FL_thigh\"/>", "<parent link=\"FL_nothing\"/>", 1);
+    let mut s2 = good.clone();
+    s2.urdf = s2.urdf.replacen("</robot>", "", 1);
+    let mut s3 = good.clone();
+    s3.sim.initial_positions_rad.insert("FL_elbow".into(), 0.1);
+    let mut s4 = good.clone();
+    s4.sim.step.height_m = -0.1;
+    for (what, s, needle) in [
+        ("joint naming a missing link", s, "FL_nothing"),
+        ("truncated URDF", s2, "URDF"),
+        ("unknown joint in a parameter", s3, "FL_elbow"),
+        ("negative step height", s4, "step.height_m"),
+    ] {
+        let e = World::new(&s).err().unwrap_or_else(|| panic!("{what}: accepted")).to_string();
+        println!("{what}: {e}");
+        assert!(e.contains(needle) && !e.contains('\n'), "{what}: {e}");
+    }
+    let mut w = World::new(&good).unwrap();
+    let before = w.joint_target("FR_knee").unwrap();
+    let bad = JointTarget { position: f64::NAN, velocity: 0.0, acceleration: 0.0 };
+    assert!(w.set_joint_target("FR_knee", bad).is_err());
+    assert_eq!(w.joint_target("FR_knee").unwrap(), before);
+    assert!(w.set_track_speed("FR_track", f64::INFINITY).is_err());
+    assert!(w.set_joint_target("FR_elbow", before).is_err());
+    let n = w.drain_notices();
+    assert_eq!(n.iter().filter(|n| matches!(n, SimNotice::BadCommand(_))).count(), 2);
+    w.step();
+    assert!(w.joint_states().iter().all(|j| j.position.is_finite() && j.effort.is_finite()));
+}
