@@ -24,6 +24,9 @@ pub struct NodeArgs {
     pub overrides: Vec<(String, ParamValue)>,
     /// Everything that was not inside `--ros-args` (argv[0] first).
     pub user_args: Vec<String>,
+    /// `--log-level LEVEL` or `--log-level LOGGER:=LEVEL` for this node's logger: the
+    /// lowest level printed (0 debug .. 4 fatal; default info).
+    pub log_level: u8,
 }
 
 /// A ros2args YAML value as a ROS parameter value.
@@ -70,6 +73,7 @@ impl NodeArgs {
             name: default_name.to_string(),
             namespace: "/".to_string(),
             user_args,
+            log_level: 1,
             ..Default::default()
         };
         // `__node` / `__ns` first: node-specific rules are matched against the default name.
@@ -91,6 +95,18 @@ impl NodeArgs {
             }
             if !matches!(r.from.as_str(), "__node" | "__name" | "__ns") {
                 out.remaps.push((r.from.clone(), r.to.clone()));
+            }
+        }
+        let logger = out.fqn().trim_start_matches('/').replace('/', ".");
+        for l in &ros.log_levels {
+            if l.logger_name.as_deref().is_none_or(|n| n == logger || n == out.name) {
+                out.log_level = match l.level {
+                    ros2args::LogLevel::Debug => 0,
+                    ros2args::LogLevel::Info => 1,
+                    ros2args::LogLevel::Warn => 2,
+                    ros2args::LogLevel::Error => 3,
+                    ros2args::LogLevel::Fatal => 4,
+                };
             }
         }
         out.param_files = ros.param_files.clone();
@@ -158,6 +174,11 @@ mod tests {
             ]
         );
         assert_eq!(a.user_args, argv("prog --rate 3"));
+        assert_eq!(a.log_level, 1);
+        let b = NodeArgs::parse(&argv("p --ros-args --log-level WARN --log-level other:=DEBUG"), "n").unwrap();
+        assert_eq!(b.log_level, 2);
+        let c = NodeArgs::parse(&argv("p --ros-args --log-level n:=debug"), "n").unwrap();
+        assert_eq!(c.log_level, 0);
     }
 
     #[test]

@@ -19,17 +19,31 @@ struct Inner {
     handle: Option<NodeLoggingHandle>,
     name: String,
     clock: NodeClock,
+    /// Lowest level printed: 0 debug, 1 info, 2 warn, 3 error.
+    min_level: u8,
     last: Mutex<HashMap<String, Instant>>,
 }
 
 impl Logger {
-    /// A logger named `name` (the node's logger name: namespace and name joined by dots).
-    pub fn new(handle: Option<NodeLoggingHandle>, name: &str, clock: NodeClock) -> Self {
-        Logger { inner: Arc::new(Inner { handle, name: name.to_string(), clock, last: Mutex::new(HashMap::new()) }) }
+    /// A logger named `name` (the node's logger name: namespace and name joined by dots)
+    /// printing levels from `min_level` up (0 debug, 1 info, 2 warn, 3 error).
+    pub fn new(handle: Option<NodeLoggingHandle>, name: &str, clock: NodeClock, min_level: u8) -> Self {
+        Logger {
+            inner: Arc::new(Inner { handle, name: name.to_string(), clock, min_level, last: Mutex::new(HashMap::new()) }),
+        }
     }
 
     #[track_caller]
     fn emit(&self, level: LogLevel, label: &str, msg: &str) {
+        let rank = match level {
+            LogLevel::Debug => 0,
+            LogLevel::Info => 1,
+            LogLevel::Warn => 2,
+            _ => 3,
+        };
+        if rank < self.inner.min_level {
+            return;
+        }
         let loc = Location::caller();
         let t = self.inner.clock.now();
         eprintln!("[{label}] [{}.{:09}] [{}]: {msg}", t.sec, t.nanosec, self.inner.name);
@@ -48,9 +62,7 @@ impl Logger {
 
     #[track_caller]
     pub fn debug(&self, msg: &str) {
-        if std::env::var_os("CRICKET_DEBUG").is_some() {
-            self.emit(LogLevel::Debug, "DEBUG", msg);
-        }
+        self.emit(LogLevel::Debug, "DEBUG", msg)
     }
     #[track_caller]
     pub fn info(&self, msg: &str) {

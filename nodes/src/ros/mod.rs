@@ -11,8 +11,13 @@
 //!   volatile, keep last 10), `sensor_data()`, `latched()` (transient local);
 //! - `use_sim_time` with /clock as rosgraph_msgs/msg/Clock; stamps and timers from the
 //!   node's clock ([`clock`]);
-//! - logging to stderr and /rosout ([`log`]); clean shutdown on SIGINT/SIGTERM
+//! - logging to stderr and /rosout, `--log-level` ([`log`]); clean shutdown on SIGINT/SIGTERM
 //!   ([`shutdown`]); a tokio runtime with the node's spinner running ([`run`]).
+//!
+//! Known gap: ros2-client's spinner always declares its own reader of /clock typed
+//! builtin_interfaces/msg/Time (it cannot be turned off), so `ros2 topic list -t` shows that
+//! type on /clock beside rosgraph_msgs/msg/Clock. It never hears a real /clock (the types
+//! differ) and is harmless; `scripts/ros-tool echo` picks the published type.
 //!
 //! A node is one small file read top to bottom:
 //!

@@ -140,7 +140,7 @@ impl RosNode {
         } else {
             (NodeClock::system(), None)
         };
-        let log = Logger::new(Some(node.logging_handle()), &logger_name, clock.clone());
+        let log = Logger::new(Some(node.logging_handle()), &logger_name, clock.clone(), args.log_level);
 
         let (shutdown_tx, shutdown) = watch::channel(false);
         tasks.push(tokio::spawn(super::shutdown::wait_for_signals(shutdown_tx, log.clone())));
