@@ -84,6 +84,8 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
         .arg(&t)
         .arg("--plot")
         .arg(dir.join("p.png"))
+        .arg("--record")
+        .arg(dir.join("bag"))
         .env("CRICKET_NODE_DIR", &nodes)
         .output()
         .unwrap();
@@ -97,7 +99,13 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
     assert!((v["step_height"].as_f64().unwrap() - 0.196).abs() < 1e-12);
     // T_wb interpolated a third of the way from 0.098 m to 0.392 m.
     assert!((v["t_wb_j"].as_f64().unwrap() - (800.0 + 100.0 / 3.0)).abs() < 1e-9, "{v}");
-    assert!(v["bag"].is_null());
+    assert_eq!(v["bag"].as_str(), Some(dir.join("bag").display().to_string().as_str()));
+    // The recorder was stopped last and properly: the bag is readable and holds the mode
+    // the transition node published before the gait node died.
+    let info = cricket().args(["bag", "info", "--json"]).arg(dir.join("bag")).output().unwrap();
+    let info_text = String::from_utf8_lossy(&info.stdout);
+    assert!(info.status.success(), "{}", String::from_utf8_lossy(&info.stderr));
+    assert!(info_text.contains("/locomotion_mode"), "{info_text}");
     std::thread::sleep(Duration::from_millis(100));
     for n in ["cricket_sim", "cricket_energy_monitor", "cricket_gait"] {
         let pid: i32 = std::fs::read_to_string(dir.join(format!("{n}.pid"))).unwrap().trim().parse().unwrap();

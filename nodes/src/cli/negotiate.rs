@@ -420,7 +420,15 @@ fn start_graph(
         .unwrap_or_else(|| exe.parent().map(Path::to_path_buf).unwrap_or_default());
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
     if let Some(bag) = record {
-        let args = vec!["bag".into(), "record".into(), "-o".into(), bag.display().to_string(), "--all".into()];
+        // On the sim's time line, like every node of the graph.
+        let args = vec![
+            "bag".into(),
+            "record".into(),
+            "-o".into(),
+            bag.display().to_string(),
+            "--all".into(),
+            "--use-sim-time".into(),
+        ];
         sup.spawn("bag_recorder", &exe, &args, &env)?;
     }
     let p = &s.params;
