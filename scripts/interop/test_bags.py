@@ -150,6 +150,9 @@ def test_recorder_keeps_up_with_1khz_and_writes_jazzy_metadata(recorded):
     assert topics["/joint_states"]["topic_metadata"]["type"] == "sensor_msgs/msg/JointState"
     qos = topics["/joint_states"]["topic_metadata"]["offered_qos_profiles"]
     assert isinstance(qos, list) and qos[0]["reliability"] == "reliable"
+    # The RIHS01 hash the rclpy publisher announced, as rosbags computes it independently.
+    for name, ty in (("/joint_states", "sensor_msgs/msg/JointState"), ("/energy", "std_msgs/msg/Float64")):
+        assert topics[name]["topic_metadata"]["type_description_hash"] == TYPESTORE.hash_rihs01(ty)
 
 
 def test_rosbags_reads_every_value(recorded):
@@ -174,6 +177,10 @@ def test_rosbags_reads_every_value(recorded):
                 assert m.data == e * 100 * 0.25
                 e += 1
         assert (i, e) == (3000, 30)
+    # A lone .mcap (no metadata.yaml beside it) reads the same: the file carries its own.
+    with Reader(mcap_file(bag)) as r:
+        assert r.message_count == 3030
+        assert {c.topic: c.msgcount for c in r.connections} == {"/joint_states": 3000, "/energy": 30}
 
 
 def test_mcap_ros2_support_decodes_every_value_and_the_file_has_indexes(recorded):
@@ -191,7 +198,8 @@ def test_mcap_ros2_support_decodes_every_value_and_the_file_has_indexes(recorded
         assert "MSG: builtin_interfaces/Time" in js.data.decode()
         for ch in summary.channels.values():
             assert ch.message_encoding == "cdr"
-            assert "offered_qos_profiles" in ch.metadata and "topic_type_hash" in ch.metadata
+            assert "offered_qos_profiles" in ch.metadata
+            assert ch.metadata["topic_type_hash"] == TYPESTORE.hash_rihs01(summary.schemas[ch.schema_id].name)
         i = 0
         for schema, channel, message, ros in reader.iter_decoded_messages(topics=["/joint_states"]):
             check_joint_state(i, ros.position, ros.velocity, ros.effort, ros.header.stamp.sec,

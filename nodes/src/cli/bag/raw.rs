@@ -200,6 +200,16 @@ pub fn clock_ns(cdr: &[u8]) -> Option<u64> {
     u64::try_from(sec).ok().map(|s| s * 1_000_000_000 + u64::from(nsec))
 }
 
+/// The RIHS01 type hash a Jazzy publisher announces in its discovery USER_DATA
+/// (`typehash=RIHS01_<64 hex>;`), if any. ros2-client publishers announce none.
+pub fn type_hash_from_user_data(user_data: &[u8]) -> Option<String> {
+    let text = std::str::from_utf8(user_data).ok()?;
+    let start = text.find("typehash=")? + "typehash=".len();
+    let hash = text[start..].split(';').next()?.trim_end_matches('\0');
+    let hex = hash.strip_prefix("RIHS01_")?;
+    (hex.len() == 64 && hex.chars().all(|c| c.is_ascii_hexdigit())).then(|| hash.to_string())
+}
+
 /// System time now, ns since the epoch.
 pub fn now_ns() -> u64 {
     SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_nanos() as u64).unwrap_or(0)
@@ -235,6 +245,16 @@ mod tests {
         let be = RawDecoder.decode_bytes(&payload, RepresentationIdentifier::CDR_BE).unwrap();
         assert!(!playable(&be.0) && RawAdapter::to_bytes(&be).is_err());
         assert!(RawAdapter::to_bytes(&RawCdr(vec![0])).is_err());
+    }
+
+    #[test]
+    fn type_hash_is_taken_from_jazzy_user_data_only_when_well_formed() {
+        let h = format!("RIHS01_{}", "ab12".repeat(16));
+        assert_eq!(type_hash_from_user_data(format!("typehash={h};").as_bytes()), Some(h.clone()));
+        assert_eq!(type_hash_from_user_data(format!("x=1;typehash={h};\0").as_bytes()), Some(h));
+        assert_eq!(type_hash_from_user_data(b"typehash=RIHS01_12;"), None);
+        assert_eq!(type_hash_from_user_data(b""), None);
+        assert_eq!(type_hash_from_user_data(&[0xff, 0xfe]), None);
     }
 
     #[test]

@@ -66,10 +66,18 @@ fn default_output() -> std::path::PathBuf {
     format!("rosbag2_{}_{:02}_{}-{}_{}_{}", parts[2], month, parts[1], hms[0], hms[1], hms[2]).into()
 }
 
-/// Topics that publishers (other than ours) offer now: name -> (ros type, offered QoS).
-fn discovered(dp: &rustdds::DomainParticipant) -> BTreeMap<String, (String, Vec<BagQos>)> {
+/// A topic as its publishers (other than ours) offer it now.
+struct Offered {
+    type_name: String,
+    qos: Vec<BagQos>,
+    /// RIHS01 hash announced by a publisher (Jazzy rmw), empty if none did.
+    type_hash: String,
+}
+
+/// Topics that publishers (other than ours) offer now, by name.
+fn discovered(dp: &rustdds::DomainParticipant) -> BTreeMap<String, Offered> {
     let own = dp.guid().prefix;
-    let mut out: BTreeMap<String, (String, Vec<BagQos>)> = BTreeMap::new();
+    let mut out: BTreeMap<String, Offered> = BTreeMap::new();
     for w in dp.discovered_writers() {
         let p = &w.publication_topic_data;
         if p.key.prefix == own {
@@ -78,9 +86,14 @@ fn discovered(dp: &rustdds::DomainParticipant) -> BTreeMap<String, (String, Vec<
         let (Some(topic), Some(ty)) = (raw::ros_topic_name(&p.topic_name), raw::ros_type_name(&p.type_name)) else {
             continue;
         };
-        let e = out.entry(topic).or_insert_with(|| (ty.clone(), Vec::new()));
-        if e.0 == ty {
-            e.1.push(raw::offered_qos(p));
+        let e = out.entry(topic).or_insert_with(|| Offered { type_name: ty.clone(), qos: Vec::new(), type_hash: String::new() });
+        if e.type_name == ty {
+            e.qos.push(raw::offered_qos(p));
+            if e.type_hash.is_empty()
+                && let Some(h) = raw::type_hash_from_user_data(&w.user_data)
+            {
+                e.type_hash = h;
+            }
         }
     }
     out
@@ -176,7 +189,7 @@ async fn record(
             }
             _ = tick.tick() => {
                 writer.flush_if_stale()?;
-                for (topic, (ty, offered)) in discovered(&dp) {
+                for (topic, Offered { type_name: ty, qos: offered, type_hash }) in discovered(&dp) {
                     if subscribed.contains_key(&topic) || (!all && !wanted.contains(&topic)) {
                         continue;
                     }
@@ -195,7 +208,7 @@ async fn record(
                         type_name: ty.clone(),
                         schema_text: schema.unwrap_or_default(),
                         qos: offered.clone(),
-                        type_hash: String::new(),
+                        type_hash,
                     };
                     let id = writer.add_topic(&spec)?;
                     let qos = raw::subscription_qos(&offered, rp.history_depth);
