@@ -461,10 +461,12 @@ def test_record_with_sim_time_logs_on_the_clock_timeline(tmp_path):
             time.sleep(0.003)
         time.sleep(0.5)
     finally:
-        rec.send_signal(signal.SIGINT)
+        rec.send_signal(signal.SIGTERM)  # as `cricket negotiate` stops it
         stdout, stderr = rec.communicate(timeout=30)
         node.destroy_node()
     assert rec.returncode == 0, stderr
+    assert json.loads(stdout)["stopped_by"] == "SIGTERM"
+    assert (out / "metadata.yaml").exists()
     with Reader(out) as r:
         got = [(t, TYPESTORE.deserialize_cdr(raw, c.msgtype).data) for c, t, raw in r.messages()]
     assert len(got) == 200
@@ -472,3 +474,44 @@ def test_record_with_sim_time_logs_on_the_clock_timeline(tmp_path):
         k = int(k)
         # The latest clock when the message arrived: its own, or (racing) the one before.
         assert t in (sent[k], sent[k - 1] if k else sent[k]), (k, t, sent[k])
+
+
+def play_into_listener(bag: Path, n_expected: int, *args, stop_after=None):
+    node = rclpy.create_node("bag_test_play_listener")
+    got, arrivals = [], []
+    node.create_subscription(JointState, "/joint_states",
+                             lambda m: (got.append(m.position[0]), arrivals.append(time.monotonic())),
+                             QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+    player = subprocess.Popen([str(CRICKET), "bag", "play", str(bag), "--wait-for-subscribers", "--delay", "1.0", *args],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        if stop_after is None:
+            spin_until(node, lambda: player.poll() is not None and len(got) >= n_expected, 30.0)
+        else:
+            spin_until(node, lambda: len(got) >= stop_after, 30.0)
+            player.send_signal(signal.SIGINT)
+            spin_until(node, lambda: player.poll() is not None, 10.0)
+        spin_until(node, lambda: False, 0.3)
+    finally:
+        stdout, stderr = player.communicate(timeout=30)
+        node.destroy_node()
+    assert player.returncode == 0, stderr
+    return got, arrivals, json.loads(stdout)
+
+
+def test_play_rate_scales_the_recorded_timing(tmp_path):
+    bag = tmp_path / "rate"
+    rosbags_bag(bag, 200, 10_000_000)  # 1.99 s of bag time
+    got, arrivals, out = play_into_listener(bag, 200, "--rate", "4")
+    assert got == [float(i) for i in range(200)]
+    span = arrivals[-1] - arrivals[0]
+    assert abs(span - 1.99 / 4) < 0.15, span
+
+
+def test_play_loop_starts_again_until_interrupted(tmp_path):
+    bag = tmp_path / "loop"
+    rosbags_bag(bag, 50, 10_000_000)  # 0.49 s a pass
+    got, _, out = play_into_listener(bag, 0, "--loop", stop_after=120)
+    assert out["interrupted"] and out["published"] >= 120
+    # Every pass is the whole bag in order: 0..49, 0..49, ...
+    assert got[: 100] == [float(i % 50) for i in range(100)]
