@@ -113,3 +113,45 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn ctrl_c_stops_every_node() {
+    let dir = scratch("int");
+    let t = table(&dir);
+    let nodes = dir.join("nodes");
+    std::fs::create_dir_all(&nodes).unwrap();
+    for name in ["cricket_sim", "cricket_energy_monitor", "cricket_gait"] {
+        let p = nodes.join(name);
+        std::fs::write(&p, format!("#!/bin/sh\necho $$ > {}/{name}.pid\nexec sleep 60\n", dir.display())).unwrap();
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o755)).unwrap();
+    }
+    std::os::unix::fs::symlink(Path::new(env!("CARGO_BIN_EXE_cricket_transition")), nodes.join("cricket_transition")).unwrap();
+    let child = cricket()
+        .args(["negotiate", "--step-height", "0.2", "--thresholds"])
+        .arg(&t)
+        .arg("--plot")
+        .arg(dir.join("p.png"))
+        .env("CRICKET_NODE_DIR", &nodes)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the stand-ins run, then interrupt as a terminal would.
+    let t0 = std::time::Instant::now();
+    while !dir.join("cricket_gait.pid").exists() {
+        assert!(t0.elapsed() < Duration::from_secs(10));
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    std::thread::sleep(Duration::from_millis(1000));
+    unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) };
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    assert!(err.contains("error: interrupted"), "{err}");
+    for n in ["cricket_sim", "cricket_energy_monitor", "cricket_gait"] {
+        let pid: i32 = std::fs::read_to_string(dir.join(format!("{n}.pid"))).unwrap().trim().parse().unwrap();
+        assert!(!alive(pid), "{n} (pid {pid}) left behind");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
