@@ -22,3 +22,4 @@ pub mod stability;
 pub mod thresholds;
 pub mod transition;
 pub mod trajectory;
+pub mod walking;
