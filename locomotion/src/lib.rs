@@ -9,7 +9,9 @@
 //! - [`motor`]: DC motor, driver limits and drawn energy (eq. 4.3-4.7, 6.1-6.3).
 //! - [`model`]: the immutable robot model built once from the URDF, and serial chains.
 pub mod chains;
+pub mod decision;
 pub mod dynamics;
+pub mod energy_map;
 pub mod energy_monitor;
 pub mod gait;
 pub mod kinematics;
