@@ -515,3 +515,82 @@ def test_play_loop_starts_again_until_interrupted(tmp_path):
     assert out["interrupted"] and out["published"] >= 120
     # Every pass is the whole bag in order: 0..49, 0..49, ...
     assert got[: 100] == [float(i % 50) for i in range(100)]
+
+
+MODE_FIELDS = ("mode", "gait", "reason", "e_rw_j", "e_rr_j", "t_wb_j", "t_rb_j", "step_height_m")
+
+
+def test_replay_into_a_fresh_transition_node_reproduces_its_mode_messages(ros, start_node, domain, tmp_path):
+    """Record a negotiation's inputs to the transition node and its locomotion modes; play the
+    inputs into a fresh transition node: it publishes the same modes with the same numbers."""
+    msgs = pytest.importorskip("cricket_msgs.msg")
+    from nav_msgs.msg import Odometry
+    from rclpy.qos import DurabilityPolicy
+    from rclpy.serialization import deserialize_message
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    th = tmp_path / "thresholds.yaml"
+    th.write_text("/**:\n  ros__parameters:\n    thresholds:\n      method: \"bag test\"\n"
+                  "      heights_m: [0.1, 0.3]\n      whole_body_energy_j: [500.0, 500.0]\n"
+                  "      whole_body_duration_s: [40.0, 40.0]\n      whole_body_min_margin_m: [0.02, 0.02]\n"
+                  "      rear_body_energy_j: [8.0, 12.0]\n      rear_body_duration_s: [15.0, 15.0]\n"
+                  "      rear_body_min_margin_m: [0.02, 0.02]\n")
+    args = ("--ros-args", "-p", f"thresholds_file:={th}")
+    first = start_node("cricket_transition", *args)
+    bag = tmp_path / "transition"
+    inputs = ["/step_description", "/energy_state", "/negotiation_events", "/odom"]
+    rec = subprocess.Popen([str(CRICKET), "bag", "record", "-o", str(bag), *inputs, "/locomotion_mode"], env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    n = ros.node
+    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+    step = n.create_publisher(msgs.StepDescription, "/step_description", latched)
+    energy = n.create_publisher(msgs.EnergyState, "/energy_state", 10)
+    events = n.create_publisher(msgs.NegotiationEvent, "/negotiation_events", 10)
+    odom = n.create_publisher(Odometry, "/odom", 10)
+    pubs = (step, energy, events, odom)
+    try:
+        ros.spin_until(lambda: all(p.get_subscription_count() >= 2 for p in pubs)
+                       and n.count_publishers("/locomotion_mode") >= 1, timeout=20,
+                       what="the transition node and the recorder on every topic")
+        ros.spin_for(1.0)  # the recorder subscribes to /locomotion_mode at its next discovery tick
+        step.publish(msgs.StepDescription(height_m=0.2, riser_x_m=1.0, depth_m=1.0, width_m=1.0))
+        ros.spin_for(0.2)
+        for k in range(60):
+            o = Odometry()
+            o.pose.pose.position.x = 0.5 + 0.01 * k
+            odom.publish(o)
+            if k == 5:
+                events.publish(msgs.NegotiationEvent(event=msgs.NegotiationEvent.FRONT_REACHED, detail="bag test"))
+            if k == 15:
+                events.publish(msgs.NegotiationEvent(event=msgs.NegotiationEvent.REAR_REACHED, detail="bag test"))
+            e = msgs.EnergyState(trigger=msgs.EnergyState.TRIGGER_PERIODIC, negotiation=1)
+            e.whole_window_open = k >= 5
+            e.whole_energy_j = 0.5 * max(0, k - 5)
+            e.rear_window_open = k >= 15
+            e.rear_energy_j = 0.4 * max(0, k - 15)
+            energy.publish(e)
+            ros.spin_for(0.02)
+        ros.spin_for(1.0)
+    finally:
+        rec.send_signal(signal.SIGINT)
+        out, err = rec.communicate(timeout=30)
+    assert rec.returncode == 0, err
+    first.stop()
+    with Reader(bag) as r:
+        recorded = [deserialize_message(raw, msgs.LocomotionMode) for c, t, raw in r.messages()
+                    if c.topic == "/locomotion_mode"]
+    key = lambda m: tuple(getattr(m, f) for f in MODE_FIELDS)  # noqa: E731
+    assert [m.mode for m in recorded][:2] == [msgs.LocomotionMode.ROLLING, msgs.LocomotionMode.PREPARING], \
+        [key(m) for m in recorded]
+
+    got = []
+    n.create_subscription(msgs.LocomotionMode, "/locomotion_mode", got.append, latched)
+    start_node("cricket_transition", *args)
+    ros.spin_until(lambda: len(got) > 0, timeout=15, what="the fresh transition node")
+    player = subprocess.Popen([str(CRICKET), "bag", "play", str(bag), "--topics", *inputs,
+                               "--wait-for-subscribers", "--delay", "0.5"],
+                              env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    ros.spin_until(lambda: player.poll() is not None, timeout=60, what="the player to finish")
+    ros.spin_for(1.0)
+    pout, perr = player.communicate(timeout=10)
+    assert player.returncode == 0, perr
+    assert [key(m) for m in got] == [key(m) for m in recorded]
