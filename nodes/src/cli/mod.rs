@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+pub mod analyze;
 pub mod bag;
 pub mod dynamics;
 pub mod kinematics;
@@ -25,6 +26,8 @@ struct Cli {
 enum Command {
     /// Show the parameters a node would get from parameter files.
     Params(params::Args),
+    /// The chapter 4-6 models without ROS: rolling and walking energy, the energy map.
+    Analyze(analyze::Args),
     /// Record, inspect and replay rosbag2 bags (MCAP, Jazzy).
     Bag(bag::Args),
     /// Run one step negotiation through the whole node graph (sim, energy monitor, gait,
@@ -58,6 +61,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Params(a) => params::run(a),
+        Command::Analyze(a) => analyze::run(a),
         Command::Bag(a) => bag::run(a),
         Command::Negotiate(a) => negotiate::run(a),
         Command::Launch(a) => negotiate::launch(a),
