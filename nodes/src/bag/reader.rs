@@ -20,6 +20,11 @@ use super::qos::{profiles_from_str, BagQos};
 use super::writer::PROFILE;
 use super::{io_err, BagError, BagResult};
 
+/// Largest uncompressed chunk the reader accepts. rosbag2 and our writer make chunks of
+/// about 1 MiB (`params/bag.yaml`); a header claiming more than 1 GiB is taken as corrupt
+/// rather than allocated (a flipped bit there could otherwise ask for terabytes).
+pub const MAX_CHUNK_BYTES: u64 = 1 << 30;
+
 /// A topic (MCAP channel with its schema) found in a bag file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TopicRecord {
@@ -402,6 +407,12 @@ impl MessageIter {
 
     /// Decompresses and checks a chunk; all of its messages, or an error.
     fn read_chunk(&mut self, header: mcap::records::ChunkHeader, data: &[u8]) -> Result<Vec<BagMessage>, String> {
+        if header.uncompressed_size > MAX_CHUNK_BYTES {
+            return Err(format!(
+                "header claims {} bytes uncompressed (more than the {MAX_CHUNK_BYTES} accepted)",
+                header.uncompressed_size
+            ));
+        }
         let reader = mcap::read::ChunkReader::new(header, data).map_err(|e| e.to_string())?;
         let mut records = Vec::new();
         for r in reader {

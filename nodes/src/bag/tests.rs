@@ -253,6 +253,25 @@ fn a_corrupted_chunk_is_skipped_and_the_rest_is_read() {
 }
 
 #[test]
+fn a_chunk_header_claiming_terabytes_is_damage_not_an_allocation() {
+    let dir = tmp("huge");
+    let (w, written) = write_sample(&dir, &small_chunks());
+    let meta = w.finish().unwrap();
+    let path = dir.join(&meta.relative_file_paths[0]);
+    let mut bytes = std::fs::read(&path).unwrap();
+    let chunks = chunk_extents(&bytes);
+    // Chunk record: opcode, length (u64), start time, end time, then uncompressed_size.
+    let at = (chunks[1].0 + 1 + 8 + 16) as usize;
+    bytes[at..at + 8].copy_from_slice(&(1u64 << 42).to_le_bytes());
+    std::fs::write(&path, &bytes).unwrap();
+    let (msgs, damage) = read_all(&path);
+    assert_eq!(msgs.len() as u64, written.len() as u64 - chunks[1].2);
+    assert_eq!(damage.len(), 1);
+    assert!(damage[0].skipped && damage[0].what.contains("uncompressed"), "{damage:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn garbage_and_missing_inputs_give_errors_not_panics() {
     let p = tmp("garbage").with_extension("mcap");
     for content in [Vec::new(), b"hello".to_vec(), (0..5000u32).map(|i| (i * 7919 % 251) as u8).collect()] {
