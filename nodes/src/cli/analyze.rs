@@ -396,12 +396,13 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
         .with(Series::points("rolling cheaper", sel(false)).color(0))
         .with(Series::points("walking cheaper", sel(true)).color(1));
     save_line("fig6-7_8_height_time_plane.png", lp)?;
-    // Both energies at the slowest and fastest speed.
-    let mut lp = LinePlot::new("Rolling and walking energy over step height", "step height h [m]", "energy [J]");
+    // Both energies at the slowest and fastest speed (log scale: walking spans 3 decades).
+    let log = |v: Option<f64>| v.filter(|e| *e > 0.0).map(f64::log10).unwrap_or(f64::NAN);
+    let mut lp = LinePlot::new("Rolling and walking energy over step height", "step height h [m]", "energy [J] (log10)");
     for (k, &iv) in [0, vs.len() - 1].iter().enumerate() {
         lp = lp
-            .with(Series::line(format!("rolling, {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], e_r(map.at(ih, iv)).unwrap_or(f64::NAN))).collect()).color(2 * k))
-            .with(Series::line(format!("walking, t_w = t_r at {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], e_w(map.at(ih, iv)).unwrap_or(f64::NAN))).collect()).mark(Mark::Dashed).color(2 * k + 1));
+            .with(Series::line(format!("rolling, {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], log(e_r(map.at(ih, iv))))).collect()).color(2 * k))
+            .with(Series::line(format!("walking, t_w = t_r at {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], log(e_w(map.at(ih, iv))))).collect()).mark(Mark::Dashed).color(2 * k + 1));
     }
     save_line("rolling_vs_walking_energy.png", lp)?;
     Ok(files)
