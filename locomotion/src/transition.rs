@@ -15,8 +15,8 @@
 //! recorded but only the gait's own "done" or "failed" ends the walking mode. One transition
 //! per negotiation: after the gait the robot rolls until the negotiation is finished.
 //!
-//! The comparison E_R > T is the tentative rule of Fig. 6-9 ([`exceeds`]), applied to each
-//! of the two windows. An optional confirmation window (the authors' earlier paper,
+//! The comparison E_R > T is the tentative rule of Fig. 6-9 (`locomotion::decision`),
+//! applied to each of the two windows. An optional confirmation window (the authors' earlier paper,
 //! WorkPartner) requires the crossing to hold for a time [s] or a travelled distance [m]
 //! before the switch; if the negotiation finishes inside the window, no switch is made.
 //! It is off by default.
@@ -27,13 +27,18 @@
 
 use serde::Deserialize;
 
+use crate::decision::{Decision, Threshold, decide};
 use crate::params::{ParamError, ParamSet};
 use crate::thresholds::{ThresholdError, ThresholdTable, Thresholds};
 
-/// The tentative rule of Fig. 6-9: switch when the measured rolling energy E_R [J] exceeds
-/// the threshold T [J] (T = the pre-studied walking energy E_C, strictly greater).
-pub fn exceeds(measured_j: f64, threshold_j: f64) -> bool {
-    measured_j > threshold_j
+/// The tentative rule of Fig. 6-9 ([`crate::decision::decide`]) applied to one window:
+/// does the measured rolling energy `measured_j` [J] exceed the threshold `threshold_j` [J]?
+/// An energy the rule refuses (NaN, negative) never triggers a switch.
+fn fires(measured_j: f64, threshold_j: f64) -> bool {
+    matches!(
+        Threshold::from_walking_prediction(threshold_j).and_then(|t| decide(measured_j, t)),
+        Ok(Decision::SwitchToWalking)
+    )
 }
 
 /// A climbing gait of chapter 8.
@@ -659,8 +664,8 @@ impl TransitionMachine {
         }
         let Some(th) = self.thresholds else { return };
         let e = self.energy;
-        let rear_fires = e.rear_open && th.t_rb_j().is_some_and(|t| exceeds(e.e_rr_j, t));
-        let whole_fires = e.whole_open && exceeds(e.e_rw_j, th.t_wb_j());
+        let rear_fires = e.rear_open && th.t_rb_j().is_some_and(|t| fires(e.e_rr_j, t));
+        let whole_fires = e.whole_open && fires(e.e_rw_j, th.t_wb_j());
         let rear_reached = self.phase == Phase::RearOn || e.rear_open;
         let candidate = if rear_fires {
             Some((Trigger::RearBody, Gait::RearBody))
@@ -1069,6 +1074,18 @@ mod tests {
         let rep = r.energy(Some(600.0), Some(401.0)).report.expect("switch");
         assert_eq!(r.m.phase(), Phase::RearOn);
         assert_eq!(rep.mode, Mode::Preparing(Gait::RearBody));
+    }
+
+    #[test]
+    fn invalid_energies_never_trigger() {
+        let mut r = Run::new(params(), 0.2);
+        r.at(0.1, Input::Event(NegotiationEvent::FrontReached));
+        r.at(0.1, Input::Event(NegotiationEvent::RearReached));
+        for e in [f64::NAN, f64::INFINITY, -1e9] {
+            assert!(r.energy(Some(e), Some(e)).report.is_none(), "{e}");
+        }
+        assert_eq!(r.m.mode(), &Mode::Rolling);
+        assert!(r.energy(Some(10.0), Some(400.1)).report.is_some());
     }
 
     #[test]

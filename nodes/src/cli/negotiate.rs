@@ -35,7 +35,6 @@
 //!
 //! `cricket launch` runs the same graph in real time until Ctrl-C, on `ROS_DOMAIN_ID` (or
 //! 0), so rclpy tools can echo, plot and record its topics while it runs.
-use std::collections::BTreeMap;
 use std::fs::File;
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
@@ -632,84 +631,31 @@ pub fn run(a: Args) -> CliResult {
     std::process::exit(outcome.exit_code());
 }
 
-/// Energy over sim time with the two thresholds (what Fig. 9-6..9-8 show).
+/// Energy over sim time with the two thresholds (what Fig. 9-6..9-8 show), and the mode
+/// switches as markers on the time axis.
 fn write_plot(path: &Path, height_m: f64, th: &Thresholds, seen: &Observed) -> Result<(), String> {
+    use crate::plot::{LinePlot, Mark, Series, line_plot};
     if seen.energy.is_empty() {
         return Err("no energy state was received".into());
     }
-    let mut series: BTreeMap<&str, Vec<(f64, f64)>> = BTreeMap::new();
-    for p in &seen.energy {
-        series.entry("E_Rw (whole negotiation)").or_default().push((p.t_s, p.e_rw_j));
-        series.entry("E_Rr (rear body)").or_default().push((p.t_s, p.e_rr_j));
-    }
-    plot_energy(path, height_m, th, &series)
-}
-
-/// Fonts for the plot's text: the first of these that exists (plotters' ab_glyph backend
-/// needs a TrueType file; DejaVu ships with most Linux systems).
-const FONT_CANDIDATES: &[&str] = &[
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
-];
-
-// A local plot until a shared `nodes/src/plot.rs` exists: energy curves over sim time and
-// the thresholds as horizontal lines, as PNG.
-fn plot_energy(path: &Path, height_m: f64, th: &Thresholds, series: &BTreeMap<&str, Vec<(f64, f64)>>) -> Result<(), String> {
-    use plotters::prelude::*;
-    use std::sync::OnceLock;
-    static FONT: OnceLock<Result<(), String>> = OnceLock::new();
-    FONT.get_or_init(|| {
-        let file = FONT_CANDIDATES.iter().find(|f| Path::new(f).exists()).ok_or("no TrueType font found for the plot")?;
-        let bytes: &'static [u8] = Box::leak(std::fs::read(file).map_err(|e| e.to_string())?.into_boxed_slice());
-        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).map_err(|_| "bad font".to_string())
-    })
-    .clone()?;
-    let (mut t0, mut t1, mut e1) = (f64::INFINITY, f64::NEG_INFINITY, th.t_wb_j().max(th.t_rb_j().unwrap_or(0.0)));
-    for pts in series.values() {
-        for (t, e) in pts {
-            t0 = t0.min(*t);
-            t1 = t1.max(*t);
-            e1 = e1.max(*e);
-        }
-    }
-    if t1 <= t0 {
-        t1 = t0 + 1.0;
-    }
-    let err = |e: &dyn std::fmt::Display| e.to_string();
-    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(format!("Step negotiation energy, h = {height_m:.3} m (cf. thesis Fig. 9-6..9-8)"), ("sans-serif", 22))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(t0..t1, 0.0..e1 * 1.1)
-        .map_err(|e| err(&e))?;
-    chart.configure_mesh().x_desc("sim time [s]").y_desc("energy [J]").draw().map_err(|e| err(&e))?;
-    let colors = [BLUE, RED, GREEN, MAGENTA];
-    for (i, (name, pts)) in series.iter().enumerate() {
-        let c = colors[i % colors.len()];
-        chart
-            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(*name)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
-    let mut lines = vec![("T_wb", th.t_wb_j(), colors[0])];
+    let (t0, t1) = (seen.energy[0].t_s, seen.energy[seen.energy.len() - 1].t_s.max(seen.energy[0].t_s + 1e-3));
+    let pts = |f: fn(&EnergyPoint) -> f64| seen.energy.iter().map(|p| (p.t_s, f(p))).collect::<Vec<_>>();
+    let mut plot = LinePlot::new(
+        format!("Step negotiation energy, h = {height_m:.3} m (cf. thesis Fig. 9-6..9-8)"),
+        "sim time [s]",
+        "energy [J]",
+    )
+    .with(Series::line("E_Rw, whole negotiation", pts(|p| p.e_rw_j)).color(0))
+    .with(Series::line("E_Rr, rear body", pts(|p| p.e_rr_j)).color(1))
+    .with(Series::line(format!("T_wb = {:.1} J", th.t_wb_j()), vec![(t0, th.t_wb_j()), (t1, th.t_wb_j())]).mark(Mark::Dashed).color(0));
     if let Some(t) = th.t_rb_j() {
-        lines.push(("T_rb", t, colors[1]));
+        plot = plot.with(Series::line(format!("T_rb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(1));
     }
-    for (name, v, c) in lines {
-        chart
-            .draw_series(LineSeries::new([(t0, v), (t1, v)], c.mix(0.5).stroke_width(1)))
-            .map_err(|e| err(&e))?
-            .label(format!("{name} = {v:.1} J"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.mix(0.5)));
+    let switches: Vec<(f64, f64)> = seen.timeline.iter().skip(1).map(|e| (e.t_s, 0.0)).collect();
+    if !switches.is_empty() {
+        plot = plot.with(Series::points("mode switches", switches).color(3));
     }
-    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))?;
-    Ok(())
+    line_plot(path, &plot).map_err(|e| e.to_string())
 }
 
 pub fn launch(a: LaunchArgs) -> CliResult {
@@ -787,6 +733,38 @@ mod tests {
         d.dedup();
         assert_eq!(d.len(), codes.len());
         assert!(!codes.contains(&2), "2 is the usage/input error status");
+    }
+
+    #[test]
+    fn summary_and_plot_of_a_synthetic_run() {
+        use locomotion::thresholds::GaitEntry;
+        let g = |e| GaitEntry { energy_j: e, duration_s: 30.0, min_margin_m: 0.02 };
+        let th = Thresholds { height_m: 0.196, whole_body: g(900.0), rear_body: Some(g(400.0)) };
+        let mut seen = Observed::default();
+        for k in 0..100 {
+            let t = k as f64 * 0.1;
+            seen.energy.push(EnergyPoint { t_s: t, e_rw_j: 50.0 * t, e_rr_j: (40.0 * (t - 3.0)).max(0.0), total_j: 60.0 * t });
+        }
+        seen.events = vec![(1.0, NegotiationEvent::FRONT_REACHED), (3.0, NegotiationEvent::REAR_REACHED), (9.5, NegotiationEvent::FINISHED)];
+        let e = |t_s, mode, gait| TimelineEntry { t_s, mode, gait, reason: "r".into() };
+        seen.timeline = vec![e(0.0, "rolling", "none"), e(5.0, "preparing", "rear_body"), e(6.0, "walking", "rear_body"), e(9.0, "rolling", "none")];
+        seen.trigger = Some("rear_body");
+        seen.sim_time_s = 9.9;
+        let v = summary_json(0.196, &th, &Outcome::Succeeded, &seen, None, 0.5);
+        assert_eq!(v["transitioned"], true);
+        assert_eq!(v["trigger"], "rear_body");
+        assert!((v["duration_s"].as_f64().unwrap() - 8.5).abs() < 1e-12, "FRONT_REACHED to FINISHED");
+        assert_eq!(v["t_rb_j"], 400.0);
+        for key in ["step_height", "succeeded", "total_energy_j", "e_rw_j", "e_rr_j", "t_wb_j", "bag"] {
+            assert!(v.get(key).is_some(), "{key}");
+        }
+        let text = summary_text(0.196, &th, &Outcome::Succeeded, &seen, None, None, 0.5);
+        assert!(text.contains("trigger: rear_body") && text.contains("success: yes"), "{text}");
+        let path = std::env::temp_dir().join(format!("cricket-negotiate-plot-{}.png", std::process::id()));
+        write_plot(&path, 0.196, &th, &seen).unwrap();
+        assert!(std::fs::metadata(&path).unwrap().len() > 1000);
+        let _ = std::fs::remove_file(path);
+        assert!(write_plot(Path::new("/tmp/x.png"), 0.196, &th, &Observed::default()).is_err());
     }
 
     #[test]
