@@ -594,3 +594,46 @@ def test_replay_into_a_fresh_transition_node_reproduces_its_mode_messages(ros, s
     pout, perr = player.communicate(timeout=10)
     assert player.returncode == 0, perr
     assert [key(m) for m in got] == [key(m) for m in recorded]
+
+
+def test_a_bag_with_its_own_clock_replays_that_clock(tmp_path):
+    """A bag recorded from a simulation carries /clock: play republishes it as recorded
+    (sim time), interleaved with the other topics, instead of synthesizing one."""
+    bag = tmp_path / "with_clock"
+    t0 = 1_700_000_000_000_000_000
+    JS = TYPESTORE.types["sensor_msgs/msg/JointState"]
+    ClockT = TYPESTORE.types["rosgraph_msgs/msg/Clock"]
+    Time = TYPESTORE.types["builtin_interfaces/msg/Time"]
+    Header = TYPESTORE.types["std_msgs/msg/Header"]
+    import numpy as np
+    with Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        cc = w.add_connection("/clock", "rosgraph_msgs/msg/Clock", typestore=TYPESTORE)
+        jc = w.add_connection("/joint_states", "sensor_msgs/msg/JointState", typestore=TYPESTORE)
+        for k in range(50):
+            sim = Time(sec=7, nanosec=k * 10_000_000)
+            w.write(cc, t0 + k * 20_000_000, TYPESTORE.serialize_cdr(ClockT(clock=sim), "rosgraph_msgs/msg/Clock"))
+            m = JS(header=Header(stamp=sim, frame_id=""), name=["a"], position=np.array([float(k)]),
+                   velocity=np.array([], dtype=np.float64), effort=np.array([], dtype=np.float64))
+            w.write(jc, t0 + k * 20_000_000 + 5_000_000, TYPESTORE.serialize_cdr(m, "sensor_msgs/msg/JointState"))
+    node = rclpy.create_node("bag_test_clock_listener")
+    seen = []
+    node.create_subscription(Clock, "/clock", lambda c: seen.append(("clock", c.clock.nanosec)), 100)
+    node.create_subscription(JointState, "/joint_states", lambda m: seen.append(("js", m.header.stamp.nanosec)),
+                             QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
+    player = subprocess.Popen([str(CRICKET), "bag", "play", str(bag), "--wait-for-subscribers", "--delay", "1.0"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        spin_until(node, lambda: player.poll() is not None and len(seen) >= 100, 30.0)
+        spin_until(node, lambda: False, 0.3)
+    finally:
+        stdout, stderr = player.communicate(timeout=30)
+        node.destroy_node()
+    assert player.returncode == 0, stderr
+    out = json.loads(stdout)
+    assert out["clock"] == "replayed from the bag" and out["published"] == 100 and out["clock_messages"] == 0
+    clocks = [v for kind, v in seen if kind == "clock"]
+    assert clocks == [k * 10_000_000 for k in range(50)]
+    # Every joint state arrives after the clock tick recorded just before it.
+    for i, (kind, v) in enumerate(seen):
+        if kind == "js":
+            assert ("clock", v) in seen[:i]
