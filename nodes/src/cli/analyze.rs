@@ -329,7 +329,15 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
     )?;
     save_heat(
         "fig6-2_walking_energy.png",
-        HeatMap::new("Walking energy E_w (one leg cycle in t_w = t_r, eq. 6.3)", "step height h [m]", "desired speed [m/s] (sets t_w = t_r)", "E_w [J]", hs.clone(), vs.clone(), grid(map, e_w)),
+        HeatMap::new(
+            "Walking energy E_w (one leg cycle in t_w = t_r, eq. 6.3), log scale",
+            "step height h [m]",
+            "desired speed [m/s] (sets t_w = t_r)",
+            "log10(E_w / 1 J) [-]",
+            hs.clone(),
+            vs.clone(),
+            grid(map, |p| e_w(p).filter(|e| *e > 0.0).map(f64::log10)),
+        ),
     )?;
     // Where walking beats rolling: log10(E_w / E_r), contour at 0.
     let ratio = grid(map, |p| match (e_r(p), e_w(p)) {
@@ -362,9 +370,10 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
         lp = lp.with(Series::line(format!("{:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], e_r(map.at(ih, iv)).unwrap_or(f64::NAN))).collect()).mark(Mark::LineAndPoints));
     }
     save_line("fig6-3_rolling_energy_vs_height.png", lp)?;
-    let mut lp = LinePlot::new("Walking energy over step height, t_w = t_r (Fig. 6-4)", "step height h [m]", "E_w [J]");
+    let mut lp = LinePlot::new("Walking energy over step height, t_w = t_r (Fig. 6-4)", "step height h [m]", "E_w [J] (log10)");
     for &iv in &speed_idx {
-        lp = lp.with(Series::line(format!("t_w = t_r at {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], e_w(map.at(ih, iv)).unwrap_or(f64::NAN))).collect()).mark(Mark::LineAndPoints));
+        let pts = (0..hs.len()).map(|ih| (hs[ih], e_w(map.at(ih, iv)).filter(|e| *e > 0.0).map(f64::log10).unwrap_or(f64::NAN))).collect();
+        lp = lp.with(Series::line(format!("t_w = t_r at {:.1} m/s", vs[iv]), pts).mark(Mark::LineAndPoints));
     }
     save_line("fig6-4_walking_energy_vs_height.png", lp)?;
     // Slices at fixed height over time (Fig. 6-5 / 6-6).
