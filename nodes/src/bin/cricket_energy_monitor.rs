@@ -9,6 +9,10 @@
 //! - out `energy_state` (cricket_msgs/msg/EnergyState, reliable keep last 10) at
 //!   `publish_rate_hz` on the node's clock and on every event.
 //!
+//! Energy is integrated over the motor states' header stamps, whatever the node's clock;
+//! with `use_sim_time` the periodic publishing and the stamps of the energy state follow
+//! /clock (nothing periodic is published before the first /clock).
+//!
 //! Parameters: `params/energy_monitor.yaml`, resistances from `params/motors.yaml`.
 //! The logic is `locomotion::energy_monitor`; this file only wires it to topics.
 use std::time::Duration;

@@ -43,21 +43,6 @@ pub fn parse_domain_id(value: Option<&str>) -> Result<u16, RosError> {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn domain_ids() {
-        assert_eq!(parse_domain_id(None).unwrap(), 0);
-        assert_eq!(parse_domain_id(Some(" 42 ")).unwrap(), 42);
-        assert_eq!(parse_domain_id(Some("")).unwrap(), 0);
-        for bad in ["233", "-1", "abc", "1.5"] {
-            let e = parse_domain_id(Some(bad)).unwrap_err().to_string();
-            assert!(e.contains("ROS_DOMAIN_ID") && e.contains(bad), "{e}");
-        }
-    }
-}
 
 pub struct RosNode {
     // Field order is drop order: entities before the node, the node before the context.
@@ -295,7 +280,7 @@ impl<T: RosMessage> Sub<T> {
         loop {
             match self.inner.async_take().await {
                 Ok((m, info)) => {
-                    let stamp = info.source_timestamp().map(|t| Time::from_nanos(t.to_nanos() as i64));
+                    let stamp = info.source_timestamp().map(|t| Time::from_nanos(t.to_nanos()));
                     return (m, stamp);
                 }
                 Err(e) => {
@@ -316,5 +301,21 @@ impl<T: RosMessage> Sub<T> {
     }
     pub fn topic(&self) -> &str {
         &self.topic
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn domain_ids() {
+        assert_eq!(parse_domain_id(None).unwrap(), 0);
+        assert_eq!(parse_domain_id(Some(" 42 ")).unwrap(), 42);
+        assert_eq!(parse_domain_id(Some("")).unwrap(), 0);
+        for bad in ["233", "-1", "abc", "1.5"] {
+            let e = parse_domain_id(Some(bad)).unwrap_err().to_string();
+            assert!(e.contains("ROS_DOMAIN_ID") && e.contains(bad), "{e}");
+        }
     }
 }
