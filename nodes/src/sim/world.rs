@@ -205,15 +205,41 @@ impl World {
             }
         }
 
-        // Track joints become fixed: the belt is a state of its own, not a body.
+        // Track joints: the belt is a state of its own, not a body. The sprocket turns with
+        // the belt, so its inertia about the axis joins the belt's; its mass and the rest of
+        // its inertia are lumped into the carrier link (a collision-less link on a fixed
+        // joint would only cost the multibody a link).
         let mut track_axis_in_parent = vec![];
         for leg in LEGS {
             let name = format!("{leg}_{TRACK_JOINT_KIND}");
-            let j = robot.joints.iter_mut().find(|j| j.name == name).expect("checked");
+            let ji = robot.joints.iter().position(|j| j.name == name).expect("checked");
+            let j = robot.joints[ji].clone();
             let a = j.axis.xyz.0;
             let a = Vector::new(a[0] as Real, a[1] as Real, a[2] as Real).normalize();
-            track_axis_in_parent.push((urdf_rotation(&j.origin.rpy.0) * a, j.parent.link.clone(), j.child.link.clone(), a));
-            j.joint_type = JointType::Fixed;
+            let child = robot.links.iter().position(|l| l.name == j.child.link).expect("checked");
+            let sprocket_axial = {
+                let l = &robot.links[child];
+                let i = &l.inertial.inertia;
+                let m = Mat3::from_cols_array(&[
+                    i.ixx as Real, i.ixy as Real, i.ixz as Real,
+                    i.ixy as Real, i.iyy as Real, i.iyz as Real,
+                    i.ixz as Real, i.iyz as Real, i.izz as Real,
+                ]);
+                let r = Mat3::from_quat(urdf_rotation(&l.inertial.origin.rpy.0));
+                (a.dot((r * m * r.transpose()) * a)) as f64
+            };
+            let lumped = robot.links[child].collision.is_empty()
+                && !robot.joints.iter().any(|k| k.parent.link == j.child.link);
+            if lumped {
+                let parent = robot.links.iter().position(|l| l.name == j.parent.link).expect("checked");
+                let merged = lump_inertial(&robot.links[parent].inertial, &robot.links[child].inertial, &j.origin);
+                robot.links[parent].inertial = merged;
+                robot.links.remove(child);
+                robot.joints.remove(ji);
+            } else {
+                robot.joints[ji].joint_type = JointType::Fixed;
+            }
+            track_axis_in_parent.push((urdf_rotation(&j.origin.rpy.0) * a, j.parent.link.clone(), j.child.link.clone(), sprocket_axial));
         }
         let home: HashMap<String, (f64, f64, f64)> = robot
             .joints
@@ -339,20 +365,8 @@ impl World {
         // Tracks.
         let mut tracks = vec![];
         for (i, leg) in LEGS.iter().enumerate() {
-            let (axis, parent, child, axis_in_child) = &track_axis_in_parent[i];
-            // The sprocket turns with the belt: its inertia about the axis (from the URDF
-            // inertial of the track joint's child link) adds to the reflected rotor's.
-            let sprocket = robot.links.iter().find(|l| &l.name == child).map(|l| {
-                let i = &l.inertial.inertia;
-                let m = Mat3::from_cols_array(&[
-                    i.ixx as Real, i.ixy as Real, i.ixz as Real,
-                    i.ixy as Real, i.iyy as Real, i.iyz as Real,
-                    i.ixz as Real, i.iyz as Real, i.izz as Real,
-                ]);
-                let r = Mat3::from_quat(urdf_rotation(&l.inertial.origin.rpy.0));
-                let a = *axis_in_child;
-                (a.dot((r * m * r.transpose()) * a)) as f64
-            }).unwrap_or(0.0);
+            let (axis, parent, child, sprocket) = &track_axis_in_parent[i];
+            let sprocket = *sprocket;
             let motor = motor_of(TRACK_JOINT_KIND)?;
             let carrier = *rb_of_link.get(parent).ok_or_else(|| {
                 SimError::Urdf(format!("link `{parent}` carrying `{leg}_track` has no body (no inertial)"))
@@ -971,6 +985,51 @@ impl World {
             mb.armature_mut()[j.dof] = j.armature as Real;
         }
     }
+}
+
+/// The inertial of two rigidly joined links, in the first one's frame: `b` is given in a
+/// frame at pose `b_frame` (URDF origin) in the first link's frame. Mass adds, the centre
+/// of mass is the mass-weighted mean, inertias add about it by the parallel-axis theorem.
+fn lump_inertial(
+    a: &rapier3d_urdf::urdf_rs::Inertial,
+    b: &rapier3d_urdf::urdf_rs::Inertial,
+    b_frame: &rapier3d_urdf::urdf_rs::Pose,
+) -> rapier3d_urdf::urdf_rs::Inertial {
+    use nalgebra::{Matrix3, Translation3, UnitQuaternion, Isometry3, Vector3};
+    let iso = |p: &rapier3d_urdf::urdf_rs::Pose| {
+        Isometry3::from_parts(
+            Translation3::new(p.xyz[0], p.xyz[1], p.xyz[2]),
+            UnitQuaternion::from_euler_angles(p.rpy[0], p.rpy[1], p.rpy[2]),
+        )
+    };
+    let tensor = |i: &rapier3d_urdf::urdf_rs::Inertia| {
+        Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz)
+    };
+    let fa = iso(&a.origin);
+    let fb = iso(b_frame) * iso(&b.origin);
+    let (ma, mb) = (a.mass.value, b.mass.value);
+    let m = ma + mb;
+    let ca = fa.translation.vector;
+    let cb = fb.translation.vector;
+    let c = if m > 0.0 { (ca * ma + cb * mb) / m } else { ca };
+    let shift = |mass: f64, d: Vector3<f64>| (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * mass;
+    let ra = fa.rotation.to_rotation_matrix();
+    let rb = fb.rotation.to_rotation_matrix();
+    let i = ra * tensor(&a.inertia) * ra.transpose()
+        + shift(ma, ca - c)
+        + rb * tensor(&b.inertia) * rb.transpose()
+        + shift(mb, cb - c);
+    let mut out = a.clone();
+    out.mass.value = m;
+    out.origin.xyz.0 = [c.x, c.y, c.z];
+    out.origin.rpy.0 = [0.0, 0.0, 0.0];
+    out.inertia.ixx = i[(0, 0)];
+    out.inertia.ixy = i[(0, 1)];
+    out.inertia.ixz = i[(0, 2)];
+    out.inertia.iyy = i[(1, 1)];
+    out.inertia.iyz = i[(1, 2)];
+    out.inertia.izz = i[(2, 2)];
+    out
 }
 
 /// Links below each link (itself included), by URDF link name.

@@ -1,0 +1,279 @@
+//! Sim node (issue 5): Cricket in rapier (`cricket_nodes::sim`, ROS-free) on topics.
+//!
+//! Topics (relative names, remappable with `-r`):
+//! - out `/clock` (rosgraph_msgs/msg/Clock): the sim time, every control period;
+//! - out `joint_states` (sensor_msgs/msg/JointState): position, velocity, effort of every leg
+//!   joint and track (track position = sprocket angle, effort = motor torque);
+//! - out `motor_states` (cricket_msgs/msg/MotorStates): voltage, current, torque, speed of
+//!   every motor, the operating point the physics applied;
+//! - out `odom` (nav_msgs/msg/Odometry): the body (root link) pose and twist in `odom`;
+//! - out `step_description` (cricket_msgs/msg/StepDescription, latched);
+//! - out `negotiation_events` (cricket_msgs/msg/NegotiationEvent): FRONT_REACHED,
+//!   REAR_REACHED, FINISHED (whole robot on top);
+//! - in  `cmd_vel` (geometry_msgs/msg/Twist): `linear.x` = belt speed of all tracks [m/s];
+//! - in  `joint_targets` (trajectory_msgs/msg/JointTrajectory): `joint_names` and the first
+//!   point's positions [rad] with velocities and accelerations as feed-forward (missing
+//!   velocity/acceleration arrays mean 0).
+//!
+//! Modes: real time at `real_time_rate` (default 1.0); `lockstep:=true` advances one control
+//! period only after a command (either input) answered the state of the previous one, or
+//! after `lockstep_wait_s` of wall time without an answer (the watchdog, on sim time, then
+//! stops the tracks). Commands take effect at control-period boundaries only, so two
+//! lockstep runs with the same inputs give the same outputs.
+//!
+//! Parameters: every `sim.*` of `params/sim.yaml`, `motor.*` of `params/motors.yaml` and
+//! `robot.track_height_m` of `params/robot.yaml`, overridable with `-p`, plus `lockstep`,
+//! `real_time_rate`, `lockstep_wait_s`, `urdf_path` (empty: `urdf/cricket.urdf`).
+use std::time::{Duration, Instant};
+
+use cricket_msgs::builtin_interfaces::Time;
+use cricket_msgs::cricket::{MotorStates, NegotiationEvent as EventMsg, StepDescription};
+use cricket_msgs::geometry_msgs::{Point, Pose, PoseWithCovariance, Quaternion, Twist, TwistWithCovariance, Vector3};
+use cricket_msgs::nav_msgs::Odometry;
+use cricket_msgs::rosgraph_msgs::Clock;
+use cricket_msgs::sensor_msgs::JointState;
+use cricket_msgs::std_msgs::Header;
+use cricket_msgs::trajectory_msgs::JointTrajectory;
+use cricket_nodes::ros::{self, NodeSpec, ParamDecl, ParamType, RosError, RosNode, qos};
+use cricket_nodes::sim::events::NegotiationEvent;
+use cricket_nodes::sim::load::{NODE, default_param_sets, default_urdf_path, spec_from};
+use cricket_nodes::sim::watchdog::WatchdogChange;
+use cricket_nodes::sim::{JointTarget, SimNotice, World};
+use futures::FutureExt;
+use locomotion::params::{ParamSet, ParamValue};
+
+fn main() -> std::process::ExitCode {
+    ros::run(sim_node)
+}
+
+/// Declarations for every parameter of the sim's files, typed and defaulted from them.
+fn declarations() -> Result<Vec<ParamDecl>, RosError> {
+    let (sim, motors, robot) = default_param_sets().map_err(|e| RosError::Param(e.to_string()))?;
+    let mut decls = vec![
+        ParamDecl::bool("lockstep", "advance only when the controllers answered").default(ParamValue::Bool(false)),
+        ParamDecl::double("real_time_rate", "sim seconds per wall second in real-time mode")
+            .range(1e-3, 1e3)
+            .default(ParamValue::Double(1.0)),
+        ParamDecl::double("lockstep_wait_s", "wall time a lockstep period waits for an answer [s]")
+            .range(1e-3, 3600.0)
+            .default(ParamValue::Double(2.0)),
+        ParamDecl::string("urdf_path", "robot description (empty: urdf/cricket.urdf)").default(ParamValue::String(String::new())),
+    ];
+    for set in [&sim, &motors, &robot] {
+        for (name, v) in set.iter() {
+            if decls.iter().any(|d| &d.name == name) || name == "use_sim_time" {
+                continue;
+            }
+            let ty = match v {
+                ParamValue::Bool(_) => ParamType::Bool,
+                ParamValue::Integer(_) => ParamType::Integer,
+                ParamValue::Double(_) => ParamType::Double,
+                ParamValue::String(_) => ParamType::String,
+                ParamValue::BoolArray(_) => ParamType::BoolArray,
+                ParamValue::IntegerArray(_) => ParamType::IntegerArray,
+                ParamValue::DoubleArray(_) => ParamType::DoubleArray,
+                ParamValue::StringArray(_) => ParamType::StringArray,
+            };
+            decls.push(ParamDecl::new(name, ty, "see params/*.yaml").default(v.clone()));
+        }
+    }
+    Ok(decls)
+}
+
+fn stamp(t: f64) -> Time {
+    Time::from_secs(t).unwrap_or_default()
+}
+
+fn event_code(e: NegotiationEvent) -> u8 {
+    match e {
+        NegotiationEvent::FrontTracksTouchStep => EventMsg::FRONT_REACHED,
+        NegotiationEvent::RearTracksTouchStep => EventMsg::REAR_REACHED,
+        NegotiationEvent::OnTop => EventMsg::FINISHED,
+    }
+}
+
+/// Apply one joint-target message; bad entries are refused with a warning each.
+fn apply_targets(w: &mut World, m: &JointTrajectory) -> Vec<String> {
+    let mut warnings = vec![];
+    let Some(p) = m.points.first() else {
+        return vec!["joint_targets without a point: ignored".into()];
+    };
+    if p.positions.len() != m.joint_names.len() {
+        return vec![format!(
+            "joint_targets: {} names but {} positions: ignored",
+            m.joint_names.len(),
+            p.positions.len()
+        )];
+    }
+    for (i, name) in m.joint_names.iter().enumerate() {
+        let t = JointTarget {
+            position: p.positions[i],
+            velocity: p.velocities.get(i).copied().unwrap_or(0.0),
+            acceleration: p.accelerations.get(i).copied().unwrap_or(0.0),
+        };
+        if let Err(e) = w.set_joint_target(name, t) {
+            warnings.push(e.to_string());
+        }
+    }
+    warnings
+}
+
+async fn sim_node() -> Result<(), RosError> {
+    let mut node = RosNode::start(NodeSpec {
+        name: "cricket_sim",
+        default_param_files: &["sim.yaml", "motors.yaml", "robot.yaml"],
+        params: declarations()?,
+    })?;
+    let p = node.params();
+    let lockstep = p.bool("lockstep")?;
+    let rate = p.double("real_time_rate")?;
+    let wait = Duration::from_secs_f64(p.double("lockstep_wait_s")?);
+    let urdf = p.string("urdf_path")?;
+    let urdf = if urdf.is_empty() { default_urdf_path() } else { urdf.into() };
+    let given: ParamSet = p.set().clone();
+    let spec = spec_from(&urdf, &given, &given, &given).map_err(|e| RosError::Param(e.to_string()))?;
+    let mut world = World::new(&spec).map_err(|e| RosError::Param(e.to_string()))?;
+    let _ = NODE;
+
+    let clock_pub = node.publisher::<Clock>("/clock", qos::clock_publisher())?;
+    let js_pub = node.publisher::<JointState>("joint_states", qos::reliable())?;
+    let ms_pub = node.publisher::<MotorStates>("motor_states", qos::reliable())?;
+    let odom_pub = node.publisher::<Odometry>("odom", qos::reliable())?;
+    let step_pub = node.publisher::<StepDescription>("step_description", qos::latched())?;
+    let ev_pub = node.publisher::<EventMsg>("negotiation_events", qos::reliable())?;
+    let cmd_sub = node.subscription::<Twist>("cmd_vel", qos::reliable())?;
+    let tgt_sub = node.subscription::<JointTrajectory>("joint_targets", qos::reliable())?;
+    let log = node.log().clone();
+
+    let dt = spec.sim.time_step_s;
+    let per_period = ((spec.sim.control_period_s / dt).round() as u64).max(1);
+    let (riser_x, height, depth) = world.step_geometry();
+    step_pub.publish(StepDescription {
+        header: Header::new(stamp(0.0), "odom"),
+        height_m: height,
+        riser_x_m: riser_x,
+        depth_m: depth,
+        width_m: 2.0 * spec.sim.floor.half_width_m,
+    });
+    log.info(&format!(
+        "{} mode, step {height:.3} m at x = {riser_x:.3} m, {per_period} steps of {dt} s per control period",
+        if lockstep { "lockstep".to_string() } else { format!("real-time (rate {rate})") }
+    ));
+
+    let wall0 = Instant::now();
+    loop {
+        // Publish the state of this period boundary.
+        let t = world.time_s();
+        let header = Header::new(stamp(t), "odom");
+        clock_pub.publish(Clock { clock: stamp(t) });
+        let js = world.joint_states();
+        js_pub.publish(JointState {
+            header: header.clone(),
+            name: js.iter().map(|j| j.name.clone()).collect(),
+            position: js.iter().map(|j| j.position).collect(),
+            velocity: js.iter().map(|j| j.velocity).collect(),
+            effort: js.iter().map(|j| j.effort).collect(),
+        });
+        let ms = world.motor_states();
+        ms_pub.publish(MotorStates {
+            header: header.clone(),
+            name: ms.iter().map(|m| m.name.clone()).collect(),
+            voltage: ms.iter().map(|m| m.voltage).collect(),
+            current: ms.iter().map(|m| m.current).collect(),
+            torque: ms.iter().map(|m| m.torque).collect(),
+            speed: ms.iter().map(|m| m.speed).collect(),
+        });
+        let b = world.body_state();
+        odom_pub.publish(Odometry {
+            header: header.clone(),
+            child_frame_id: "base_link".into(),
+            pose: PoseWithCovariance {
+                pose: Pose {
+                    position: Point { x: b.position[0], y: b.position[1], z: b.position[2] },
+                    orientation: Quaternion {
+                        x: b.orientation[0],
+                        y: b.orientation[1],
+                        z: b.orientation[2],
+                        w: b.orientation[3],
+                    },
+                },
+                ..Default::default()
+            },
+            twist: TwistWithCovariance {
+                twist: Twist {
+                    linear: Vector3 { x: b.linear_velocity[0], y: b.linear_velocity[1], z: b.linear_velocity[2] },
+                    angular: Vector3 { x: b.angular_velocity[0], y: b.angular_velocity[1], z: b.angular_velocity[2] },
+                },
+                ..Default::default()
+            },
+        });
+        for n in world.drain_notices() {
+            match n {
+                SimNotice::Negotiation { event, time_s } => {
+                    log.info(&format!("{} at {time_s:.3} s", event.name()));
+                    ev_pub.publish(EventMsg {
+                        header: Header::new(stamp(time_s), "odom"),
+                        event: event_code(event),
+                        detail: event.name().into(),
+                    });
+                }
+                SimNotice::Watchdog(WatchdogChange::Tripped { silent_s }) => {
+                    log.warn(&format!("no command for {silent_s:.2} s: tracks stopped, joints holding"))
+                }
+                SimNotice::Watchdog(WatchdogChange::Resumed) => log.info("commands resumed"),
+                SimNotice::BadCommand(m) => log.warn(&m),
+            }
+        }
+
+        // Wait for the controllers (lockstep) or for the wall clock (real time).
+        let mut answered = false;
+        let deadline = if lockstep {
+            Instant::now() + wait
+        } else {
+            wall0 + Duration::from_secs_f64((t + spec.sim.control_period_s) / rate)
+        };
+        loop {
+            let remaining = deadline.saturating_duration_since(Instant::now());
+            if (lockstep && answered) || (!lockstep && remaining.is_zero()) {
+                break;
+            }
+            if lockstep && remaining.is_zero() {
+                log.warn_throttled("lockstep", Duration::from_secs(5), "no controller answered within lockstep_wait_s; advancing");
+                break;
+            }
+            tokio::select! {
+                _ = node.shutdown_requested() => return Ok(()),
+                _ = tokio::time::sleep(remaining) => {}
+                c = cmd_sub.recv() => {
+                    answered = true;
+                    if let Err(e) = world.set_belt_speed_all(c.linear.x) {
+                        log.warn(&e.to_string());
+                    }
+                }
+                m = tgt_sub.recv() => {
+                    answered = true;
+                    for w in apply_targets(&mut world, &m) {
+                        log.warn(&w);
+                    }
+                }
+            }
+        }
+        // In lockstep, take every command already queued too, so the inputs of a period
+        // do not depend on arrival timing within it.
+        if lockstep {
+            while let Some(c) = cmd_sub.recv().now_or_never() {
+                if let Err(e) = world.set_belt_speed_all(c.linear.x) {
+                    log.warn(&e.to_string());
+                }
+            }
+            while let Some(m) = tgt_sub.recv().now_or_never() {
+                for w in apply_targets(&mut world, &m) {
+                    log.warn(&w);
+                }
+            }
+        }
+        for _ in 0..per_period {
+            world.step();
+        }
+    }
+}
