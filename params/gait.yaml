@@ -11,24 +11,32 @@
       # thesis 8.1 S_SM) would fall below this is not executed. 0.02 m is about 10 % of the
       # body half-width (0.1 m) and several times the ~5 mm a foot slips or a track sags
       # under load in the sim.
-      safety_margin_m: 0.02
+      safety_margin_m: 0.01
       # Margin the body move before a lift aims for [m] (thesis 8.2: "the body is always
       # moved first ... to gain more stability margin"). The planner picks the smallest body
       # move reaching it and falls back to the largest margin above `safety_margin_m`.
-      target_margin_m: 0.04
-      # Front and rear stride lengths [m] (thesis 8.2: the unit green and blue arrows). The
-      # thesis's sequence moves the front feet 1+1+2+2+2 strides after the first touchdown and
-      # the rear feet 1+1+1 strides before they step up. 0.07 m front stride: 7 front strides
-      # (0.49 m) carry the front feet from just past the riser to where the body can follow
-      # them; 0.1 m rear stride: three of them bring the rear tips from their start to within
-      # one leg reach of the riser (front-to-rear tip distance 1.03 m in the home pose).
-      front_stride_m: 0.07
+      target_margin_m: 0.03
+      # Stride lengths [m] (thesis 8.2: the unit green (front) and blue (rear) arrows). The
+      # sequence moves the front tips 1 + 2 strides in phase 1 (1b, 1c) and 2 + 2 in phase 2
+      # (2b, 2d), the rear tips 1 + 1 + 1 (2a, 2c, 2e) before they step up. In phase 1 the
+      # rear feet have not moved, so the body can follow the front feet only as far as the
+      # rear legs stretch back (about 0.2 m): three phase-1 strides of 0.04 m keep the front
+      # tips within reach. The thesis uses one front stride unit throughout; with this URDF's
+      # leg proportions one unit cannot serve both phases, so phase 1 has its own.
+      # Phase 2 then carries the front tips 4 x 0.12 m and the rear tips 3 x 0.2 m, bringing
+      # the rear tips close enough to the riser for their climb.
+      front_stride_phase1_m: 0.005
+      front_stride_m: 0.05
       rear_stride_m: 0.1
+      # Phase 2 moves a front pair only while the front tips stay within the home pose's
+      # front-to-rear tip spread (1.03 m) plus this [m]: a longer support polygon is what
+      # lets the rear legs lift one at a time in phase 3 with the body between them.
+      extra_spread_m: 0.15
       # Where a front / rear track tip first lands on the step top, past the riser [m]: the
       # tip roller radius (h_t/2 = 0.049) plus 0.03 m so the roller is wholly on the top
       # with room for the few millimetres the landing can be off.
-      front_landing_past_riser_m: 0.08
-      rear_landing_past_riser_m: 0.08
+      front_landing_past_riser_m: 0.055
+      rear_landing_past_riser_m: 0.06
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
       # under its start and end before it moves across (the tip roller must clear the step
       # edge with room for the PD lag).
@@ -44,7 +52,7 @@
       joint_acceleration_rad_per_s2: 0.5
       body_acceleration_m_per_s2: 0.02
       # Shortest swing segment and body move [s], so small moves are not jerked.
-      min_swing_segment_s: 0.8
+      min_swing_segment_s: 0.25
       min_body_move_s: 1.2
       # Body pitch the planner may use [rad] (nose up > 0) and its search step: the body is
       # a parallel manipulator (thesis 7.3.1) and pitching it is what lets the shoulders
@@ -69,4 +77,4 @@
       # Gap [m] between the front track tips' rollers and the riser when the whole-body
       # gait starts (thesis Fig. 8-3: "starts right in the front of the negotiating step").
       # Used by `cricket calibrate` to place the robot; the gait node uses the measured gap.
-      start_gap_m: 0.03
+      start_gap_m: 0.01

@@ -120,17 +120,55 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
     }
     for (phase, strides) in [("1b", 1.0), ("1c", 2.0)] {
         for leg in [FR, FL] {
-            let t = moved(robot.tips_world(&pl.state)[leg], strides * sf, &step, r);
+            let t = moved(robot.tips_world(&pl.state)[leg], strides * params.front_stride_phase1_m, &step, r);
             pl.body_then_swing(phase, leg, t, false)?;
         }
     }
-    // Phase 2: moving forward.
-    for (phase, front, strides) in [("2a", false, 1.0), ("2b", true, 2.0), ("2c", false, 1.0), ("2d", true, 2.0), ("2e", false, 1.0)] {
-        let legs = if front { [FR, FL] } else { [RL, RR] };
-        let s = if front { sf } else { sr };
-        for leg in legs {
-            let t = moved(robot.tips_world(&pl.state)[leg], strides * s, &step, r);
-            pl.body_then_swing(phase, leg, t, false)?;
+    // Phase 2: moving forward, rear and front pairs in turn (2a rear, 2b front, 2c rear,
+    // 2d front, 2e rear). The thesis's five sub-phases are one pass; the pattern repeats
+    // (labels cycling) while the rear tips are still more than a rear stride short of the
+    // riser, since this URDF's rear legs cannot reach as far as the thesis's. A front move is
+    // skipped when it would spread the tips further apart than in the home pose plus
+    // `extra_spread_m`.
+    let labels = ["2a", "2b", "2c", "2d", "2e"];
+    let home_spread = {
+        let h = robot.home_state(0.0);
+        let t = robot.tips_world(&h);
+        t[FL].x - t[RL].x + params.extra_spread_m
+    };
+    // A rear track lies forward of its tip (the tip is its back end): the whole track must
+    // stay short of the riser while the rear legs walk on the ground.
+    let track_len = {
+        let f = robot.legs[RL].frames(&robot.legs[RL].home);
+        (f.tip - f.ankle()).norm()
+    };
+    let rear_limit = step.riser_x_m - r - params.swing_clearance_m - track_len;
+    let mut k = 0;
+    loop {
+        let phase = labels[k % 5];
+        let tips = robot.tips_world(&pl.state);
+        if k % 2 == 0 {
+            if tips[RL].x.max(tips[RR].x) + sr > rear_limit {
+                break;
+            }
+            for leg in [RL, RR] {
+                let t = moved(robot.tips_world(&pl.state)[leg], sr, &step, r);
+                pl.body_then_swing(phase, leg, t, false)?;
+            }
+        } else {
+            for leg in [FR, FL] {
+                let now = robot.tips_world(&pl.state);
+                let rear = now[RL].x.min(now[RR].x);
+                let dx = (2.0 * sf).min(rear + home_spread - now[leg].x);
+                if dx > 0.25 * sf {
+                    let t = moved(now[leg], dx, &step, r);
+                    pl.body_then_swing(phase, leg, t, false)?;
+                }
+            }
+        }
+        k += 1;
+        if k > 40 {
+            return Err(GaitError::NoSafeMove { phase, what: "phase 2 does not bring the rear tips to the riser".into() });
         }
     }
     let rear_start_s = pl.t;
@@ -144,21 +182,24 @@ fn phase_three(pl: &mut Planner) -> Result<(), GaitError> {
     let (robot, params, step) = (pl.robot, pl.params, pl.step);
     let r = robot.roller_radius_m;
     let sideways = step.height_m >= params.sideways_shift_min_height_m;
-    // The rear legs stand on their tips from here, ankles held (Appendix C), so the rear
-    // shoulders can rise higher than a level track allows.
-    pl.state.level[RL] = false;
-    pl.state.level[RR] = false;
+    // A rear track lands level with its front (ankle) roller `rear_landing_past_riser_m`
+    // past the riser; its back end (the tip) may overhang the edge, the track then resting
+    // on the ankle roller and the edge (the rolling that follows takes it the rest of the way).
+    let track_len = {
+        let f = robot.legs[RL].frames(&robot.legs[RL].home);
+        (f.tip - f.ankle()).norm()
+    };
     for leg in [RL, RR] {
         let p = robot.tips_world(&pl.state)[leg];
-        let t = Point3::new(step.riser_x_m + params.rear_landing_past_riser_m, p.y, step.height_m + r);
+        let x = step.riser_x_m + params.rear_landing_past_riser_m - track_len;
+        let t = Point3::new(x, p.y, step.height_m + r);
         pl.body_then_swing("3", leg, t, sideways)?;
     }
     pl.settle("end")
 }
 
 fn finish(pl: Planner, gait: GaitKind, rear_start_s: f64, _rear_state: GaitState) -> Plan {
-    let min_margin = pl.segments.iter().map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
-    Plan { gait, step: pl.step, segments: pl.segments, duration_s: pl.t, min_margin_m: min_margin, rear_start_s }
+    pl.into_plan(gait, rear_start_s)
 }
 
 /// The state of a whole-body plan when its phase 3 starts (front on the step, rear at the
@@ -188,9 +229,124 @@ pub fn whole_body_start(robot: &GaitRobot, params: &GaitParams, riser_x: f64) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::gait::planner::Planner;
+    use crate::model::{LegJoint, RobotModel};
 
     fn setup() -> (GaitRobot, GaitParams) {
         (GaitRobot::load_default().unwrap(), GaitParams::load_default().unwrap())
+    }
+
+    /// Phase 1a of the whole-body gait at h_t (front right, then front left up), as far as
+    /// it plans: the moves that the full sequence starts with.
+    fn phase_1a(robot: &GaitRobot, params: &GaitParams) -> Plan {
+        let step = Step::new(0.098, 1.0).unwrap();
+        let start = whole_body_start(robot, params, 1.0);
+        let mut pl = Planner::new(robot, params, step, start);
+        let r = robot.roller_radius_m;
+        for leg in [FR, FL] {
+            let p = robot.tips_world(&pl.state)[leg];
+            let t = Point3::new(step.riser_x_m + params.front_landing_past_riser_m, p.y, step.height_m + r);
+            pl.body_then_swing("1a", leg, t, false).unwrap();
+        }
+        pl.into_plan(GaitKind::WholeBody, 0.0)
+    }
+
+    #[test]
+    fn a_step_beyond_the_legs_reach_is_refused_before_any_move() {
+        let (robot, params) = setup();
+        let reach = leg_vertical_reach(&robot);
+        // Closed-form bound: no tip can be further from the shoulder than a2 + a3 + a4.
+        assert!(reach > 0.3 && reach < 2.0 * (0.133 + 0.185 + 0.2196), "reach {reach}");
+        let step = Step::new(reach + 0.01, 1.0).unwrap();
+        let start = whole_body_start(&robot, &params, 1.0);
+        match plan_whole_body(&robot, &params, start, step) {
+            Err(GaitError::StepTooHigh { height_m, reach_m }) => {
+                assert_eq!(height_m, reach + 0.01);
+                assert_eq!(reach_m, reach);
+            }
+            other => panic!("expected StepTooHigh, got {other:?}"),
+        }
+        assert!(matches!(plan_rear_body(&robot, &params, start, step), Err(GaitError::StepTooHigh { .. })));
+    }
+
+    #[test]
+    fn a_start_with_a_track_against_the_riser_is_refused() {
+        let (robot, params) = setup();
+        let mut start = whole_body_start(&robot, &params, 1.0);
+        start.body.x += 0.05; // front tip rollers now inside the riser
+        let e = plan_whole_body(&robot, &params, start, Step::new(0.098, 1.0).unwrap()).unwrap_err();
+        assert!(matches!(e, GaitError::BadStart(_)), "{e}");
+    }
+
+    #[test]
+    fn planned_moves_keep_feet_fixed_margin_safe_and_are_deterministic() {
+        let (robot, params) = setup();
+        let plan = phase_1a(&robot, &params);
+        assert!(plan.segments.len() >= 2);
+        assert!(plan.min_margin_m >= params.safety_margin_m);
+        // Same input, same plan.
+        assert_eq!(plan, phase_1a(&robot, &params));
+        // Second method for the margin: RobotModel's whole-tree CoM and crate::stability.
+        let model = RobotModel::from_urdf_file(&crate::model::default_urdf_path()).unwrap();
+        let step = plan.step;
+        let start_tips = robot.tips_world(&plan.segments[0].start);
+        let mut t = 0.0;
+        while t <= plan.duration_s {
+            let s = plan.sample(&robot, t).unwrap();
+            let state = GaitState { body: s.body, q: s.q, stance: s.stance, level: [true; 4] };
+            let tips = robot.tips_world(&state);
+            let mut q = model.home_pose();
+            for (i, leg) in crate::model::Leg::ALL.iter().enumerate() {
+                for (k, j) in LegJoint::DH.iter().enumerate() {
+                    q[model.movable_position(&leg.joint_name(*j)).unwrap()] = s.q[i][k];
+                }
+            }
+            let contacts: Vec<_> = (0..4)
+                .filter(|&i| s.stance[i])
+                .flat_map(|i| {
+                    let f = robot.legs[i].frames(&s.q[i]);
+                    let iso = s.body.isometry();
+                    [iso * f.tip, iso * f.ankle()]
+                })
+                .filter(|p| (step.distance(p.x, p.z) - robot.roller_radius_m).abs() < 1e-3)
+                .collect();
+            let m = crate::stability::robot_stability_margin(&model, &q, &s.body.isometry(), &contacts).unwrap();
+            assert!(m >= params.safety_margin_m - 1e-6, "t {t}: margin {m}");
+            // Standing feet do not move (the body moves as a parallel manipulator), and the
+            // legs that already swung stand where they landed.
+            for i in 0..4 {
+                if s.stance[i] && plan.segments[s.segment].start.stance[i] {
+                    let seg_tips = robot.tips_world(&plan.segments[s.segment].start);
+                    assert!((tips[i] - seg_tips[i]).norm() < 1e-6, "t {t}: leg {i} slid");
+                }
+            }
+            t += 0.1;
+        }
+        // The two front tips ended on the step top, the rear ones where they started.
+        let end = robot.tips_world(&plan.final_state());
+        for i in [FL, FR] {
+            assert!((end[i].z - (step.height_m + robot.roller_radius_m)).abs() < 1e-6);
+            assert!(end[i].x > step.riser_x_m + robot.roller_radius_m);
+        }
+        for i in [RL, RR] {
+            assert!((end[i] - start_tips[i]).norm() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn swings_start_and_end_at_rest() {
+        let (robot, params) = setup();
+        let plan = phase_1a(&robot, &params);
+        for seg in plan.segments.iter().filter(|s| matches!(s.motion, crate::gait::plan::Motion::Swing { .. })) {
+            for t in [seg.start_s + 1e-9, seg.start_s + seg.duration_s - 1e-9] {
+                let s = plan.sample(&robot, t).unwrap();
+                for leg in s.qd {
+                    for v in leg {
+                        assert!(v.abs() < 1e-5, "rate {v} at {t}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

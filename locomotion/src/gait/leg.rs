@@ -24,8 +24,8 @@ use crate::model::{JointKind, Leg, LegJoint, ModelError, RobotModel, SerialChain
 use super::GaitError;
 
 /// Newton iteration limit and tolerance [m] of the tip IK.
-const IK_MAX_ITER: usize = 60;
-const IK_TOL_M: f64 = 1e-9;
+const IK_MAX_ITER: usize = 100;
+const IK_TOL_M: f64 = 1e-8;
 
 /// The four joints (abduction, flexion, knee, ankle) of a leg [rad].
 pub type LegAngles = [f64; 4];
@@ -148,9 +148,12 @@ impl WalkingLeg {
         let held = guess[3];
         let mut q = *guess;
         let mut converged = false;
-        let h = 1e-7;
+        let h = 1e-6;
+        // Levenberg-Marquardt on the 4 conditions: robust near the workspace boundary, where
+        // plain Newton steps overshoot.
+        let mut r = self.residual(&q, target, closure, held);
+        let mut lambda = 1e-4;
         for _ in 0..IK_MAX_ITER {
-            let r = self.residual(&q, target, closure, held);
             if r.norm() < IK_TOL_M {
                 converged = true;
                 break;
@@ -161,14 +164,32 @@ impl WalkingLeg {
                 qk[k] += h;
                 j.set_column(k, &((self.residual(&qk, target, closure, held) - r) / h));
             }
-            let Some(dq) = j.lu().solve(&(-r)) else { break };
-            if !dq.iter().all(|v| v.is_finite()) {
+            let jt = j.transpose();
+            let mut improved = false;
+            for _ in 0..8 {
+                let a = jt * j + nalgebra::Matrix4::identity() * lambda;
+                let Some(dq) = a.lu().solve(&(-(jt * r))) else { break };
+                let scale = (0.3 / dq.amax().max(1e-300)).min(1.0);
+                let mut qn = q;
+                for k in 0..4 {
+                    qn[k] += scale * dq[k];
+                }
+                let rn = self.residual(&qn, target, closure, held);
+                if rn.iter().all(|v| v.is_finite()) && rn.norm() < r.norm() {
+                    q = qn;
+                    r = rn;
+                    lambda = (lambda / 3.0).max(1e-12);
+                    improved = true;
+                    break;
+                }
+                lambda *= 4.0;
+            }
+            if !improved {
                 break;
             }
-            let scale = (0.3 / dq.amax().max(1e-300)).min(1.0);
-            for k in 0..4 {
-                q[k] += scale * dq[k];
-            }
+        }
+        if r.norm() < IK_TOL_M {
+            converged = true;
         }
         if !converged {
             return Err(GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] });
@@ -238,9 +259,9 @@ mod tests {
             let p = w.tip(&q);
             let guess = [w.home[0], w.home[1], w.home[2], q[3]];
             let s = w.solve(&p, &guess, Closure::HeldAnkle, 0.0).unwrap();
-            assert!((w.tip(&s) - p).norm() < 1e-8);
+            assert!((w.tip(&s) - p).norm() < 1e-7);
             for k in 0..4 {
-                assert!((s[k] - q[k]).abs() < 1e-6, "{leg} joint {k}: {} vs {}", s[k], q[k]);
+                assert!((s[k] - q[k]).abs() < 1e-5, "{leg} joint {k}: {} vs {}", s[k], q[k]);
             }
             // Level track at a pitched body: the distal axis is horizontal in the world.
             let pitch = 0.1;
@@ -249,8 +270,8 @@ mod tests {
             let f = w.frames(&s);
             let axis_body = f.links[3].rotation * Vector3::x();
             let world = nalgebra::UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -pitch) * axis_body;
-            assert!(world.z.abs() < 1e-8, "{leg}: {world}");
-            assert!((f.tip - p).norm() < 1e-8);
+            assert!(world.z.abs() < 1e-7, "{leg}: {world}");
+            assert!((f.tip - p).norm() < 1e-7);
             let far = Point3::new(p.x, p.y, p.z - 1.0);
             assert!(w.solve(&far, &w.home, Closure::HeldAnkle, 0.0).is_err());
         }

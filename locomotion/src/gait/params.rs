@@ -12,8 +12,10 @@ use super::GaitError;
 pub struct GaitParams {
     pub safety_margin_m: f64,
     pub target_margin_m: f64,
+    pub front_stride_phase1_m: f64,
     pub front_stride_m: f64,
     pub rear_stride_m: f64,
+    pub extra_spread_m: f64,
     pub front_landing_past_riser_m: f64,
     pub rear_landing_past_riser_m: f64,
     pub swing_clearance_m: f64,
@@ -47,6 +49,7 @@ impl GaitParams {
     pub fn validate(&self) -> Result<(), GaitError> {
         let positive = [
             ("safety_margin_m", self.safety_margin_m),
+            ("front_stride_phase1_m", self.front_stride_phase1_m),
             ("front_stride_m", self.front_stride_m),
             ("rear_stride_m", self.rear_stride_m),
             ("front_landing_past_riser_m", self.front_landing_past_riser_m),
@@ -70,6 +73,7 @@ impl GaitParams {
         }
         let non_negative = [
             ("target_margin_m", self.target_margin_m),
+            ("extra_spread_m", self.extra_spread_m),
             ("terrain_clearance_m", self.terrain_clearance_m),
             ("max_body_pitch_rad", self.max_body_pitch_rad),
             ("max_body_shift_x_m", self.max_body_shift_x_m),

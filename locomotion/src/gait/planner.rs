@@ -10,13 +10,16 @@
 //! phase 3 sideways shift), pitch first held, candidates reaching the target margin ranked
 //! by how little the body moves (|Δx| + |Δy| + |Δz| + 0.3 m/rad |Δpitch|), otherwise by
 //! margin. Deterministic: same inputs, same plan.
+//!
+//! With `CRICKET_GAIT_DEBUG` set in the environment, a failed move prints the state and
+//! why the candidate poses were rejected on stderr (for tuning `params/gait.yaml`).
 
 use nalgebra::Point3;
 
 use crate::trajectory::{JointState, Quintic};
 
 use super::GaitError;
-use super::leg::LegAngles;
+use super::leg::{Closure, LegAngles};
 use super::params::GaitParams;
 use super::plan::{Motion, Segment, TIME_LAW_PEAK_ACC, time_law};
 use super::robot::{BodyPose, GaitRobot, GaitState};
@@ -26,8 +29,14 @@ use super::terrain::Step;
 /// from the body centre to a shoulder (0.2 m) plus margin, so a pitch moves the shoulders
 /// about as much as its cost says.
 const PITCH_COST_M_PER_RAD: f64 = 0.3;
+/// Weight of the body height's distance from the nominal height (the home height above the
+/// mean ground under the four tips) in the body-move cost [-]: keeps the body from sinking
+/// move by move, which would take the legs' reach away from the next moves.
+const HEIGHT_COST: f64 = 1.0;
+/// Longest piece of a swing's Cartesian path between two IK knots [m].
+const SWING_PIECE_M: f64 = 0.04;
 /// How many ranked candidates are fully validated before a move is declared impossible.
-const MAX_VALIDATED_CANDIDATES: usize = 16;
+const MAX_VALIDATED_CANDIDATES: usize = 40;
 
 /// Incremental builder of a plan.
 pub struct Planner<'a> {
@@ -59,6 +68,50 @@ impl<'a> Planner<'a> {
             }
         }
         Ok(q)
+    }
+
+    /// IK of a swing knot (body frame target): the leg's own closure first (a level track
+    /// where the state keeps it level), then the ankle held at values across its range,
+    /// nearest to the previous knot's first (13 values): a swinging track may point where it
+    /// needs to, the landing is checked against the terrain like every other sample.
+    /// `landing`: the touchdown knot of a leg that keeps its track level must be level.
+    fn solve_knot(&self, leg: usize, target: &Point3<f64>, prev: &LegAngles, pose: &BodyPose, landing: bool) -> Result<LegAngles, GaitError> {
+        let w = &self.robot.legs[leg];
+        let guard = self.params.joint_limit_guard_rad;
+        let clear = |q: &LegAngles| {
+            let f = w.frames(q);
+            let t = pose.isometry();
+            let r = self.robot.roller_radius_m;
+            let (a, b) = (t * f.ankle(), t * f.tip);
+            let knee = t * f.knee();
+            self.step.distance(knee.x, knee.z) > 0.0
+                && (0..=4).all(|k| {
+                    let p = a + (b - a) * (k as f64 / 4.0);
+                    self.step.distance(p.x, p.z) - r > -1e-3
+                })
+        };
+        let first = w.solve(target, prev, self.state.closure(leg, pose.pitch), guard);
+        if let Ok(q) = &first {
+            if clear(q) {
+                return first;
+            }
+        }
+        if landing && self.state.level[leg] {
+            return first;
+        }
+        let (lo, hi) = w.limits[3];
+        let mut values: Vec<f64> = (0..13).map(|k| lo + guard + (hi - lo - 2.0 * guard) * k as f64 / 12.0).collect();
+        values.sort_by(|a, b| (a - prev[3]).abs().total_cmp(&(b - prev[3]).abs()));
+        for a in values {
+            let mut g = *prev;
+            g[3] = a;
+            if let Ok(q) = w.solve(target, &g, Closure::HeldAnkle, guard) {
+                if clear(&q) {
+                    return Ok(q);
+                }
+            }
+        }
+        first
     }
 
     fn duration_for(&self, joint_delta: f64, body_delta: f64) -> f64 {
@@ -95,10 +148,21 @@ impl<'a> Planner<'a> {
             let tl = dur * k as f64 / n as f64;
             let (s, _, _) = time_law(tl / dur);
             let pose = from.lerp(&to, s);
-            q = self.stance_ik(&pose, &q, p.joint_limit_guard_rad).map_err(|e| GaitError::NoSafeMove {
-                phase,
-                what: format!("{description}: {e}"),
-            })?;
+            // Warm start from the previous sample; if the solver stalls, from the blend of
+            // the two ends' solutions.
+            let mut blend = self.state.q;
+            for i in 0..4 {
+                for j in 0..4 {
+                    blend[i][j] += s * (q_end[i][j] - self.state.q[i][j]);
+                }
+            }
+            q = match self.stance_ik(&pose, &q, p.joint_limit_guard_rad) {
+                Ok(v) => v,
+                Err(_) => self.stance_ik(&pose, &blend, p.joint_limit_guard_rad).map_err(|e| GaitError::NoSafeMove {
+                    phase,
+                    what: format!("{description}: {e}"),
+                })?,
+            };
             let frames = self.robot.frames(&q);
             let m = self.robot.margin_with(&pose, &frames, &self.state.stance, &self.step);
             if m < p.safety_margin_m {
@@ -127,16 +191,27 @@ impl<'a> Planner<'a> {
         })
     }
 
-    /// Swing knots in the world for leg `leg` from its tip now to `target`: lift straight up
-    /// to the clearance height, carry level to above the target, place.
-    fn swing_via(&self, leg: usize, target: &Point3<f64>) -> [Point3<f64>; 3] {
+    /// Swing knots in the world for leg `leg` from its tip now to `target`: lift off
+    /// straight up by the swing clearance (track attitude kept); back off from the riser
+    /// if the tip is in front of it and must pass over it, rising to the clearance height
+    /// above the highest ground under the swing; carry level to above the target; place.
+    fn swing_via(&self, leg: usize, target: &Point3<f64>) -> Vec<Point3<f64>> {
         let start = self.world_tips()[leg];
         let r = self.robot.roller_radius_m;
-        let top = self.step.ground_z(start.x).max(self.step.ground_z(target.x)).max(
-            if (start.x < self.step.riser_x_m) != (target.x < self.step.riser_x_m) { self.step.height_m } else { 0.0 },
-        );
-        let z = top + r + self.params.swing_clearance_m;
-        [Point3::new(start.x, start.y, z.max(start.z)), Point3::new(target.x, target.y, z.max(target.z)), *target]
+        let c = self.params.swing_clearance_m;
+        let crosses = (start.x < self.step.riser_x_m) != (target.x < self.step.riser_x_m);
+        let top = self.step.ground_z(start.x).max(self.step.ground_z(target.x)).max(if crosses { self.step.height_m } else { 0.0 });
+        let z = (top + r + c).max(start.z).max(target.z);
+        let mut via = vec![Point3::new(start.x, start.y, start.z + c)];
+        if crosses {
+            let x = start.x.min(self.step.riser_x_m - r - c);
+            via.push(Point3::new(x, start.y, z));
+        } else if z > start.z + c {
+            via.push(Point3::new(start.x, start.y, z));
+        }
+        via.push(Point3::new(target.x, target.y, z.max(target.z + c)));
+        via.push(*target);
+        via
     }
 
     /// Validate a swing of `leg` to world `target` from the current state.
@@ -145,18 +220,49 @@ impl<'a> Planner<'a> {
         let no = |what: String| GaitError::NoSafeMove { phase, what: format!("{description}: {what}") };
         let via = self.swing_via(leg, target);
         let inv = self.state.body.isometry().inverse();
-        let mut knots = vec![self.state.q[leg]];
+        // The Cartesian path through the via points, cut into pieces of at most
+        // SWING_PIECE_M so the joint-space quintics between knots stay close to it.
+        let mut points = Vec::new();
+        let mut last = self.world_tips()[leg];
         for v in &via {
-            let prev = *knots.last().unwrap();
-            let closure = self.state.closure(leg, self.state.body.pitch);
-            knots.push(self.robot.legs[leg].solve(&(inv * v), &prev, closure, p.joint_limit_guard_rad).map_err(|e| no(e.to_string()))?);
+            let n = ((v - last).norm() / SWING_PIECE_M).ceil().max(1.0) as usize;
+            for k in 1..=n {
+                points.push(last + (v - last) * (k as f64 / n as f64));
+            }
+            last = *v;
         }
-        let mut durations = Vec::new();
+        let mut knots = vec![self.state.q[leg]];
+        for (k, v) in points.iter().enumerate() {
+            let prev = *knots.last().unwrap();
+            let landing = k + 1 == points.len();
+            knots.push(self.solve_knot(leg, &(inv * v), &prev, &self.state.body, landing).map_err(|e| no(e.to_string()))?);
+        }
+        // Piece durations from the joint acceleration limit; knot rates by central
+        // differences (Catmull-Rom), at rest at lift-off and touchdown.
+        let durations: Vec<f64> = knots
+            .windows(2)
+            .map(|w| {
+                let d = (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max);
+                self.duration_for(d, 0.0).max(p.min_swing_segment_s)
+            })
+            .collect();
+        let n = knots.len();
+        let rate = |k: usize, j: usize| -> f64 {
+            if k == 0 || k == n - 1 {
+                0.0
+            } else {
+                (knots[k + 1][j] - knots[k - 1][j]) / (durations[k - 1] + durations[k])
+            }
+        };
         let mut trajectories = Vec::new();
-        for w in knots.windows(2) {
-            let d = (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max);
-            let dur = self.duration_for(d, 0.0).max(p.min_swing_segment_s);
-            let tr = [0, 1, 2, 3].map(|j| Quintic::new(JointState::at_rest(w[0][j]), JointState::at_rest(w[1][j]), dur));
+        for k in 0..n - 1 {
+            let tr = [0, 1, 2, 3].map(|j| {
+                Quintic::new(
+                    JointState { pos: knots[k][j], vel: rate(k, j), acc: 0.0 },
+                    JointState { pos: knots[k + 1][j], vel: rate(k + 1, j), acc: 0.0 },
+                    durations[k],
+                )
+            });
             let [a, b, c, e] = tr;
             trajectories.push([
                 a.map_err(GaitError::Trajectory)?,
@@ -164,7 +270,6 @@ impl<'a> Planner<'a> {
                 c.map_err(GaitError::Trajectory)?,
                 e.map_err(GaitError::Trajectory)?,
             ]);
-            durations.push(dur);
         }
         let mut stance = self.state.stance;
         stance[leg] = false;
@@ -175,7 +280,7 @@ impl<'a> Planner<'a> {
         for (d, tr) in durations.iter().zip(&trajectories) {
             let n = ((d / p.check_step_s).ceil() as usize).max(2);
             for k in 0..=n {
-                let tl = d * k as f64 / n as f64;
+                let tl = (d * k as f64 / n as f64).min(*d);
                 for j in 0..4 {
                     q[leg][j] = tr[j].at(tl).map_err(GaitError::Trajectory)?.pos;
                     let (lo, hi) = self.robot.legs[leg].limits[j];
@@ -224,9 +329,14 @@ impl<'a> Planner<'a> {
         let ny = if sideways { (p.max_body_shift_y_m / p.search_step_m / 2.0).round() as i64 } else { 0 };
         let np = if pitch_free { (p.max_body_pitch_rad / p.pitch_step_rad).round() as i64 } else { 0 };
         let via = self.swing_via(leg, target);
+        let tips = self.world_tips();
+        let z_nominal = tips.iter().map(|t| t.z).sum::<f64>() / 4.0 - self.robot.roller_radius_m + self.robot.home_body_height_m;
         let mut stance3 = self.state.stance;
         stance3[leg] = false;
         let mut out = Vec::new();
+        let debug = std::env::var_os("CRICKET_GAIT_DEBUG").is_some();
+        let mut why = [0usize; 4];
+        let mut best_margin = f64::NEG_INFINITY;
         for ip in -np..=np {
             let pitch = if pitch_free { ip as f64 * p.pitch_step_rad } else { c.pitch };
             if pitch.abs() > p.max_body_pitch_rad + 1e-12 && pitch_free {
@@ -241,12 +351,15 @@ impl<'a> Planner<'a> {
                             z: c.z + iz as f64 * step,
                             pitch,
                         };
-                        let Ok(q) = self.stance_ik(&pose, &self.state.q, p.joint_limit_guard_rad) else { continue };
+                        let Ok(q) = self.stance_ik(&pose, &self.state.q, p.joint_limit_guard_rad) else {
+                            why[0] += 1;
+                            continue;
+                        };
                         let inv = pose.isometry().inverse();
                         let mut prev = q[leg];
                         let mut ok = true;
-                        for v in &via {
-                            match self.robot.legs[leg].solve(&(inv * v), &prev, self.state.closure(leg, pose.pitch), p.joint_limit_guard_rad) {
+                        for (k, v) in via.iter().enumerate() {
+                            match self.solve_knot(leg, &(inv * v), &prev, &pose, k + 1 == via.len()) {
                                 Ok(s) => prev = s,
                                 Err(_) => {
                                     ok = false;
@@ -254,25 +367,33 @@ impl<'a> Planner<'a> {
                                 }
                             }
                         }
-                        if !ok {
-                            continue;
-                        }
                         let frames = self.robot.frames(&q);
                         let m = self.robot.margin_with(&pose, &frames, &stance3, &self.step);
+                        best_margin = best_margin.max(m);
+                        if !ok {
+                            why[1] += 1;
+                            continue;
+                        }
                         if m < p.safety_margin_m {
+                            why[2] += 1;
                             continue;
                         }
                         if self.robot.terrain_violation(&pose, &frames, &self.step, p.terrain_clearance_m, 1e-3).is_some() {
+                            why[3] += 1;
                             continue;
                         }
                         let cost = (pose.x - c.x).abs()
                             + (pose.y - c.y).abs()
                             + (pose.z - c.z).abs()
-                            + PITCH_COST_M_PER_RAD * (pose.pitch - c.pitch).abs();
+                            + PITCH_COST_M_PER_RAD * (pose.pitch - c.pitch).abs()
+                            + HEIGHT_COST * (pose.z - z_nominal).abs();
                         out.push((cost, m, pose));
                     }
                 }
             }
+        }
+        if debug {
+            eprintln!("  search (sideways {sideways}, pitch free {pitch_free}): {} ok; rejected: stance IK {}, swing IK {}, margin {}, terrain {}; best margin {best_margin:.4}", out.len(), why[0], why[1], why[2], why[3]);
         }
         out
     }
@@ -304,6 +425,9 @@ impl<'a> Planner<'a> {
                     match self.try_body_move(phase, format!("body before {description}"), pose) {
                         Ok(s) => Some(s),
                         Err(e) => {
+                            if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+                                eprintln!("  candidate {pose:?} cost {cost:.3}: {e}");
+                            }
                             last_err = Some(e);
                             continue;
                         }
@@ -328,11 +452,27 @@ impl<'a> Planner<'a> {
                         return Ok(());
                     }
                     Err(e) => {
+                        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+                            eprintln!("  candidate {pose:?} cost {cost:.3} swing: {e}");
+                        }
                         (self.state, self.t) = saved;
                         last_err = Some(e);
                     }
                 }
             }
+        }
+        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+            let tips = self.world_tips();
+            eprintln!("gait debug: phase {phase} {description} failed at body {:?}", self.state.body);
+            for (i, t) in tips.iter().enumerate() {
+                eprintln!("  {} tip ({:.3}, {:.3}, {:.3}) q {:?} level {}", self.robot.legs[i].leg, t.x, t.y, t.z, self.state.q[i], self.state.level[i]);
+            }
+            let mut counts = std::collections::BTreeMap::new();
+            for pitch_free in [false, true] {
+                let n = self.candidates(leg, &target, sideways, pitch_free).len();
+                counts.insert(pitch_free, n);
+            }
+            eprintln!("  candidates (pitch held, pitch free): {counts:?}");
         }
         Err(last_err.unwrap_or(GaitError::NoSafeMove {
             phase,
@@ -341,6 +481,12 @@ impl<'a> Planner<'a> {
                 self.params.safety_margin_m
             ),
         }))
+    }
+
+    /// The plan of the moves built so far.
+    pub fn into_plan(self, gait: super::plan::GaitKind, rear_start_s: f64) -> super::plan::Plan {
+        let min_margin = self.segments.iter().map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
+        super::plan::Plan { gait, step: self.step, segments: self.segments, duration_s: self.t, min_margin_m: min_margin, rear_start_s }
     }
 
     /// Final body move: level, centred over the four tips, at the home height above the

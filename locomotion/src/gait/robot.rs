@@ -14,7 +14,7 @@ use super::leg::{Closure, LegAngles, LegFrames, WalkingLeg};
 use crate::stability::stability_margin;
 use super::terrain::Step;
 
-/// An ankle-end roller this close to the terrain [m] counts as a support contact.
+/// An end roller this close to the terrain [m] counts as a support contact.
 const ANKLE_CONTACT_TOL_M: f64 = 1e-3;
 
 /// Body pose in the world [m, rad]: position of the body frame origin, and pitch about the
@@ -175,16 +175,19 @@ impl GaitRobot {
         self.margin_with(&s.body, &frames, &s.stance, step)
     }
 
-    /// Stability margin with the support polygon of the standing legs' contacts: each
-    /// standing tip, and its ankle-end roller too where that also rests on the terrain (a
-    /// level track on flat ground stands on its whole length) [m].
+    /// Stability margin with the support polygon of the standing legs' contacts: each end
+    /// roller (tip, ankle) of a standing track that rests on the terrain (a level track on
+    /// flat ground stands on its whole length; one overhanging a step edge on the roller
+    /// over the top) [m].
     pub fn margin_with(&self, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step) -> f64 {
         let t = body.isometry();
         let r = self.roller_radius_m;
         let mut feet: Vec<Point3<f64>> = Vec::with_capacity(8);
         for i in (0..4).filter(|&i| stance[i]) {
             let p = t * frames[i].tip;
-            feet.push(p);
+            if (step.distance(p.x, p.z) - r).abs() < ANKLE_CONTACT_TOL_M {
+                feet.push(p);
+            }
             let a = t * frames[i].ankle();
             if (step.distance(a.x, a.z) - r).abs() < ANKLE_CONTACT_TOL_M {
                 feet.push(a);
