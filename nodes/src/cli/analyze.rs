@@ -233,7 +233,8 @@ fn run_map(a: MapArgs) -> CliResult {
         let _ = writeln!(csv, "{h},{t},{},{}", e.as_ref().map(|v| v.to_string()).unwrap_or_default(), e.as_ref().err().cloned().unwrap_or_default());
     }
     write(&a.out.join("walking_time_sweep.csv"), &csv)?;
-    let plots = map_plots(&map, &walk_sweep, &a.out)?;
+    let mut plots = map_plots(&map, &walk_sweep, &a.out)?;
+    plots.push(decision_plot(&rp, &wm, &map, &a.out)?);
     let failed = map.points.iter().filter(|p| p.rolling.is_err()).count();
     let cheaper = map.points.iter().filter(|p| p.walking_cheaper() == Some(true)).count();
     let lowest_walking_cheaper = map.points.iter().filter(|p| p.walking_cheaper() == Some(true)).map(|p| p.height).fold(f64::INFINITY, f64::min);
@@ -415,6 +416,30 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
     }
     save_line("rolling_vs_walking_energy.png", lp)?;
     Ok(files)
+}
+
+/// Fig. 6-9 at work: for the highest step at the fastest speed, the measured rolling energy
+/// over time against the walking prediction used as threshold, and when the rule switches.
+fn decision_plot(rp: &RollingParams, wm: &WalkingModel, map: &EnergyMap, out: &Path) -> Result<String, CliError> {
+    let name = "fig6-9_tentative_decision.png";
+    let (ih, iv) = (map.heights.len() - 1, map.speeds.len() - 1);
+    let (h, v) = (map.heights[ih], map.speeds[iv]);
+    let run = rolling::simulate(rp, h, v, true)?;
+    let walk = wm.simulate(h, run.time, false)?;
+    let threshold = locomotion::decision::Threshold::from_walking_prediction(walk.energy)?;
+    let e: Vec<_> = run.trajectory.iter().map(|s| (s.t, s.energy)).collect();
+    let mut lp = LinePlot::new(
+        format!("Tentative decision (Fig. 6-9): h = {h:.3} m, desired speed {v:.1} m/s"),
+        "time since the negotiation began [s]",
+        "energy [J]",
+    )
+    .with(Series::line("measured rolling energy E_r", e))
+    .with(Series::line(format!("threshold T_t = predicted walking energy E_w = {:.0} J", walk.energy), vec![(0.0, walk.energy), (run.time, walk.energy)]).mark(Mark::Dashed));
+    if let Some(ts) = locomotion::decision::switch_time(run.trajectory.iter().map(|s| (s.t, s.energy)), threshold) {
+        lp = lp.with(Series::points(format!("E_r > T_t: switch to walking at {ts:.3} s"), vec![(ts, walk.energy)]).color(6));
+    }
+    line_plot(out.join(name), &lp)?;
+    Ok(name.to_string())
 }
 
 #[cfg(test)]
