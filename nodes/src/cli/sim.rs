@@ -29,13 +29,16 @@ enum Cmd {
         /// One JSON object per step height.
         #[arg(long)]
         json: bool,
+        /// Step heights in track heights h_t, comma separated (default: sim.study).
+        #[arg(long, value_delimiter = ',')]
+        heights: Vec<f64>,
     },
 }
 
 pub fn run(args: Args) -> CliResult {
     match args.command {
         Cmd::Bench { json, steps } => bench(json, steps),
-        Cmd::RollingStudy { json } => study(json),
+        Cmd::RollingStudy { json, heights } => study(json, heights),
     }
 }
 
@@ -60,16 +63,20 @@ fn bench(json: bool, steps: u64) -> CliResult {
     Ok(())
 }
 
-fn study(json: bool) -> CliResult {
+fn study(json: bool, heights: Vec<f64>) -> CliResult {
     let spec = sim::load::default_spec_with(Default::default())?;
     let h_t = sim::load::track_height_m()?;
     let s = &spec.sim.study;
+    if heights.iter().any(|h| !h.is_finite() || *h < 0.0) {
+        return Err(super::CliError(format!("--heights {heights:?}: need finite values >= 0")));
+    }
+    let heights = if heights.is_empty() { s.heights_in_track_heights.clone() } else { heights };
     if !json {
         println!("rolling in the home configuration at {} m/s, h_t = {} m, timeout {} s", s.speed_m_s, h_t, s.timeout_s);
         println!("| step | height [m] | climbed | negotiation time [s] | E_Rw [J] | E_Rr [J] | total drawn [J] (legs / tracks) |");
         println!("|---|---|---|---|---|---|---|");
     }
-    for k in &s.heights_in_track_heights {
+    for k in &heights {
         let r = sim::scenario::rolling_run(&sim::scenario::RollingRun {
             step_height_m: k * h_t,
             speed_m_s: s.speed_m_s,
