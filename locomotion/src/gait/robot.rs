@@ -159,7 +159,11 @@ impl GaitRobot {
 
     /// Whole-robot centre of mass in the world [m] (body + every leg link of the URDF).
     pub fn center_of_mass(&self, body: &BodyPose, frames: &[LegFrames; 4]) -> Point3<f64> {
-        let t = body.isometry();
+        self.center_of_mass_iso(&body.isometry(), frames)
+    }
+
+    /// Same, for any body pose (roll and yaw included).
+    pub fn center_of_mass_iso(&self, t: &Isometry3<f64>, frames: &[LegFrames; 4]) -> Point3<f64> {
         let mut c = self.body_mass * self.body_com;
         for (leg, f) in self.legs.iter().zip(frames) {
             for (k, link) in leg.chain().links.iter().enumerate() {

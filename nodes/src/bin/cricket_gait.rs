@@ -1,0 +1,214 @@
+//! Gait node (thesis chapter 8, issue 6): plans and walks one climbing-gait cycle when asked.
+//!
+//! Topics (relative names, remappable with `-r`):
+//! - in  `gait_command` (cricket_msgs/msg/GaitCommand, reliable): START a gait (which, for
+//!   which step) or ABORT;
+//! - in  `joint_states` (sensor_msgs/msg/JointState, reliable): the measured joints; while a
+//!   gait runs every message is answered with one `joint_targets` (lockstep-friendly);
+//! - in  `odom` (nav_msgs/msg/Odometry, reliable): the body pose;
+//! - in  `step_description` (cricket_msgs/msg/StepDescription, latched): the step;
+//! - out `joint_targets` (trajectory_msgs/msg/JointTrajectory, reliable): the 16 leg joints'
+//!   positions, rates and accelerations of the plan now;
+//! - out `cmd_vel` (geometry_msgs/msg/Twist, reliable): belt speed 0 while walking (the
+//!   tracks stand still in stance);
+//! - out `gait_status` (cricket_msgs/msg/GaitStatus, reliable): gait, state, phase,
+//!   progress, stability margin now (measured: joints + odometry) and smallest so far.
+//!
+//! On START the whole gait is planned from the measured state before anything moves
+//! (`locomotion::gait`): a plan that cannot be made (step too high for the legs, no body
+//! pose keeping the safety margin, bad start) is reported FAILED with the reason and the
+//! robot does not move. A measured margin below zero while walking stops the gait (FAILED).
+//!
+//! Parameters: `gait_params_file` (empty: `params/gait.yaml`), `urdf_path` (empty:
+//! `urdf/cricket.urdf`).
+use std::collections::HashMap;
+use std::path::Path;
+
+use cricket_msgs::builtin_interfaces::Duration as RosDuration;
+use cricket_msgs::cricket::{GaitCommand, GaitStatus, LocomotionMode, StepDescription};
+use cricket_msgs::geometry_msgs::Twist;
+use cricket_msgs::nav_msgs::Odometry;
+use cricket_msgs::sensor_msgs::JointState;
+use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
+use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
+use locomotion::gait::control::{self, Measured};
+use locomotion::gait::{GaitKind, GaitParams, GaitRobot, Plan, Step, plan_rear_body, plan_whole_body};
+use locomotion::params::ParamValue;
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+
+fn main() -> std::process::ExitCode {
+    ros::run(gait_node)
+}
+
+struct Running {
+    plan: Plan,
+    t0: f64,
+    min_margin: f64,
+}
+
+fn pose_of(o: &Odometry) -> Isometry3<f64> {
+    let p = &o.pose.pose.position;
+    let q = &o.pose.pose.orientation;
+    Isometry3::from_parts(Translation3::new(p.x, p.y, p.z), UnitQuaternion::from_quaternion(Quaternion::new(q.w, q.x, q.y, q.z)))
+}
+
+fn gait_code(g: GaitKind) -> u8 {
+    match g {
+        GaitKind::WholeBody => LocomotionMode::GAIT_WHOLE_BODY,
+        GaitKind::RearBody => LocomotionMode::GAIT_REAR_BODY,
+    }
+}
+
+async fn gait_node() -> Result<(), RosError> {
+    let mut node = RosNode::start(NodeSpec {
+        name: "cricket_gait",
+        default_param_files: &[],
+        params: vec![
+            ParamDecl::string("gait_params_file", "gait parameter file (empty: params/gait.yaml)")
+                .default(ParamValue::String(String::new())),
+            ParamDecl::string("urdf_path", "robot URDF (empty: urdf/cricket.urdf)").default(ParamValue::String(String::new())),
+        ],
+    })?;
+    let file = node.params().string("gait_params_file")?;
+    let params = if file.is_empty() {
+        GaitParams::load_default()
+    } else {
+        locomotion::params::ParamSet::from_file(Path::new(&file), &node.fqn())
+            .map_err(locomotion::gait::GaitError::Param)
+            .and_then(|s| s.section::<GaitParams>("gait").map_err(locomotion::gait::GaitError::Param))
+            .and_then(|p| p.validate().map(|_| p))
+    }
+    .map_err(|e| RosError::Param(e.to_string()))?;
+    let urdf = node.params().string("urdf_path")?;
+    let robot = if urdf.is_empty() { GaitRobot::load_default() } else { GaitRobot::from_urdf_file(Path::new(&urdf)) }
+        .map_err(|e| RosError::Param(e.to_string()))?;
+    let names = control::joint_names(&robot);
+
+    let commands = node.subscription::<GaitCommand>("gait_command", qos::reliable())?;
+    let joints_sub = node.subscription::<JointState>("joint_states", qos::reliable())?;
+    let odom_sub = node.subscription::<Odometry>("odom", qos::reliable())?;
+    let step_sub = node.subscription::<StepDescription>("step_description", qos::latched())?;
+    let targets_pub = node.publisher::<JointTrajectory>("joint_targets", qos::reliable())?;
+    let cmd_pub = node.publisher::<Twist>("cmd_vel", qos::reliable())?;
+    let status_pub = node.publisher::<GaitStatus>("gait_status", qos::reliable())?;
+    let log = node.log().clone();
+
+    let mut joints: HashMap<String, f64> = HashMap::new();
+    let mut body: Option<Isometry3<f64>> = None;
+    let mut step_msg: Option<StepDescription> = None;
+    let mut running: Option<(Running, GaitKind)> = None;
+    let status = |gait: u8, state: u8, phase: &str, progress: f64, m: f64, min: f64, message: String| GaitStatus {
+        header: node.header("base_link"),
+        gait,
+        state,
+        phase: phase.into(),
+        progress,
+        stability_margin_m: m,
+        min_stability_margin_m: min,
+        message,
+    };
+    status_pub.publish(status(LocomotionMode::GAIT_NONE, GaitStatus::STATE_IDLE, "", 0.0, 0.0, 0.0, String::new()));
+    loop {
+        tokio::select! {
+            _ = node.shutdown_requested() => break,
+            s = step_sub.recv() => step_msg = Some(s),
+            o = odom_sub.recv() => body = Some(pose_of(&o)),
+            c = commands.recv() => {
+                if c.command == GaitCommand::ABORT {
+                    if let Some((r, g)) = running.take() {
+                        status_pub.publish(status(gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, "aborted".into()));
+                    }
+                    continue;
+                }
+                let kind = match c.gait {
+                    LocomotionMode::GAIT_WHOLE_BODY => GaitKind::WholeBody,
+                    LocomotionMode::GAIT_REAR_BODY => GaitKind::RearBody,
+                    other => {
+                        status_pub.publish(status(other, GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, format!("unknown gait code {other}")));
+                        continue;
+                    }
+                };
+                let fail = |why: String| status(gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, why);
+                let Some(b) = body else {
+                    status_pub.publish(fail("no odometry yet".into()));
+                    continue;
+                };
+                let riser = match &step_msg {
+                    Some(s) if s.height_m > 0.0 => s.riser_x_m,
+                    _ => b.translation.vector.x + c.step_distance_m,
+                };
+                let planned = Step::new(c.step_height_m, riser).and_then(|step| {
+                    let start = control::measured_state(&robot, &Measured { joints: &joints, body: b })?;
+                    match kind {
+                        GaitKind::WholeBody => plan_whole_body(&robot, &params, start, step),
+                        GaitKind::RearBody => plan_rear_body(&robot, &params, start, step),
+                    }
+                });
+                match planned {
+                    Ok(plan) => {
+                        log.info(&format!(
+                            "{} gait planned for a {:.3} m step: {:.1} s, {} moves, planned min margin {:.3} m",
+                            kind.name(), plan.step.height_m, plan.duration_s, plan.segments.len(), plan.min_margin_m
+                        ));
+                        let mut t = Twist::default();
+                        t.linear.x = 0.0;
+                        cmd_pub.publish(t);
+                        running = Some((Running { plan, t0: node.clock().now().as_secs(), min_margin: f64::INFINITY }, kind));
+                    }
+                    Err(e) => {
+                        log.warn(&format!("{} gait refused: {e}", kind.name()));
+                        status_pub.publish(fail(e.to_string()));
+                    }
+                }
+            }
+            js = joints_sub.recv() => {
+                for (i, n) in js.name.iter().enumerate() {
+                    if let Some(p) = js.position.get(i) {
+                        joints.insert(n.clone(), *p);
+                    }
+                }
+                let Some((r, kind)) = running.as_mut() else { continue };
+                let kind = *kind;
+                let t = node.clock().now().as_secs() - r.t0;
+                let sample = match control::sample(&r.plan, &robot, t) {
+                    Ok(s) => s,
+                    Err(e) => {
+                        status_pub.publish(status(gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
+                        running = None;
+                        continue;
+                    }
+                };
+                let (pos, vel, acc) = control::targets(&sample);
+                targets_pub.publish(JointTrajectory {
+                    header: node.header("base_link"),
+                    joint_names: names.clone(),
+                    points: vec![JointTrajectoryPoint {
+                        positions: pos,
+                        velocities: vel,
+                        accelerations: acc,
+                        effort: vec![],
+                        time_from_start: RosDuration::default(),
+                    }],
+                });
+                let margin = match body {
+                    Some(b) => control::measured_margin(&robot, &Measured { joints: &joints, body: b }, &sample.stance, &r.plan.step)
+                        .unwrap_or(f64::NEG_INFINITY),
+                    None => f64::NEG_INFINITY,
+                };
+                r.min_margin = r.min_margin.min(margin);
+                let (state, message) = if margin < 0.0 {
+                    (GaitStatus::STATE_FAILED, format!("measured stability margin {margin:.3} m < 0 in phase {}: stopped", sample.phase))
+                } else if t >= r.plan.duration_s {
+                    (GaitStatus::STATE_DONE, String::new())
+                } else {
+                    (GaitStatus::STATE_RUNNING, String::new())
+                };
+                status_pub.publish(status(gait_code(kind), state, sample.phase, sample.progress, margin, r.min_margin, message));
+                if state != GaitStatus::STATE_RUNNING {
+                    running = None;
+                }
+            }
+        }
+    }
+    Ok(())
+}
