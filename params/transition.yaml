@@ -3,6 +3,12 @@
 # not here: they are measured walking energies and live in params/thresholds.yaml.
 /**:
   ros__parameters:
+    # Wall-clock period [s] after which the node repeats its track command if it has sent
+    # none (it answers every odometry message otherwise). It gets a lockstep sim going
+    # when its first state was published before the node had matched (that message is
+    # lost; the sim would wait its lockstep_wait_s), and keeps a real-time sim's watchdog
+    # fed. 50 ms: 5 control periods of the sim (params/sim.yaml, 10 ms).
+    cmd_keepalive_s: 0.05
     transition:
       # Switching on. `cricket negotiate --no-transition` sets it false: rolling only, the
       # comparison runs of Fig. 9-6..9-8.

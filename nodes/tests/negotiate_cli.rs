@@ -77,7 +77,12 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
     };
     script("cricket_sim", "exec sleep 60");
     script("cricket_energy_monitor", "exec sleep 60");
-    script("cricket_gait", "sleep 2; echo 'gait: joint limit table corrupt' >&2; exit 9");
+    // Dies once the sim runs (negotiate starts the sim last, after the first mode).
+    let sim_pid = dir.join("cricket_sim.pid");
+    script(
+        "cricket_gait",
+        &format!("while [ ! -f {} ]; do sleep 0.05; done; sleep 0.5; echo 'gait: joint limit table corrupt' >&2; exit 9", sim_pid.display()),
+    );
     std::os::unix::fs::symlink(Path::new(env!("CARGO_BIN_EXE_cricket_transition")), nodes.join("cricket_transition")).unwrap();
     let out = cricket()
         .args(["negotiate", "--step-height", "2ht", "--json", "--thresholds"])
@@ -139,11 +144,11 @@ fn ctrl_c_stops_every_node() {
         .unwrap();
     // Wait until the stand-ins run, then interrupt as a terminal would.
     let t0 = std::time::Instant::now();
-    while !dir.join("cricket_gait.pid").exists() {
+    while !dir.join("cricket_sim.pid").exists() {
         assert!(t0.elapsed() < Duration::from_secs(10));
         std::thread::sleep(Duration::from_millis(20));
     }
-    std::thread::sleep(Duration::from_millis(1000));
+    std::thread::sleep(Duration::from_millis(300));
     unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) };
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);

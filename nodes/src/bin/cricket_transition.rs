@@ -12,8 +12,9 @@
 //!   with the reason and the numbers behind it;
 //! - out `cmd_vel` (geometry_msgs/msg/Twist, reliable): `linear.x` the track (belt) speed
 //!   [m/s] while rolling, preparing or stopped (0), sent on every odometry message (one
-//!   answer per control period, for the sim's lockstep) and on every switch; nothing while
-//!   walking (the gait node drives the tracks then);
+//!   answer per control period, for the sim's lockstep), on every switch, and again after
+//!   `cmd_keepalive_s` of wall time without one; nothing while walking (the gait node
+//!   drives the tracks then);
 //! - out `gait_command` (cricket_msgs/msg/GaitCommand, reliable): START one gait cycle.
 //!
 //! Parameters: `params/transition.yaml` (section `transition`), `thresholds_file` (empty:
@@ -78,6 +79,8 @@ async fn transition() -> Result<(), RosError> {
             ParamDecl::string("transition.confirmation.kind", "confirmation window: off, time or distance"),
             d("transition.confirmation.duration_s", "time confirmation window [s]"),
             d("transition.confirmation.distance_m", "distance confirmation window [m]"),
+            ParamDecl::double("cmd_keepalive_s", "repeat the track command after this wall time without one [s]")
+                .range(1e-3, 60.0),
             ParamDecl::string("thresholds_file", "threshold table (empty: params/thresholds.yaml)")
                 .default(ParamValue::String(String::new())),
         ],
@@ -116,9 +119,16 @@ async fn transition() -> Result<(), RosError> {
         }
     };
     send_speed(&machine);
+    let keepalive = std::time::Duration::from_secs_f64(node.params().double("cmd_keepalive_s")?);
+    let mut last_cmd = std::time::Instant::now();
     loop {
         let input = tokio::select! {
             _ = node.shutdown_requested() => break,
+            _ = tokio::time::sleep_until((last_cmd + keepalive).into()) => {
+                send_speed(&machine);
+                last_cmd = std::time::Instant::now();
+                continue;
+            }
             e = energy.recv() => Input::Energy(EnergySample {
                 whole_open: e.whole_window_open,
                 e_rw_j: e.whole_energy_j,
@@ -169,6 +179,7 @@ async fn transition() -> Result<(), RosError> {
         }
         if is_odom || out.report.is_some() {
             send_speed(&machine);
+            last_cmd = std::time::Instant::now();
         }
     }
     // Leave the robot still.

@@ -402,21 +402,28 @@ fn node_args(extra: &[String], more: &[String]) -> Vec<String> {
     v
 }
 
-/// Start the graph: the recorder (if any) first, then sim, energy monitor, gait, transition.
-fn start_graph(
-    sup: &mut Supervisor,
-    s: &Setup,
-    no_transition: bool,
-    domain: u16,
-    record: Option<&Path>,
-    sim_extra: &[String],
-) -> Result<(), CliError> {
+/// Where the node binaries are: beside `cricket` (one cargo target directory), or in
+/// `CRICKET_NODE_DIR` (an install prefix, or stand-in nodes in tests).
+fn node_dir() -> Result<(PathBuf, PathBuf), CliError> {
     let exe = std::env::current_exe().map_err(|e| CliError(format!("cannot find the cricket binary: {e}")))?;
-    // The node binaries sit beside `cricket` (one cargo target directory); `CRICKET_NODE_DIR`
-    // points elsewhere (an install prefix, or stand-in nodes in tests).
     let dir = std::env::var_os("CRICKET_NODE_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| exe.parent().map(Path::to_path_buf).unwrap_or_default());
+    Ok((exe, dir))
+}
+
+/// Start the sim (last: the controllers and this command's listener are up by then, so
+/// its first lockstep period is answered and no early event is missed).
+fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String]) -> Result<(), CliError> {
+    let (_, dir) = node_dir()?;
+    let env = [("ROS_DOMAIN_ID", domain.to_string())];
+    let height = format!("sim.step.height_m:={}", s.height_m);
+    sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &["-p".into(), height]), &env)
+}
+
+/// Start the recorder (if any), energy monitor, gait and transition nodes.
+fn start_graph(sup: &mut Supervisor, s: &Setup, no_transition: bool, domain: u16, record: Option<&Path>) -> Result<(), CliError> {
+    let (exe, dir) = node_dir()?;
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
     if let Some(bag) = record {
         // On the sim's time line, like every node of the graph.
@@ -431,8 +438,6 @@ fn start_graph(
         sup.spawn("bag_recorder", &exe, &args, &env)?;
     }
     let p = &s.params;
-    let height = format!("sim.step.height_m:={}", s.height_m);
-    sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &["-p".into(), height]), &env)?;
     sup.spawn("cricket_energy_monitor", &dir.join("cricket_energy_monitor"), &node_args(&p.energy_monitor_args, &[]), &env)?;
     sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &[]), &env)?;
     let mut tr = vec!["-p".to_string(), format!("thresholds_file:={}", s.table_path.display())];
@@ -444,7 +449,12 @@ fn start_graph(
 }
 
 /// Watch the graph until the negotiation ends; returns the outcome and what was seen.
-async fn watch(sup: &mut Supervisor, p: &NegotiateParams, run_to_end: bool) -> Result<(Outcome, Observed), CliError> {
+async fn watch(
+    sup: &mut Supervisor,
+    p: &NegotiateParams,
+    run_to_end: bool,
+    mut sim_start: impl FnMut(&mut Supervisor) -> Result<(), CliError>,
+) -> Result<(Outcome, Observed), CliError> {
     let argv: Vec<String> = ["cricket_negotiate", "--ros-args", "-p", "use_sim_time:=true"].iter().map(|s| s.to_string()).collect();
     let spec = NodeSpec { name: "cricket_negotiate", default_param_files: &[], params: vec![] };
     let mut node = RosNode::start_with_args(spec, &argv)?;
@@ -463,7 +473,10 @@ async fn watch(sup: &mut Supervisor, p: &NegotiateParams, run_to_end: bool) -> R
             _ = node.shutdown_requested() => break Outcome::Interrupted,
             c = clock.recv() => seen.sim_time_s = c.clock.as_secs(),
             m = modes.recv() => {
-                first_mode = true;
+                if !first_mode {
+                    first_mode = true;
+                    sim_start(sup)?;
+                }
                 let t = m.header.stamp.as_secs();
                 if m.mode == LocomotionMode::PREPARING && seen.trigger.is_none() {
                     seen.trigger = Some(trigger_of(&m));
@@ -599,9 +612,9 @@ pub fn run(a: Args) -> CliResult {
     let log_dir = std::env::temp_dir().join(format!("cricket-negotiate-{}", std::process::id()));
     let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;
     let wall = Instant::now();
-    start_graph(&mut sup, &s, a.no_transition, domain, a.record.as_deref(), &s.params.sim_args)?;
+    start_graph(&mut sup, &s, a.no_transition, domain, a.record.as_deref())?;
     let rt = runtime()?;
-    let result = rt.block_on(watch(&mut sup, &s.params, true));
+    let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| start_sim(sup, &s, domain, &s.params.sim_args)));
     // Stop the nodes first (the recorder last, so it gets everything), then report.
     for n in ["cricket_transition", "cricket_gait", "cricket_sim", "cricket_energy_monitor"] {
         sup.stop(n);
@@ -672,13 +685,13 @@ pub fn launch(a: LaunchArgs) -> CliResult {
     let mut sup = Supervisor::new(log_dir.clone(), Duration::from_secs_f64(s.params.stop_grace_s))?;
     // Real time: the sim's own default mode (no lockstep argument).
     let sim_extra: Vec<String> = vec![];
-    start_graph(&mut sup, &s, a.no_transition, domain, None, &sim_extra)?;
+    start_graph(&mut sup, &s, a.no_transition, domain, None)?;
     eprintln!(
         "cricket launch: sim, energy monitor, gait and transition running on ROS_DOMAIN_ID={domain} (logs in {}); Ctrl-C stops them",
         log_dir.display()
     );
     let rt = runtime()?;
-    let result = rt.block_on(watch(&mut sup, &s.params, false));
+    let result = rt.block_on(watch(&mut sup, &s.params, false, |sup| start_sim(sup, &s, domain, &sim_extra)));
     sup.stop_all();
     rt.shutdown_timeout(Duration::from_millis(200));
     let (outcome, _) = result?;
