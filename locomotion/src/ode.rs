@@ -162,9 +162,8 @@ impl Dense {
     fn eval(&self, t: f64, out: &mut [f64]) {
         let s = (t - self.t0) / self.h;
         let s1 = 1.0 - s;
-        for i in 0..out.len() {
-            out[i] = self.r[0][i]
-                + s * (self.r[1][i] + s1 * (self.r[2][i] + s * (self.r[3][i] + s1 * self.r[4][i])));
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.r[0][i] + s * (self.r[1][i] + s1 * (self.r[2][i] + s * (self.r[3][i] + s1 * self.r[4][i])));
         }
     }
 }
@@ -173,6 +172,8 @@ impl Dense {
 /// in its direction. `observe(t, y)` is called at the start and after every accepted step (and
 /// at the event), e.g. to record a trajectory. An event whose function is exactly zero at `t0`
 /// does not fire at `t0` (so a caller can restart right on the event it stopped at).
+// Negated comparisons are on purpose: they reject NaN options too.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn integrate<S: OdeSystem + ?Sized>(
     sys: &S,
     t0: f64,

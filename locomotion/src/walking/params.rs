@@ -80,7 +80,7 @@ impl WalkingParams {
         if !(self.gravity_m_per_s2.is_finite() && self.gravity_m_per_s2 > 0.0) {
             return Err(WalkingError::BadParam { field: "gravity_m_per_s2", value: self.gravity_m_per_s2, why: "must be > 0" });
         }
-        if self.samples_per_segment < 2 || self.samples_per_segment % 2 != 0 {
+        if self.samples_per_segment < 2 || !self.samples_per_segment.is_multiple_of(2) {
             return Err(WalkingError::BadParam {
                 field: "samples_per_segment",
                 value: self.samples_per_segment as f64,
