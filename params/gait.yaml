@@ -78,3 +78,15 @@
       # gait starts (thesis Fig. 8-3: "starts right in the front of the negotiating step").
       # Used by `cricket calibrate` to place the robot; the gait node uses the measured gap.
       start_gap_m: 0.01
+      # Calibration (`cricket calibrate`) only. The robot spawns at the sim's step distance;
+      # it first rolls in the home configuration at this belt speed [m/s] until its front
+      # tip rollers are `start_gap_m` before the riser (slow, so it stops where asked), then
+      # stands still this long [s] for the contacts to settle before the gait is planned
+      # from the measured state.
+      calibration_approach_speed_m_per_s: 0.1
+      calibration_settle_s: 0.5
+      # After the plan's last move the run goes on this long [s] with the last targets held
+      # before "all four tracks on the step top" is checked (the PD loops settle).
+      calibration_hold_s: 1.0
+      # Give up a run after this much sim time [s] beyond the plan's duration.
+      calibration_timeout_s: 60.0

@@ -34,6 +34,10 @@ pub struct GaitParams {
     pub check_step_s: f64,
     pub joint_limit_guard_rad: f64,
     pub start_gap_m: f64,
+    pub calibration_approach_speed_m_per_s: f64,
+    pub calibration_settle_s: f64,
+    pub calibration_hold_s: f64,
+    pub calibration_timeout_s: f64,
 }
 
 impl GaitParams {
@@ -62,6 +66,8 @@ impl GaitParams {
             ("pitch_step_rad", self.pitch_step_rad),
             ("search_step_m", self.search_step_m),
             ("check_step_s", self.check_step_s),
+            ("calibration_approach_speed_m_per_s", self.calibration_approach_speed_m_per_s),
+            ("calibration_timeout_s", self.calibration_timeout_s),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
@@ -82,6 +88,8 @@ impl GaitParams {
             ("sideways_shift_min_height_m", self.sideways_shift_min_height_m),
             ("joint_limit_guard_rad", self.joint_limit_guard_rad),
             ("start_gap_m", self.start_gap_m),
+            ("calibration_settle_s", self.calibration_settle_s),
+            ("calibration_hold_s", self.calibration_hold_s),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 
 pub mod analyze;
 pub mod bag;
+pub mod calibrate;
 pub mod dynamics;
 pub mod kinematics;
 pub mod model;
@@ -43,6 +44,9 @@ enum Command {
     Dynamics(dynamics::Args),
     /// The simulated world without ROS: bench (speed, memory) and the rolling study.
     Sim(sim::Args),
+    /// Measure the climbing gaits' walking energy over step heights in the sim and write
+    /// the threshold table (params/thresholds.yaml).
+    Calibrate(calibrate::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -69,6 +73,7 @@ pub fn main() -> ExitCode {
         Command::Model(a) => model::run(a),
         Command::Dynamics(a) => dynamics::run(a),
         Command::Sim(a) => sim::run(a),
+        Command::Calibrate(a) => calibrate::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,256 @@
+//! `cricket calibrate`: the thresholds of the transition rule (thesis 9.3-9.4) measured in the
+//! sim. For each step height of a grid (default h_t to 4 h_t in quarter steps, h_t the track
+//! height), in its own ROS-free world stepped in lockstep by this process (deterministic):
+//! roll up to the step, plan the whole-body climbing gait (`locomotion::gait`) from the
+//! measured state, drive the plan's joint targets with the same code the gait node uses
+//! (`locomotion::gait::control`), and read the drawn energy (eq. 6.3) the sim integrates
+//! with `locomotion::motor::drawn_power_from_measurement`, the formula the energy monitor
+//! uses. The rear-body energy is that of the same run from the start of phase 3 (the rear
+//! legs start to negotiate) to the end (thesis 9.1 / 9.3: the rear-body gait is the rear
+//! portion of the whole-body gait).
+//!
+//! Writes `params/thresholds.yaml` (format of `locomotion::thresholds`) only when every
+//! height succeeded; otherwise prints each height's outcome and fails with the first reason,
+//! writing nothing (no made-up numbers). Heights run in parallel worlds (`--jobs`, default 2
+//! = both cores); a progress bar counts them. With `--plot` a PNG of the two energy curves.
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use clap::Parser;
+use indicatif::{ProgressBar, ProgressStyle};
+use locomotion::gait::control::{self, Measured};
+use locomotion::gait::{GaitParams, GaitRobot, GaitState, Step, plan_whole_body};
+use locomotion::thresholds::{GaitEntry, ThresholdTable};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use serde::Serialize;
+
+use super::{CliError, CliResult};
+use crate::plot::{LinePlot, Mark, Series, line_plot};
+use crate::sim::World;
+use crate::sim::scenario::world_with_step;
+
+#[derive(Debug, Parser)]
+pub struct Args {
+    /// Step heights [m], comma separated (default: h_t to 4 h_t in quarter steps).
+    #[arg(long, value_delimiter = ',')]
+    pub heights: Option<Vec<f64>>,
+    /// Output threshold table.
+    #[arg(long, default_value = "params/thresholds.yaml")]
+    pub output: PathBuf,
+    /// PNG plot of the energies over height (not written when omitted).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Parallel worlds.
+    #[arg(long, default_value_t = 2)]
+    pub jobs: usize,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// What one height gave.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HeightResult {
+    pub height_m: f64,
+    pub ok: bool,
+    /// Why it failed (plan refused, tipped over, not on the top), or empty.
+    pub message: String,
+    pub whole_energy_j: f64,
+    pub whole_duration_s: f64,
+    pub rear_energy_j: f64,
+    pub rear_duration_s: f64,
+    /// Smallest stability margin measured from the sim state while walking [m].
+    pub min_margin_m: f64,
+    /// Smallest margin of the plan [m].
+    pub planned_min_margin_m: f64,
+    pub sim_time_s: f64,
+}
+
+fn measured(world: &World) -> (HashMap<String, f64>, Isometry3<f64>) {
+    let joints = world.joint_states().into_iter().map(|j| (j.name, j.position)).collect();
+    let b = world.body_state();
+    let [x, y, z] = b.position;
+    let [qx, qy, qz, qw] = b.orientation;
+    let iso = Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz)));
+    (joints, iso)
+}
+
+fn failed(h: f64, why: String, t: f64) -> HeightResult {
+    HeightResult {
+        height_m: h,
+        ok: false,
+        message: why,
+        whole_energy_j: 0.0,
+        whole_duration_s: 0.0,
+        rear_energy_j: 0.0,
+        rear_duration_s: 0.0,
+        min_margin_m: 0.0,
+        planned_min_margin_m: 0.0,
+        sim_time_s: t,
+    }
+}
+
+/// Run the whole-body gait for one height in a fresh world.
+pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<HeightResult, CliError> {
+    let mut w = world_with_step(h)?;
+    let dt = w.params().time_step_s;
+    let every = ((w.params().control_period_s / dt).round() as u64).max(1);
+    let (riser_x, height, _) = w.step_geometry();
+    let step = Step::new(height, riser_x)?;
+    let r = robot.roller_radius_m;
+    // Roll up to the start gap, then settle.
+    let front_limit = riser_x - r - params.start_gap_m;
+    let mut settle_until = None;
+    while settle_until.is_none_or(|t| w.time_s() < t) {
+        if w.steps() % every == 0 {
+            let (j, b) = measured(&w);
+            let s = control::measured_state(robot, &Measured { joints: &j, body: b })?;
+            let tips = robot.tips_world(&s);
+            let front = tips[0].x.max(tips[1].x);
+            w.hold_joints();
+            if settle_until.is_none() && front >= front_limit {
+                settle_until = Some(w.time_s() + params.calibration_settle_s);
+            }
+            w.set_belt_speed_all(if settle_until.is_some() { 0.0 } else { params.calibration_approach_speed_m_per_s })?;
+        }
+        w.step();
+        if w.time_s() > params.calibration_timeout_s {
+            return Ok(failed(h, "the approach did not reach the step".into(), w.time_s()));
+        }
+    }
+    let (j, b) = measured(&w);
+    let mut start: GaitState = control::measured_state(robot, &Measured { joints: &j, body: b })?;
+    start.level = [true; 4];
+    let plan = match plan_whole_body(robot, params, start, step) {
+        Ok(p) => p,
+        Err(e) => return Ok(failed(h, format!("plan refused: {e}"), w.time_s())),
+    };
+    let names = control::joint_names(robot);
+    let t0 = w.time_s();
+    let e0 = w.energy().drawn_j;
+    let mut e_rear = None;
+    let mut min_margin = f64::INFINITY;
+    let end = plan.duration_s + params.calibration_hold_s;
+    while w.time_s() - t0 < end {
+        let t = w.time_s() - t0;
+        if w.steps() % every == 0 {
+            let s = plan.sample(robot, t)?;
+            let (p, v, a) = control::targets(&s);
+            for (i, n) in names.iter().enumerate() {
+                let (vel, acc) = if t < plan.duration_s { (v[i], a[i]) } else { (0.0, 0.0) };
+                w.set_joint_target(n, crate::sim::JointTarget { position: p[i], velocity: vel, acceleration: acc })?;
+            }
+            w.set_belt_speed_all(0.0)?;
+            let (j, b) = measured(&w);
+            let m = control::measured_margin(robot, &Measured { joints: &j, body: b }, &s.stance, &step)?;
+            min_margin = min_margin.min(m);
+            if m < 0.0 {
+                return Ok(failed(h, format!("tipping: measured margin {m:.3} m in phase {} at {t:.2} s", s.phase), w.time_s()));
+            }
+            if e_rear.is_none() && t >= plan.rear_start_s {
+                e_rear = Some(w.energy().drawn_j);
+            }
+        }
+        w.step();
+    }
+    let e1 = w.energy().drawn_j;
+    // All four tracks on the step top: every tip on the top surface, within 2 cm.
+    let (j, b) = measured(&w);
+    let s = control::measured_state(robot, &Measured { joints: &j, body: b })?;
+    let tips = robot.tips_world(&s);
+    if let Some((i, p)) = tips.iter().enumerate().find(|(_, p)| p.x < riser_x || (p.z - (height + r)).abs() > 0.02) {
+        return Ok(failed(h, format!("track {i} did not end on the step top (tip at x {:.3}, z {:.3} m)", p.x, p.z), w.time_s()));
+    }
+    Ok(HeightResult {
+        height_m: h,
+        ok: true,
+        message: String::new(),
+        whole_energy_j: e1 - e0,
+        whole_duration_s: plan.duration_s,
+        rear_energy_j: e1 - e_rear.unwrap_or(e0),
+        rear_duration_s: plan.duration_s - plan.rear_start_s,
+        min_margin_m: min_margin,
+        planned_min_margin_m: plan.min_margin_m,
+        sim_time_s: w.time_s(),
+    })
+}
+
+pub fn run(a: Args) -> CliResult {
+    let robot = GaitRobot::load_default()?;
+    let params = GaitParams::load_default()?;
+    let ht = 2.0 * robot.roller_radius_m; // track height h_t (the track is a stadium of height 2 r)
+    let heights = a.heights.clone().unwrap_or_else(|| (4..=16).map(|k| ht * k as f64 / 4.0).collect());
+    if heights.is_empty() || heights.iter().any(|h| !(h.is_finite() && *h > 0.0)) {
+        return Err(CliError("--heights must be positive finite step heights in metres".into()));
+    }
+    let mut sorted = heights.clone();
+    sorted.sort_by(f64::total_cmp);
+    sorted.dedup();
+    if a.jobs == 0 {
+        return Err(CliError("--jobs must be at least 1".into()));
+    }
+    let bar = if a.quiet { ProgressBar::hidden() } else { ProgressBar::new(sorted.len() as u64) };
+    bar.set_style(
+        ProgressStyle::with_template("calibrating [{bar:40}] {pos}/{len} heights, {elapsed} elapsed, ~{eta} left")
+            .map_err(|e| CliError(e.to_string()))?
+            .progress_chars("=> "),
+    );
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<HeightResult, String>>>> = Mutex::new(vec![None; sorted.len()]);
+    std::thread::scope(|sc| {
+        for _ in 0..a.jobs.min(sorted.len()) {
+            sc.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    if i >= sorted.len() {
+                        break;
+                    }
+                    let r = run_height(&robot, &params, sorted[i]).map_err(|e| e.0);
+                    results.lock().expect("results lock")[i] = Some(r);
+                    bar.inc(1);
+                }
+            });
+        }
+    });
+    bar.finish_and_clear();
+    let results: Vec<HeightResult> = results
+        .into_inner()
+        .expect("results lock")
+        .into_iter()
+        .map(|r| r.expect("every height ran"))
+        .collect::<Result<_, _>>()
+        .map_err(CliError)?;
+    println!("{}", serde_json::to_string_pretty(&results)?);
+    if let Some(bad) = results.iter().find(|r| !r.ok) {
+        let n = results.iter().filter(|r| !r.ok).count();
+        return Err(CliError(format!(
+            "{n} of {} heights failed, nothing written; first: {:.3} m: {}",
+            results.len(),
+            bad.height_m,
+            bad.message
+        )));
+    }
+    let method = format!(
+        "cricket calibrate --heights {} (rapier sim, lockstep, whole-body gait of params/gait.yaml; rear-body = its phase 3 onwards; energy eq. 6.3)",
+        sorted.iter().map(|h| format!("{h}")).collect::<Vec<_>>().join(",")
+    );
+    let whole = results
+        .iter()
+        .map(|r| GaitEntry { energy_j: r.whole_energy_j, duration_s: r.whole_duration_s, min_margin_m: r.min_margin_m })
+        .collect();
+    let rear = results
+        .iter()
+        .map(|r| Some(GaitEntry { energy_j: r.rear_energy_j, duration_s: r.rear_duration_s, min_margin_m: r.min_margin_m }))
+        .collect();
+    let table = ThresholdTable::new(method, sorted.clone(), whole, rear, "cricket calibrate")?;
+    std::fs::write(&a.output, table.to_yaml("Written by `cricket calibrate` (issue 6). Do not edit by hand: re-run it."))?;
+    if let Some(p) = &a.plot {
+        let plot = LinePlot::new("Walking energy of the climbing gaits (thesis Fig. 9-4, 9-5)", "step height [m]", "energy [J]")
+            .with(Series::line("whole-body", results.iter().map(|r| (r.height_m, r.whole_energy_j)).collect()).mark(Mark::LineAndPoints))
+            .with(Series::line("rear-body", results.iter().map(|r| (r.height_m, r.rear_energy_j)).collect()).mark(Mark::LineAndPoints));
+        line_plot(p, &plot)?;
+    }
+    Ok(())
+}
