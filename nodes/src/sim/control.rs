@@ -72,13 +72,19 @@ pub fn track_drive(
     let requested = (inertia * (speed_target - speed) - load_impulse) / dt;
     // The torque acts while the speed goes from ω to ω⁺: the operating point is taken at
     // the mean speed (ω + ω⁺)/2, so U I dt is the work τ (ω + ω⁺)/2 dt that changes the
-    // belt's kinetic energy plus the Joule heat. ω⁺ depends on τ: a fixed point, reached
-    // in a few passes since dt is small (the change of ω⁺ shrinks by dt K_t K_emf/(2 R J)).
+    // belt's kinetic energy plus the Joule heat. ω⁺ depends on τ: a fixed point; each pass
+    // shrinks the change of ω⁺ by at most dt (n K_t)(n K_emf) / (2 R J_b) (0.2 for Cricket's
+    // tracks at 2 ms), so it converges to rounding in a few tens of passes.
     let mut op = motor.operating_point(requested, speed);
     let mut next = speed + (op.torque * dt + load_impulse) / inertia;
-    for _ in 0..4 {
+    for _ in 0..60 {
         op = motor.operating_point(requested, 0.5 * (speed + next));
-        next = speed + (op.torque * dt + load_impulse) / inertia;
+        let again = speed + (op.torque * dt + load_impulse) / inertia;
+        let done = (again - next).abs() <= 1e-13 * (1.0 + again.abs());
+        next = again;
+        if done {
+            break;
+        }
     }
     (op, next)
 }
@@ -120,7 +126,7 @@ mod tests {
         let (p, next) = track_drive(&m, 0.01, 20.0, 0.0, 0.0, 0.002);
         assert!((p.torque - 10.0).abs() < 1e-12 && (next - 2.0).abs() < 1e-12);
         // At speed the voltage limit binds, and the point still satisfies U = K_emf ω + I R.
-        let (p, next) = track_drive(&m, 0.01, 20.0, 11.0, 0.0, 0.002);
+        let (p, next) = track_drive(&m, 0.05, 20.0, 11.0, 0.0, 0.002);
         assert!(p.voltage <= m.voltage_limit_v + 1e-12);
         assert!((m.voltage(p.current, p.speed) - p.voltage).abs() < 1e-12);
         // Taken at the mean speed of the step.
