@@ -333,8 +333,11 @@ pub struct Observed {
     pub trigger: Option<&'static str>,
     pub e_rw_j: f64,
     pub e_rr_j: f64,
+    /// Energy since the energy monitor started [J], at the end of the negotiation.
     pub total_energy_j: f64,
     pub sim_time_s: f64,
+    /// The energies are final (the state at FINISHED was received).
+    pub frozen: bool,
 }
 
 impl Observed {
@@ -492,9 +495,16 @@ async fn watch(
             }
             e = energy.recv() => {
                 let t = e.header.stamp.as_secs();
-                seen.e_rw_j = e.whole_energy_j;
-                seen.e_rr_j = e.rear_energy_j;
-                seen.total_energy_j = e.total_energy_j;
+                // The numbers of the summary are those at the end of the negotiation (the
+                // monitor publishes a state on FINISHED); the lockstep sim runs on while
+                // this command settles, and that tail is not part of the negotiation.
+                let after_finish = seen.event_time(NegotiationEvent::FINISHED).is_some_and(|tf| t > tf);
+                if !(after_finish && seen.frozen) {
+                    seen.e_rw_j = e.whole_energy_j;
+                    seen.e_rr_j = e.rear_energy_j;
+                    seen.total_energy_j = e.total_energy_j;
+                    seen.frozen = after_finish || seen.event_time(NegotiationEvent::FINISHED).is_some_and(|tf| t >= tf);
+                }
                 seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
             }
             e = events.recv() => {
