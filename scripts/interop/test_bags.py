@@ -400,10 +400,15 @@ def test_replay_into_a_fresh_energy_monitor_reproduces_its_energy_states(ros, st
             m.current = [rng.uniform(-3, 3) for _ in names]
             motors.publish(m)
             if k in plan:
-                time.sleep(dt / 2)  # events well apart from samples, in the recording and the replay
+                # Events well apart from samples in the recording and so in the replay: DDS
+                # does not order messages across topics, and the monitor takes whichever is
+                # pending first. 15 ms after the sample, then 30 ms before the next one.
+                time.sleep(0.015)
                 e = msgs.NegotiationEvent(header=Header(), event=plan[k], detail="bag test")
                 e.header.stamp.sec, e.header.stamp.nanosec = int(t), int(round((t - int(t)) * 1e9)) + 1000
                 events.publish(e)
+                time.sleep(0.03)
+                t0 += 0.045
             while time.monotonic() < t0 + (k + 1) * dt:
                 pass
         ros.spin_for(1.5)

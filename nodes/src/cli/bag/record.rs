@@ -228,9 +228,12 @@ async fn record(
                         while let Some(r) = stream.next().await {
                             match r {
                                 Ok(s) => {
+                                    // Receive time as the DDS receiver thread stamped it on
+                                    // arrival (not when this task got to it, which under load
+                                    // can reorder topics), or the latest /clock.
                                     let log_ns = match &sim_now {
                                         Some(c) => c.load(Ordering::Relaxed),
-                                        None => raw::now_ns(),
+                                        None => raw::timestamp_ns(s.receive_instant),
                                     };
                                     let publish_ns = s.source_timestamp().map(raw::timestamp_ns).unwrap_or(log_ns);
                                     let m = Incoming { topic: id, log_ns, publish_ns, data: s.into_value().0 };
