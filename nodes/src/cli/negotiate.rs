@@ -1,7 +1,8 @@
 //! `cricket negotiate` and `cricket launch`: the four nodes of the transition method
 //! (sim, energy monitor, gait, transition) as separate processes on a private DDS domain.
 //!
-//! `cricket negotiate --step-height H [--no-transition] [--record DIR] [--json]` runs one
+//! `cricket negotiate --step-height H [--no-transition] [--record DIR] [--json]
+//! [--confirm-time S | --confirm-distance M] [--thresholds FILE] [--plot FILE]` runs one
 //! step negotiation in lockstep to its end or to failure, stops every node, and prints the
 //! summary: the mode timeline with sim times, E_Rw, E_Rr, T_wb, T_rb (thesis 9.2), the
 //! trigger, total energy, duration and success. Heights are metres (`0.196`, `0.196m`) or
@@ -76,6 +77,35 @@ pub struct Args {
     /// Where to write the energy plot (default: negotiate_<height>_<mode>.png here).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Confirmation window: the threshold crossing must hold this long [s] before the switch
+    /// (default: off, as in params/transition.yaml).
+    #[arg(long, conflicts_with = "confirm_distance")]
+    confirm_time: Option<f64>,
+    /// Confirmation window: the crossing must hold while the robot rolls this far [m].
+    #[arg(long)]
+    confirm_distance: Option<f64>,
+}
+
+/// `-p` arguments of the transition node for a confirmation window from the command line.
+fn confirmation_args(time_s: Option<f64>, distance_m: Option<f64>) -> Result<Vec<String>, CliError> {
+    let check = |what: &str, v: f64| {
+        if v.is_finite() && v > 0.0 { Ok(v) } else { Err(CliError(format!("--confirm-{what} {v}: must be finite and > 0"))) }
+    };
+    Ok(match (time_s, distance_m) {
+        (Some(t), _) => vec![
+            "-p".into(),
+            "transition.confirmation.kind:=time".into(),
+            "-p".into(),
+            format!("transition.confirmation.duration_s:={:?}", check("time", t)?),
+        ],
+        (None, Some(d)) => vec![
+            "-p".into(),
+            "transition.confirmation.kind:=distance".into(),
+            "-p".into(),
+            format!("transition.confirmation.distance_m:={:?}", check("distance", d)?),
+        ],
+        (None, None) => vec![],
+    })
 }
 
 #[derive(Debug, clap::Args)]
@@ -425,7 +455,14 @@ fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String])
 }
 
 /// Start the recorder (if any), energy monitor, gait and transition nodes.
-fn start_graph(sup: &mut Supervisor, s: &Setup, no_transition: bool, domain: u16, record: Option<&Path>) -> Result<(), CliError> {
+fn start_graph(
+    sup: &mut Supervisor,
+    s: &Setup,
+    no_transition: bool,
+    domain: u16,
+    record: Option<&Path>,
+    transition_extra: &[String],
+) -> Result<(), CliError> {
     let (exe, dir) = node_dir()?;
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
     if let Some(bag) = record {
@@ -447,6 +484,7 @@ fn start_graph(sup: &mut Supervisor, s: &Setup, no_transition: bool, domain: u16
     if no_transition {
         tr.extend(["-p".to_string(), "transition.enabled:=false".to_string()]);
     }
+    tr.extend(transition_extra.iter().cloned());
     sup.spawn("cricket_transition", &dir.join("cricket_transition"), &node_args(&p.transition_args, &tr), &env)?;
     Ok(())
 }
@@ -612,6 +650,7 @@ fn set_domain(domain: u16) {
 
 pub fn run(a: Args) -> CliResult {
     let s = setup(&a.step_height, &a.thresholds)?;
+    let confirm = confirmation_args(a.confirm_time, a.confirm_distance)?;
     if let Some(dir) = &a.record
         && dir.exists()
     {
@@ -622,7 +661,7 @@ pub fn run(a: Args) -> CliResult {
     let log_dir = std::env::temp_dir().join(format!("cricket-negotiate-{}", std::process::id()));
     let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;
     let wall = Instant::now();
-    start_graph(&mut sup, &s, a.no_transition, domain, a.record.as_deref())?;
+    start_graph(&mut sup, &s, a.no_transition, domain, a.record.as_deref(), &confirm)?;
     let rt = runtime()?;
     let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| start_sim(sup, &s, domain, &s.params.sim_args)));
     // Stop the nodes first (the recorder last, so it gets everything), then report.
@@ -695,7 +734,7 @@ pub fn launch(a: LaunchArgs) -> CliResult {
     let mut sup = Supervisor::new(log_dir.clone(), Duration::from_secs_f64(s.params.stop_grace_s))?;
     // Real time: the sim's own default mode (no lockstep argument).
     let sim_extra: Vec<String> = vec![];
-    start_graph(&mut sup, &s, a.no_transition, domain, None)?;
+    start_graph(&mut sup, &s, a.no_transition, domain, None, &[])?;
     eprintln!(
         "cricket launch: sim, energy monitor, gait and transition running on ROS_DOMAIN_ID={domain} (logs in {}); Ctrl-C stops them",
         log_dir.display()
