@@ -31,7 +31,7 @@
       # Phase 2 moves a front pair only while the front tips stay within the home pose's
       # front-to-rear tip spread (1.03 m) plus this [m]: a longer support polygon is what
       # lets the rear legs lift one at a time in phase 3 with the body between them.
-      extra_spread_m: 0.15
+      extra_spread_m: 0.0
       # Where a front / rear track tip first lands on the step top, past the riser [m]: the
       # tip roller radius (h_t/2 = 0.049) plus 0.03 m so the roller is wholly on the top
       # with room for the few millimetres the landing can be off.
@@ -49,11 +49,11 @@
       # tests", so higher steps (longer moves) take longer. A rest-to-rest quintic over
       # distance D in time T peaks at 10 sqrt(3)/3 D / T^2; these values, with the minimum
       # durations below, give whole-body gaits of roughly the 36-42 s the authors report.
-      joint_acceleration_rad_per_s2: 0.5
-      body_acceleration_m_per_s2: 0.02
+      joint_acceleration_rad_per_s2: 3.0
+      body_acceleration_m_per_s2: 0.2
       # Shortest swing segment and body move [s], so small moves are not jerked.
-      min_swing_segment_s: 0.25
-      min_body_move_s: 1.2
+      min_swing_segment_s: 0.12
+      min_body_move_s: 0.5
       # Body pitch the planner may use [rad] (nose up > 0) and its search step: the body is
       # a parallel manipulator (thesis 7.3.1) and pitching it is what lets the shoulders
       # follow the feet up a step taller than the legs' vertical reach. 0.35 rad = 20 deg.

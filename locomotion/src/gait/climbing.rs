@@ -142,17 +142,19 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
         let f = robot.legs[RL].frames(&robot.legs[RL].home);
         (f.tip - f.ankle()).norm()
     };
-    let rear_limit = step.riser_x_m - r - params.swing_clearance_m - track_len;
+    let rear_limit = step.riser_x_m - r - params.terrain_clearance_m - track_len;
     let mut k = 0;
     loop {
         let phase = labels[k % 5];
         let tips = robot.tips_world(&pl.state);
         if k % 2 == 0 {
-            if tips[RL].x.max(tips[RR].x) + sr > rear_limit {
+            // The last rear stride may be short: it ends at the limit.
+            let dx = sr.min(rear_limit - tips[RL].x.max(tips[RR].x));
+            if dx < 0.1 * sr {
                 break;
             }
             for leg in [RL, RR] {
-                let t = moved(robot.tips_world(&pl.state)[leg], sr, &step, r);
+                let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
                 pl.body_then_swing(phase, leg, t, false)?;
             }
         } else {

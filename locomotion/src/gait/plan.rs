@@ -117,10 +117,31 @@ impl Plan {
         for i in 0..4 {
             if seg.start.stance[i] {
                 let local: Point3<f64> = inv * tips[i];
-                q[i] = robot.legs[i].solve(&local, &guess[i], seg.start.closure(i, pose.pitch), guard)?;
+                match robot.legs[i].solve(&local, &guess[i], seg.start.closure(i, pose.pitch), guard) {
+                    Ok(v) => q[i] = v,
+                    // Between two validated samples the solver may stall where a leg is
+                    // nearly stretched: blend the two validated neighbours (they are one
+                    // `check_step_s` apart) rather than stop the gait.
+                    Err(_) => q[i] = Self::blend_samples(seg, t)[i],
+                }
             }
         }
         Ok((pose, q))
+    }
+
+    /// Linear blend of the validation samples around local time `t`.
+    fn blend_samples(seg: &Segment, t: f64) -> [LegAngles; 4] {
+        let k = seg.samples.iter().position(|(ts, _)| *ts > t).unwrap_or(seg.samples.len() - 1).max(1);
+        let (ta, qa) = seg.samples[k - 1];
+        let (tb, qb) = seg.samples[k];
+        let s = if tb > ta { ((t - ta) / (tb - ta)).clamp(0.0, 1.0) } else { 0.0 };
+        let mut q = qa;
+        for i in 0..4 {
+            for j in 0..4 {
+                q[i][j] += s * (qb[i][j] - qa[i][j]);
+            }
+        }
+        q
     }
 
     /// The gait at time `t` [s] (clamped to the plan).

@@ -156,12 +156,19 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         w.step();
     }
     let e1 = w.energy().drawn_j;
-    // All four tracks on the step top: every tip on the top surface, within 2 cm.
+    // All four tracks on the step top: each track rests on the top with at least one end
+    // roller (its axis over the top, at h + r within 2 cm); a rear track may overhang the
+    // edge with its back end (see the gait's phase 3).
     let (j, b) = measured(&w);
     let s = control::measured_state(robot, &Measured { joints: &j, body: b })?;
-    let tips = robot.tips_world(&s);
-    if let Some((i, p)) = tips.iter().enumerate().find(|(_, p)| p.x < riser_x || (p.z - (height + r)).abs() > 0.02) {
-        return Ok(failed(h, format!("track {i} did not end on the step top (tip at x {:.3}, z {:.3} m)", p.x, p.z), w.time_s()));
+    let frames = robot.frames(&s.q);
+    let iso = s.body.isometry();
+    for (i, f) in frames.iter().enumerate() {
+        let on_top = [iso * f.tip, iso * f.ankle()].iter().any(|p| p.x >= riser_x && (p.z - (height + r)).abs() <= 0.02);
+        if !on_top {
+            let p = iso * f.tip;
+            return Ok(failed(h, format!("track {i} did not end on the step top (tip at x {:.3}, z {:.3} m)", p.x, p.z), w.time_s()));
+        }
     }
     Ok(HeightResult {
         height_m: h,
