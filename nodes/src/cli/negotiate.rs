@@ -368,6 +368,8 @@ pub struct Observed {
     pub sim_time_s: f64,
     /// The energies are final (the state at FINISHED was received).
     pub frozen: bool,
+    /// Wall time [s since start] and sim time [s] of the first and last /clock heard.
+    pub clock_wall_s: Option<(f64, f64, f64, f64)>,
 }
 
 impl Observed {
@@ -381,6 +383,11 @@ impl Observed {
             None => 0.0,
             Some(t0) => self.event_time(NegotiationEvent::FINISHED).unwrap_or(self.sim_time_s) - t0,
         }
+    }
+    /// Sim seconds per wall second while the sim ran (start-up excluded).
+    pub fn real_time_factor(&self) -> Option<f64> {
+        let (w0, s0, w1, s1) = self.clock_wall_s?;
+        (w1 > w0).then(|| (s1 - s0) / (w1 - w0))
     }
     pub fn transitioned(&self) -> bool {
         self.timeline.iter().any(|e| e.mode == "walking")
@@ -512,7 +519,16 @@ async fn watch(
     let outcome = loop {
         tokio::select! {
             _ = node.shutdown_requested() => break Outcome::Interrupted,
-            c = clock.recv() => seen.sim_time_s = c.clock.as_secs(),
+            c = clock.recv() => {
+                seen.sim_time_s = c.clock.as_secs();
+                let now = start.elapsed().as_secs_f64();
+                if seen.clock_wall_s.is_none() {
+                    seen.clock_wall_s = Some((now, seen.sim_time_s, now, seen.sim_time_s));
+                }
+                if let Some(w) = &mut seen.clock_wall_s {
+                    (w.2, w.3) = (now, seen.sim_time_s);
+                }
+            }
             m = modes.recv() => {
                 if !first_mode {
                     first_mode = true;
@@ -606,6 +622,7 @@ pub fn summary_json(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
         "outcome": o.describe(),
         "sim_time_s": seen.sim_time_s,
         "wall_time_s": wall_s,
+        "real_time_factor": seen.real_time_factor(),
         "timeline": seen.timeline.iter().map(|e| serde_json::json!({"t_s": e.t_s, "mode": e.mode, "gait": e.gait, "reason": e.reason})).collect::<Vec<_>>(),
     })
 }
@@ -624,6 +641,9 @@ pub fn summary_text(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
     let trig = if seen.transitioned() { seen.trigger.unwrap_or("?") } else { "none (stayed rolling)" };
     s.push_str(&format!("trigger: {trig}\n"));
     s.push_str(&format!("total energy {:.1} J, negotiation {:.2} s, run {:.2} s sim in {wall_s:.2} s wall\n", seen.total_energy_j, seen.duration_s(), seen.sim_time_s));
+    if let Some(f) = seen.real_time_factor() {
+        s.push_str(&format!("lockstep speed: {f:.1} x real time while the sim ran\n"));
+    }
     s.push_str(&format!("success: {}\n", if *o == Outcome::Succeeded { "yes" } else { "no" }));
     if let Some(b) = bag {
         s.push_str(&format!("bag: {}\n", b.display()));
