@@ -8,33 +8,38 @@
     gait:
       # Safety margin [m]: a planned body or leg move whose static stability margin (distance
       # of the centre of gravity's ground projection to the nearest support-polygon edge,
-      # thesis 8.1 S_SM) would fall below this is not executed. 0.02 m is about 10 % of the
-      # body half-width (0.1 m) and several times the ~5 mm a foot slips or a track sags
-      # under load in the sim.
+      # thesis 8.1 S_SM) would fall below this is not executed. 0.01 m: twice the ~5 mm a
+      # track sinks or a foot lags in the sim (the h_t run measured 0.014 m at worst against
+      # a planned 0.0148 m). 0.02 m was tried first; with this URDF's leg reach the rear
+      # lifts of phase 2 then found no body pose even at h_t.
       safety_margin_m: 0.01
       # Margin the body move before a lift aims for [m] (thesis 8.2: "the body is always
       # moved first ... to gain more stability margin"). The planner picks the smallest body
       # move reaching it and falls back to the largest margin above `safety_margin_m`.
+      # 3 x the safety margin where the geometry allows it.
       target_margin_m: 0.03
       # Stride lengths [m] (thesis 8.2: the unit green (front) and blue (rear) arrows). The
-      # sequence moves the front tips 1 + 2 strides in phase 1 (1b, 1c) and 2 + 2 in phase 2
-      # (2b, 2d), the rear tips 1 + 1 + 1 (2a, 2c, 2e) before they step up. In phase 1 the
-      # rear feet have not moved, so the body can follow the front feet only as far as the
-      # rear legs stretch back (about 0.2 m): three phase-1 strides of 0.04 m keep the front
-      # tips within reach. The thesis uses one front stride unit throughout; with this URDF's
-      # leg proportions one unit cannot serve both phases, so phase 1 has its own.
-      # Phase 2 then carries the front tips 4 x 0.12 m and the rear tips 3 x 0.2 m, bringing
-      # the rear tips close enough to the riser for their climb.
+      # sequence moves the front tips 1 + 2 phase-1 strides (1b, 1c), then phase 2 alternates
+      # rear pairs (1 rear stride) and front pairs (2 front strides), repeating 2a-2e until the
+      # rear tracks reach the riser (see locomotion/src/gait/climbing.rs). In phase 1 the rear
+      # feet have not moved, so the body can follow the front feet only as far as the rear
+      # legs stretch back; with this URDF the first touchdown (0.12 m forward) already uses
+      # that up, so the phase-1 strides are nominal (5 mm): larger ones left no body pose for
+      # the phase 2a rear lifts (searched: 0.04 and 0.02 m failed at h_t). Phase-2 strides:
+      # 0.05 m front, 0.1 m rear; 0.12 / 0.2 m left no safe pose for the rear lifts of 2a.
       front_stride_phase1_m: 0.005
       front_stride_m: 0.05
       rear_stride_m: 0.1
       # Phase 2 moves a front pair only while the front tips stay within the home pose's
-      # front-to-rear tip spread (1.03 m) plus this [m]: a longer support polygon is what
-      # lets the rear legs lift one at a time in phase 3 with the body between them.
+      # front-to-rear tip spread (1.03 m) plus this [m]. 0: a longer spread moves the
+      # diagonal the centre of gravity must stay ahead of in phase 3 forward (0.15 m tried:
+      # the rear right lift's best margin fell from -0.02 to -0.05 m).
       extra_spread_m: 0.0
-      # Where a front / rear track tip first lands on the step top, past the riser [m]: the
-      # tip roller radius (h_t/2 = 0.049) plus 0.03 m so the roller is wholly on the top
-      # with room for the few millimetres the landing can be off.
+      # Where a track first rests on the step top, past the riser [m]: front, the tip roller
+      # axis; rear, the front (ankle) roller axis (a rear track points backward from its
+      # ankle, so its back end may overhang the edge). The roller radius (h_t/2 = 0.049)
+      # plus 6 / 11 mm so the roller is wholly on the top; the front value is as small as
+      # that allows, since every millimetre of the first touchdown stretches the rear legs.
       front_landing_past_riser_m: 0.055
       rear_landing_past_riser_m: 0.06
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
@@ -47,11 +52,14 @@
       # Largest joint acceleration of a swing [rad/s^2] and largest body acceleration of a
       # body move [m/s^2]: thesis 9.3, "the joint accelerations are held constant between
       # tests", so higher steps (longer moves) take longer. A rest-to-rest quintic over
-      # distance D in time T peaks at 10 sqrt(3)/3 D / T^2; these values, with the minimum
-      # durations below, give whole-body gaits of roughly the 36-42 s the authors report.
+      # distance D in time T peaks at 10 sqrt(3)/3 D / T^2. Chosen as fast as the sim's PD
+      # joints follow with the margin kept (h_t: planned 0.0148 m, measured 0.014 m); the
+      # gait has 77 moves at h_t (the thesis's has about 22), so it still takes 196 s, not
+      # the authors' 36 s. 0.5 rad/s^2 and 0.02 m/s^2 (first try) gave 502 s.
       joint_acceleration_rad_per_s2: 3.0
       body_acceleration_m_per_s2: 0.2
-      # Shortest swing segment and body move [s], so small moves are not jerked.
+      # Shortest swing piece (between two IK knots 4 cm apart) and body move [s], so small
+      # moves are not jerked.
       min_swing_segment_s: 0.12
       min_body_move_s: 0.5
       # Body pitch the planner may use [rad] (nose up > 0) and its search step: the body is
@@ -77,6 +85,8 @@
       # Gap [m] between the front track tips' rollers and the riser when the whole-body
       # gait starts (thesis Fig. 8-3: "starts right in the front of the negotiating step").
       # Used by `cricket calibrate` to place the robot; the gait node uses the measured gap.
+      # 0.01 m: as close as the approach stops (at 0.1 m/s it coasts a few mm); every mm of
+      # gap is a mm more the first touchdown stretches the rear legs.
       start_gap_m: 0.01
       # Calibration (`cricket calibrate`) only. The robot spawns at the sim's step distance;
       # it first rolls in the home configuration at this belt speed [m/s] until its front
@@ -88,5 +98,6 @@
       # After the plan's last move the run goes on this long [s] with the last targets held
       # before "all four tracks on the step top" is checked (the PD loops settle).
       calibration_hold_s: 1.0
-      # Give up a run after this much sim time [s] beyond the plan's duration.
+      # Give up the approach roll after this much sim time [s] (it takes ~3 s from the sim's
+      # spawn point).
       calibration_timeout_s: 60.0

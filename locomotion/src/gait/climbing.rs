@@ -352,6 +352,39 @@ mod tests {
     }
 
     #[test]
+    fn whole_body_gait_at_track_height_ends_with_all_tracks_on_the_top() {
+        let (robot, params) = setup();
+        let step = Step::new(0.098, 1.0).unwrap();
+        let start = whole_body_start(&robot, &params, 1.0);
+        let plan = plan_whole_body(&robot, &params, start, step).unwrap();
+        assert!(plan.min_margin_m >= params.safety_margin_m);
+        assert!(plan.segments.iter().all(|s| s.min_margin_m >= params.safety_margin_m));
+        // Each track rests on the top with an end roller (rear ones may overhang the edge).
+        let end = plan.final_state();
+        let frames = robot.frames(&end.q);
+        let iso = end.body.isometry();
+        let r = robot.roller_radius_m;
+        for f in &frames {
+            let on_top = [iso * f.tip, iso * f.ankle()]
+                .iter()
+                .any(|p| p.x >= step.riser_x_m + r - 1e-9 && (p.z - (step.height_m + r)).abs() < 1e-6);
+            assert!(on_top);
+        }
+        // Phases in the thesis's order, rear-body window inside the plan.
+        let phases: Vec<&str> = plan.phase_durations().iter().map(|(p, _)| *p).collect();
+        assert_eq!(&phases[..3], &["1a", "1b", "1c"]);
+        assert_eq!(phases[phases.len() - 2..], ["3", "end"]);
+        assert!(plan.rear_start_s > 0.0 && plan.rear_start_s < plan.duration_s);
+        // The rear-body gait from the state at phase 3 is the whole-body gait's tail.
+        let rear_start = rear_body_start(&plan).unwrap();
+        let rear = plan_rear_body(&robot, &params, rear_start, step).unwrap();
+        assert!((rear.duration_s - (plan.duration_s - plan.rear_start_s)).abs() < 1e-9);
+        assert_eq!(rear.final_state(), plan.final_state());
+        // Deterministic.
+        assert_eq!(plan, plan_whole_body(&robot, &params, start, step).unwrap());
+    }
+
+    #[test]
     #[ignore]
     fn explore_heights() {
         let (robot, params) = setup();
