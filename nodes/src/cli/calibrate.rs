@@ -92,41 +92,20 @@ fn failed(h: f64, why: String, t: f64) -> HeightResult {
     }
 }
 
-/// Run the whole-body gait for one height in a fresh world.
-pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<HeightResult, CliError> {
-    let mut w = world_with_step(h)?;
+/// What driving a plan gave: drawn energy at its start and at the start of phase 3 [J],
+/// smallest measured margin [m].
+pub struct Driven {
+    pub e0: f64,
+    pub e_rear: Option<f64>,
+    pub min_margin: f64,
+}
+
+/// Drive `plan` in `w` from now, one control period at a time (lockstep: this process
+/// steps the world), with the gait node's code, then hold the last targets for
+/// `calibration_hold_s`. Inner `Err`: the robot tipped (measured margin < 0).
+pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, plan: &locomotion::gait::Plan, step: &Step) -> Result<Result<Driven, String>, CliError> {
     let dt = w.params().time_step_s;
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
-    let (riser_x, height, _) = w.step_geometry();
-    let step = Step::new(height, riser_x)?;
-    let r = robot.roller_radius_m;
-    // Roll up to the start gap, then settle.
-    let front_limit = riser_x - r - params.start_gap_m;
-    let mut settle_until = None;
-    while settle_until.is_none_or(|t| w.time_s() < t) {
-        if w.steps() % every == 0 {
-            let (j, b) = measured(&w);
-            let s = control::measured_state(robot, &Measured { joints: &j, body: b })?;
-            let tips = robot.tips_world(&s);
-            let front = tips[0].x.max(tips[1].x);
-            w.hold_joints();
-            if settle_until.is_none() && front >= front_limit {
-                settle_until = Some(w.time_s() + params.calibration_settle_s);
-            }
-            w.set_belt_speed_all(if settle_until.is_some() { 0.0 } else { params.calibration_approach_speed_m_per_s })?;
-        }
-        w.step();
-        if w.time_s() > params.calibration_timeout_s {
-            return Ok(failed(h, "the approach did not reach the step".into(), w.time_s()));
-        }
-    }
-    let (j, b) = measured(&w);
-    let mut start: GaitState = control::measured_state(robot, &Measured { joints: &j, body: b })?;
-    start.level = [true; 4];
-    let plan = match plan_whole_body(robot, params, start, step) {
-        Ok(p) => p,
-        Err(e) => return Ok(failed(h, format!("plan refused: {e}"), w.time_s())),
-    };
     let names = control::joint_names(robot);
     let t0 = w.time_s();
     let e0 = w.energy().drawn_j;
@@ -143,11 +122,11 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
                 w.set_joint_target(n, crate::sim::JointTarget { position: p[i], velocity: vel, acceleration: acc })?;
             }
             w.set_belt_speed_all(0.0)?;
-            let (j, b) = measured(&w);
-            let m = control::measured_margin(robot, &Measured { joints: &j, body: b }, &s.stance, &step)?;
+            let (j, b) = measured(w);
+            let m = control::measured_margin(robot, &Measured { joints: &j, body: b }, &s.stance, step)?;
             min_margin = min_margin.min(m);
             if m < 0.0 {
-                return Ok(failed(h, format!("tipping: measured margin {m:.3} m in phase {} at {t:.2} s", s.phase), w.time_s()));
+                return Ok(Err(format!("tipping: measured margin {m:.3} m in phase {} at {t:.2} s", s.phase)));
             }
             if e_rear.is_none() && t >= plan.rear_start_s {
                 e_rear = Some(w.energy().drawn_j);
@@ -155,6 +134,58 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         }
         w.step();
     }
+    Ok(Ok(Driven { e0, e_rear, min_margin }))
+}
+
+/// Roll the robot of a fresh world up to the step (front tip rollers `start_gap_m` before
+/// the riser), settle, and return the world with the measured start state.
+pub fn approach(h: f64, robot: &GaitRobot, params: &GaitParams) -> Result<Result<(World, GaitState, Step), String>, CliError> {
+    let mut w = world_with_step(h)?;
+    let dt = w.params().time_step_s;
+    let every = ((w.params().control_period_s / dt).round() as u64).max(1);
+    let (riser_x, height, _) = w.step_geometry();
+    let step = Step::new(height, riser_x)?;
+    let front_limit = riser_x - robot.roller_radius_m - params.start_gap_m;
+    let mut settle_until = None;
+    while settle_until.is_none_or(|t| w.time_s() < t) {
+        if w.steps() % every == 0 {
+            let (j, b) = measured(&w);
+            let s = control::measured_state(robot, &Measured { joints: &j, body: b })?;
+            let tips = robot.tips_world(&s);
+            let front = tips[0].x.max(tips[1].x);
+            w.hold_joints();
+            if settle_until.is_none() && front >= front_limit {
+                settle_until = Some(w.time_s() + params.calibration_settle_s);
+            }
+            w.set_belt_speed_all(if settle_until.is_some() { 0.0 } else { params.calibration_approach_speed_m_per_s })?;
+        }
+        w.step();
+        if w.time_s() > params.calibration_timeout_s {
+            return Ok(Err("the approach did not reach the step".into()));
+        }
+    }
+    let (j, b) = measured(&w);
+    let mut start = control::measured_state(robot, &Measured { joints: &j, body: b })?;
+    start.level = [true; 4];
+    Ok(Ok((w, start, step)))
+}
+
+/// Run the whole-body gait for one height in a fresh world.
+pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<HeightResult, CliError> {
+    let (mut w, start, step) = match approach(h, robot, params)? {
+        Ok(v) => v,
+        Err(why) => return Ok(failed(h, why, 0.0)),
+    };
+    let (riser_x, height, r) = (step.riser_x_m, step.height_m, robot.roller_radius_m);
+    let plan = match plan_whole_body(robot, params, start, step) {
+        Ok(p) => p,
+        Err(e) => return Ok(failed(h, format!("plan refused: {e}"), w.time_s())),
+    };
+    let d = match drive(&mut w, robot, params, &plan, &step)? {
+        Ok(d) => d,
+        Err(why) => return Ok(failed(h, why, w.time_s())),
+    };
+    let (e0, e_rear, min_margin) = (d.e0, d.e_rear, d.min_margin);
     let e1 = w.energy().drawn_j;
     // All four tracks on the step top: each track rests on the top with at least one end
     // roller (its axis over the top, at h + r within 2 cm); a rear track may overhang the
@@ -260,4 +291,45 @@ pub fn run(a: Args) -> CliResult {
         line_plot(p, &plot)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use locomotion::gait::GaitKind;
+    use locomotion::gait::planner::Planner;
+    use nalgebra::Point3;
+
+    /// In the sim, lockstep: the first phase of the whole-body gait at h_t (both front
+    /// tracks up onto the step), planned from the measured state after the approach.
+    /// Checks from the sim state: the robot never tips (measured margin > 0 all along),
+    /// the front tracks end resting on the top, the rear ones did not move.
+    #[test]
+    fn front_legs_step_up_in_the_sim_without_tipping() {
+        let robot = GaitRobot::load_default().unwrap();
+        let params = GaitParams::load_default().unwrap();
+        let (mut w, start, step) = approach(0.098, &robot, &params).unwrap().unwrap();
+        let r = robot.roller_radius_m;
+        let rear_before = robot.tips_world(&start);
+        let mut pl = Planner::new(&robot, &params, step, start);
+        for leg in [1, 0] {
+            let p = robot.tips_world(&pl.state)[leg];
+            let t = Point3::new(step.riser_x_m + params.front_landing_past_riser_m, p.y, step.height_m + r);
+            pl.body_then_swing("1a", leg, t, false).unwrap();
+        }
+        let plan = pl.into_plan(GaitKind::WholeBody, f64::INFINITY);
+        let d = drive(&mut w, &robot, &params, &plan, &step).unwrap().unwrap();
+        assert!(d.min_margin > 0.0, "measured margin {}", d.min_margin);
+        let (j, b) = measured(&w);
+        let s = control::measured_state(&robot, &Measured { joints: &j, body: b }).unwrap();
+        let tips = robot.tips_world(&s);
+        for i in [0, 1] {
+            assert!(tips[i].x > step.riser_x_m, "front tip {i} at x {}", tips[i].x);
+            assert!((tips[i].z - (step.height_m + r)).abs() < 0.02, "front tip {i} at z {}", tips[i].z);
+        }
+        for i in [2, 3] {
+            assert!((tips[i].x - rear_before[i].x).abs() < 0.02, "rear tip {i} slid to {}", tips[i].x);
+        }
+        assert!(w.energy().drawn_j > d.e0);
+    }
 }
