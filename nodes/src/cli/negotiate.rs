@@ -31,6 +31,7 @@
 //! - `cricket_gait`: `gait_command` -> joint targets, `gait_status`;
 //! - `cricket_transition`: `energy_state`, `step_description`, `negotiation_events`,
 //!   `gait_status`, `odom` -> `locomotion_mode` (latched), `cmd_vel`, `gait_command`.
+//!
 //! This command listens to /clock, `locomotion_mode`, `energy_state` and
 //! `negotiation_events`, and on a fault publishes a zero `cmd_vel` before stopping the nodes.
 //!
