@@ -26,6 +26,10 @@
       # Messages queued between the DDS readers and the bag writer (memory bound: at most
       # this many messages in flight).
       queue_capacity: 10000
+      # With --use-sim-time: /clock messages remembered (with their arrival stamps) to give
+      # each sample the sim time of its arrival. 1000 covers 1 s of a 1 kHz clock, far more
+      # than a reader task ever lags.
+      sim_clock_history: 1000
     bag_player:
       # Samples each replay publisher keeps (KEEP_LAST depth), as for the recorder.
       history_depth: 1000

@@ -8,7 +8,6 @@
 //! it readable up to its last complete chunk.
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use futures::{StreamExt, pin_mut};
@@ -28,6 +27,41 @@ struct RecorderParams {
     history_depth: i32,
     discovery_period_s: f64,
     queue_capacity: usize,
+    sim_clock_history: usize,
+}
+
+/// /clock as received: (DDS receive stamp, sim time) pairs, newest last, so that a sample
+/// gets the sim time that was current when it arrived, however late its task handles it.
+struct SimClock {
+    /// The pairs, and whether older ones were dropped.
+    history: std::sync::Mutex<(std::collections::VecDeque<(u64, u64)>, bool)>,
+    capacity: usize,
+}
+
+impl SimClock {
+    fn update(&self, received_ns: u64, sim_ns: u64) {
+        if let Ok(mut h) = self.history.lock() {
+            if h.0.len() >= self.capacity {
+                h.0.pop_front();
+                h.1 = true;
+            }
+            h.0.push_back((received_ns, sim_ns));
+        }
+    }
+
+    /// Sim time current at `received_ns`: the last /clock received at or before it (0 before
+    /// the first one, as rosbag2 records before /clock starts).
+    fn at(&self, received_ns: u64) -> u64 {
+        let Ok(h) = self.history.lock() else { return 0 };
+        let (entries, dropped) = &*h;
+        match entries.iter().rev().find(|(r, _)| *r <= received_ns) {
+            Some((_, sim)) => *sim,
+            // Before every clock kept: no clock yet if nothing was ever dropped, else the
+            // oldest one known is the closest.
+            None if !dropped => 0,
+            None => entries.front().map(|(_, sim)| *sim).unwrap_or(0),
+        }
+    }
 }
 
 struct Incoming {
@@ -103,7 +137,7 @@ pub fn run(a: RecordArgs) -> CliResult {
     let params = load_params(&a.params_file)?;
     let wopts = WriterOptions::from_params(&params)?;
     let rp: RecorderParams = params.section("bag_recorder")?;
-    if rp.history_depth < 1 || rp.queue_capacity < 1 || !(rp.discovery_period_s.is_finite() && rp.discovery_period_s > 0.0) {
+    if rp.history_depth < 1 || rp.queue_capacity < 1 || rp.sim_clock_history < 1 || !(rp.discovery_period_s.is_finite() && rp.discovery_period_s > 0.0) {
         return Err(CliError(format!("bag_recorder parameters must be positive: {rp:?}")));
     }
     if a.topics.is_empty() && !a.all {
@@ -145,10 +179,13 @@ async fn record(
     let (tx, mut rx) = tokio::sync::mpsc::channel::<Incoming>(rp.queue_capacity);
     // Log times: the system clock, or with --use-sim-time the latest /clock (0 before the
     // first one, as rosbag2 does).
-    let sim_now: Option<Arc<AtomicU64>> = if use_sim_time {
-        let now = Arc::new(AtomicU64::new(0));
+    let sim_clock: Option<Arc<SimClock>> = if use_sim_time {
+        let clock = Arc::new(SimClock {
+            history: std::sync::Mutex::new((std::collections::VecDeque::with_capacity(rp.sim_clock_history), false)),
+            capacity: rp.sim_clock_history,
+        });
         let qos = QosPolicyBuilder::new()
-            .history(rustdds::policy::History::KeepLast { depth: 1 })
+            .history(rustdds::policy::History::KeepLast { depth: rp.history_depth })
             .best_effort()
             .build();
         let t = dp
@@ -157,19 +194,20 @@ async fn record(
         let reader = subscriber
             .create_simple_datareader_no_key::<RawCdr, RawAdapter>(&t, Some(qos))
             .map_err(|e| CliError(format!("subscription /clock: {e:?}")))?;
-        let feed = now.clone();
+        let feed = clock.clone();
         tokio::spawn(async move {
             let stream = reader.as_async_stream();
             pin_mut!(stream);
             while let Some(r) = stream.next().await {
-                if let Ok(s) = r
-                    && let Some(ns) = raw::clock_ns(&s.into_value().0)
-                {
-                    feed.store(ns, Ordering::Relaxed);
+                if let Ok(s) = r {
+                    let received = raw::timestamp_ns(s.receive_instant);
+                    if let Some(ns) = raw::clock_ns(&s.into_value().0) {
+                        feed.update(received, ns);
+                    }
                 }
             }
         });
-        Some(now)
+        Some(clock)
     } else {
         None
     };
@@ -221,7 +259,7 @@ async fn record(
                         .map_err(|e| CliError(format!("subscription {topic}: {e:?}")))?;
                     let tx = tx.clone();
                     let name = topic.clone();
-                    let sim_now = sim_now.clone();
+                    let sim_clock = sim_clock.clone();
                     tasks.push(tokio::spawn(async move {
                         let stream = reader.as_async_stream();
                         pin_mut!(stream);
@@ -231,9 +269,10 @@ async fn record(
                                     // Receive time as the DDS receiver thread stamped it on
                                     // arrival (not when this task got to it, which under load
                                     // can reorder topics), or the latest /clock.
-                                    let log_ns = match &sim_now {
-                                        Some(c) => c.load(Ordering::Relaxed),
-                                        None => raw::timestamp_ns(s.receive_instant),
+                                    let received = raw::timestamp_ns(s.receive_instant);
+                                    let log_ns = match &sim_clock {
+                                        Some(c) => c.at(received),
+                                        None => received,
                                     };
                                     let publish_ns = s.source_timestamp().map(raw::timestamp_ns).unwrap_or(log_ns);
                                     let m = Incoming { topic: id, log_ns, publish_ns, data: s.into_value().0 };
@@ -285,4 +324,29 @@ async fn record(
         })
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::SimClock;
+
+    fn clock(capacity: usize) -> SimClock {
+        SimClock { history: std::sync::Mutex::new(Default::default()), capacity }
+    }
+
+    #[test]
+    fn a_sample_gets_the_sim_time_current_when_it_arrived() {
+        let c = clock(3);
+        assert_eq!(c.at(5), 0, "before any /clock");
+        c.update(10, 1000);
+        c.update(20, 2000);
+        c.update(30, 3000);
+        assert_eq!(c.at(9), 0);
+        assert_eq!(c.at(10), 1000);
+        assert_eq!(c.at(25), 2000, "a late task still gets the clock of its arrival");
+        assert_eq!(c.at(99), 3000);
+        c.update(40, 4000); // drops (10, 1000)
+        assert_eq!(c.at(12), 2000, "older than the history: the oldest kept");
+        assert_eq!(c.at(45), 4000);
+    }
 }
