@@ -22,9 +22,17 @@
       # controlled move away from the riser (9.5 gives no number).
       preparation_speed_m_per_s: 0.1
       # Distance backed up [m]: 9.5, "move backward for a small distance to make rear
-      # tracks get apart from the step". 0.1 m: about one track height, clear of the
-      # riser with margin for the track's rounded ends, yet short so the gait starts near.
-      preparation_distance_m: 0.1
+      # tracks get apart from the step". 0.01 m: enough for the tracks pressed against the
+      # riser to be clear of it, and the gap the whole-body gait is planned for (params/
+      # gait.yaml start_gap_m, thesis Fig. 8-3: the gait "starts right in the front of the
+      # negotiating step"); every extra mm stretches the rear legs at the first touchdown.
+      # 0.1 m was tried first: the whole-body planner refused the start (rear legs out of
+      # reach in phase 2a).
+      preparation_distance_m: 0.01
+      # Then stand still this long [s] before asking for the gait, so it is planned from a
+      # settled state: 0.5 s, the settle time `cricket calibrate` measures the thresholds
+      # with (params/gait.yaml calibration_settle_s), so walking starts as it was measured.
+      preparation_settle_s: 0.5
       # Backing up that has not covered the distance in this time [s] stops the robot:
       # 10x the nominal 1 s (0.1 m at 0.1 m/s).
       preparation_timeout_s: 10.0

@@ -264,6 +264,9 @@ pub struct TransitionParams {
     pub preparation_distance_m: f64,
     /// Backing up that has not covered the distance after this time [s] stops the robot.
     pub preparation_timeout_s: f64,
+    /// After backing up, the robot stands still this long [s] before the gait is asked
+    /// for, so the gait is planned from a settled state.
+    pub preparation_settle_s: f64,
     /// The gait node must report the requested gait running (or done) within this time [s].
     pub gait_start_timeout_s: f64,
     /// Rolling that advances less than `stall_distance_m` [m] in `stall_time_s` [s] while
@@ -312,6 +315,12 @@ impl TransitionParams {
         pos("preparation_speed_m_per_s", self.preparation_speed_m_per_s)?;
         pos("preparation_distance_m", self.preparation_distance_m)?;
         pos("preparation_timeout_s", self.preparation_timeout_s)?;
+        if !self.preparation_settle_s.is_finite() || self.preparation_settle_s < 0.0 {
+            return Err(TransitionError::Param(format!(
+                "`transition.preparation_settle_s` = {}: must be finite and >= 0",
+                self.preparation_settle_s
+            )));
+        }
         pos("gait_start_timeout_s", self.gait_start_timeout_s)?;
         pos("stall_distance_m", self.stall_distance_m)?;
         pos("stall_time_s", self.stall_time_s)?;
@@ -367,6 +376,8 @@ pub struct TransitionMachine {
     stall_ref: Option<(f64, f64)>,
     /// Time of the gait request [s] and whether the gait node has shown it running.
     gait_started: bool,
+    /// While preparing: when the backing-up distance was covered [s] and how far [m].
+    settling: Option<(f64, f64)>,
     history: Vec<ModeReport>,
 }
 
@@ -390,6 +401,7 @@ impl TransitionMachine {
             entered_x_m: None,
             stall_ref: None,
             gait_started: false,
+            settling: None,
             history: vec![],
         };
         let r = m.report(t_s, "rolling is the default mode (Fig. 9-2)".into());
@@ -431,6 +443,7 @@ impl TransitionMachine {
         match self.mode {
             Mode::Rolling if self.phase == Phase::Finished => Some(0.0),
             Mode::Rolling => Some(self.params.rolling_speed_m_per_s),
+            Mode::Preparing(_) if self.settling.is_some() => Some(0.0),
             Mode::Preparing(_) => Some(-self.params.preparation_speed_m_per_s),
             Mode::Walking(_) => None,
             Mode::Stopped(_) => Some(0.0),
@@ -572,23 +585,12 @@ impl TransitionMachine {
 
     fn on_motion(&mut self, t_s: f64, x_m: f64, out: &mut Output) {
         match self.mode {
-            Mode::Preparing(gait) => {
+            Mode::Preparing(_) => {
                 let start = self.entered_x_m.unwrap_or(x_m);
-                if start - x_m >= self.params.preparation_distance_m {
-                    let req = GaitRequest {
-                        gait,
-                        step_height_m: self.step_height_m,
-                        step_distance_m: self.riser_x_m - x_m,
-                    };
-                    self.gait_started = false;
-                    let reason = format!(
-                        "backed up {:.3} m, tracks clear of the step: one {} climbing gait cycle",
-                        start - x_m,
-                        gait.name()
-                    );
-                    self.switch(t_s, Mode::Walking(gait), reason, out);
-                    out.start_gait = Some(req);
+                if self.settling.is_none() && start - x_m >= self.params.preparation_distance_m {
+                    self.settling = Some((t_s, start - x_m));
                 }
+                self.maybe_start_gait(t_s, out);
             }
             Mode::Rolling if matches!(self.phase, Phase::FrontOn | Phase::RearOn) => match self.stall_ref {
                 None => self.stall_ref = Some((t_s, x_m)),
@@ -635,7 +637,28 @@ impl TransitionMachine {
         }
     }
 
+    /// End of the preparation: backed up and settled -> walk one gait cycle.
+    fn maybe_start_gait(&mut self, t_s: f64, out: &mut Output) {
+        let (Mode::Preparing(gait), Some((t0, backed))) = (&self.mode, self.settling) else { return };
+        let gait = *gait;
+        if t_s - t0 < self.params.preparation_settle_s {
+            return;
+        }
+        let x = self.x_m.unwrap_or(0.0);
+        let req = GaitRequest { gait, step_height_m: self.step_height_m, step_distance_m: self.riser_x_m - x };
+        self.gait_started = false;
+        self.settling = None;
+        let reason = format!(
+            "backed up {backed:.3} m, tracks clear of the step, settled {:.2} s: one {} climbing gait cycle",
+            t_s - t0,
+            gait.name()
+        );
+        self.switch(t_s, Mode::Walking(gait), reason, out);
+        out.start_gait = Some(req);
+    }
+
     fn check_timeouts(&mut self, t_s: f64, out: &mut Output) {
+        self.maybe_start_gait(t_s, out);
         let dt = t_s - self.entered_t_s;
         match self.mode {
             Mode::Preparing(_) if dt > self.params.preparation_timeout_s => {
@@ -710,6 +733,7 @@ impl TransitionMachine {
                 gait.name()
             ),
         };
+        self.settling = None;
         self.switch(t_s, Mode::Preparing(gait), reason, out);
     }
 }
@@ -726,6 +750,7 @@ mod tests {
             preparation_speed_m_per_s: 0.1,
             preparation_distance_m: 0.1,
             preparation_timeout_s: 5.0,
+            preparation_settle_s: 0.0,
             gait_start_timeout_s: 2.0,
             stall_distance_m: 0.01,
             stall_time_s: 3.0,
@@ -1074,6 +1099,36 @@ mod tests {
         let rep = r.energy(Some(600.0), Some(401.0)).report.expect("switch");
         assert_eq!(r.m.phase(), Phase::RearOn);
         assert_eq!(rep.mode, Mode::Preparing(Gait::RearBody));
+    }
+
+    #[test]
+    fn preparation_ends_standing_still_for_the_settle_time() {
+        let mut p = params();
+        p.preparation_settle_s = 0.5;
+        let mut r = Run::new(p, 0.2);
+        r.at(0.1, Input::Event(NegotiationEvent::FrontReached));
+        r.at(0.1, Input::Event(NegotiationEvent::RearReached));
+        r.energy(Some(600.0), Some(401.0));
+        // Back up 0.1 m in steps of 0.0101 m: still backing for nine of them.
+        for _ in 0..9 {
+            assert!(r.go(0.1, -0.0101).start_gait.is_none());
+            assert_eq!(r.m.track_speed_m_per_s(), Some(-0.1));
+        }
+        assert!(r.go(0.1, -0.0101).start_gait.is_none());
+        let t_covered = r.t;
+        assert_eq!(r.m.track_speed_m_per_s(), Some(0.0), "standing still while settling");
+        let mut asked = None;
+        for _ in 0..20 {
+            if let Some(req) = r.go(0.05, 0.0).start_gait {
+                asked = Some((r.t, req));
+                break;
+            }
+            assert_eq!(r.m.mode(), &Mode::Preparing(Gait::RearBody));
+        }
+        let (t, req) = asked.expect("gait request after settling");
+        assert!(t - t_covered >= 0.5 - 1e-9 && t - t_covered < 0.5 + 0.051, "{}", t - t_covered);
+        assert_eq!(req.gait, Gait::RearBody);
+        assert!(r.m.history().last().unwrap().reason.contains("settled"), "{:?}", r.m.history().last());
     }
 
     #[test]

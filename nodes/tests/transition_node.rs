@@ -107,19 +107,27 @@ fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
         let mut backing = None;
         let mut request = None;
         let deadline = Instant::now() + within;
+        let mut settling = false;
         while request.is_none() && Instant::now() < deadline {
-            send_odom(-0.02);
+            // Move back while commanded back; stand still once the node settles (speed 0).
+            send_odom(if settling { 0.0 } else { -0.004 });
             tokio::select! {
-                v = cmd.recv() => { if v.linear.x < 0.0 { backing = Some(v.linear.x); } }
+                v = cmd.recv() => {
+                    if v.linear.x < 0.0 { backing = Some(v.linear.x); }
+                    if backing.is_some() && v.linear.x == 0.0 { settling = true; }
+                }
                 g = gait_cmd.recv() => request = Some(g),
-                _ = tokio::time::sleep(Duration::from_millis(100)) => {}
+                _ = tokio::time::sleep(Duration::from_millis(50)) => {}
             }
         }
         assert_eq!(backing, Some(-0.1), "preparation speed of params/transition.yaml");
         let request = request.expect("gait request after backing up");
         assert_eq!((request.command, request.gait), (GaitCommand::START, LocomotionMode::GAIT_REAR_BODY));
         assert_eq!(request.step_height_m, 0.196);
-        assert!(request.step_distance_m > 0.55 && request.step_distance_m < 0.65, "{request:?}");
+        // Riser at 1.0 m, body where the odometry said when the gait was asked for.
+        assert!(settling, "the node stood still before asking for the gait");
+        assert!((request.step_distance_m - (1.0 - x.get())).abs() < 0.0041, "{request:?} at x = {}", x.get());
+        assert!(0.5 - x.get() >= 0.01 - 1e-9, "backed up at least preparation_distance_m");
         let walk = tokio::time::timeout(within, modes.recv()).await.expect("walking");
         assert_eq!(walk.mode, LocomotionMode::WALKING);
         let status = |state: u8| GaitStatus { gait: LocomotionMode::GAIT_REAR_BODY, state, progress: 0.5, ..Default::default() };

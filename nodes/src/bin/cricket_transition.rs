@@ -73,6 +73,7 @@ async fn transition() -> Result<(), RosError> {
             d("transition.preparation_speed_m_per_s", "backing-up speed [m/s]"),
             d("transition.preparation_distance_m", "distance backed up before walking [m]"),
             d("transition.preparation_timeout_s", "backing-up time limit [s]"),
+            d("transition.preparation_settle_s", "standing still before the gait starts [s]"),
             d("transition.gait_start_timeout_s", "time for the gait node to start [s]"),
             d("transition.stall_distance_m", "progress that is not a stall [m]"),
             d("transition.stall_time_s", "time without progress that is a stall [s]"),
