@@ -475,10 +475,15 @@ def test_record_with_sim_time_logs_on_the_clock_timeline(tmp_path):
     with Reader(out) as r:
         got = [(t, TYPESTORE.deserialize_cdr(raw, c.msgtype).data) for c, t, raw in r.messages()]
     assert len(got) == 200
+    on_time = 0
     for t, k in got:
         k = int(k)
-        # The latest clock when the message arrived: its own, or (racing) the one before.
-        assert t in (sent[k], sent[k - 1] if k else sent[k]), (k, t, sent[k])
+        # The clock current when the message arrived: its own (published 2 ms before it),
+        # never a later one; DDS does not order the two topics, so under load a clock may
+        # arrive after the message and the one before it is current (at most a few ticks).
+        assert t in sent[max(0, k - 3): k + 1], (k, t, sent[k])
+        on_time += t == sent[k]
+    assert on_time >= 150, on_time
 
 
 def play_into_listener(bag: Path, n_expected: int, *args, stop_after=None):
