@@ -62,10 +62,12 @@
 /cricket_negotiate:
   ros__parameters:
     negotiate:
-      # A run that has not finished after this much simulated time [s] is a failure: the
-      # whole-body gait takes about 36-42 s (AIM 2016 / CLAWAR 2016, thesis-map notes), plus
-      # the approach, the preparation and rolling over the step: 3x that is generous.
-      sim_time_limit_s: 150.0
+      # A run that has not finished after this much simulated time [s] is a failure. The
+      # authors' whole-body gait took about 36-42 s (AIM 2016 / CLAWAR 2016, thesis-map
+      # notes); this project's gait takes about 196 s at h_t (`cricket calibrate`, slower
+      # joint accelerations), plus the approach, the rolling until the energy rule fires
+      # and the preparation: 600 s leaves room for all of it.
+      sim_time_limit_s: 600.0
       # Wall-clock limit of a run [s] (lockstep runs far faster than real time; this only
       # catches a graph that stopped advancing).
       wall_time_limit_s: 600.0
