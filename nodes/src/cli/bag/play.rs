@@ -39,7 +39,7 @@ fn clock_msg(ns: u64) -> Clock {
 pub fn run(a: PlayArgs) -> CliResult {
     let params = load_params(&a.params_file)?;
     let pp: PlayerParams = params.section("bag_player")?;
-    if pp.history_depth < 1 || !(pp.clock_rate_hz.is_finite() && pp.clock_rate_hz >= 0.0) || !(pp.wait_for_subscribers_timeout_s >= 0.0) {
+    if pp.history_depth < 1 || !(pp.clock_rate_hz.is_finite() && pp.clock_rate_hz >= 0.0) || !(pp.wait_for_subscribers_timeout_s.is_finite() && pp.wait_for_subscribers_timeout_s >= 0.0) {
         return Err(CliError(format!("bag_player parameters out of range: {pp:?}")));
     }
     if !(a.rate.is_finite() && a.rate > 0.0) {
