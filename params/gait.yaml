@@ -69,6 +69,10 @@
       pitch_step_rad: 0.05
       # Body translation search [m]: how far a single body move may go along x and z, the
       # sideways reach of the phase 3 shift (thesis 8.2, Fig. 8-13) and the search grid step.
+      # A lift's body pose is searched on a grid of 2 x search_step_m around the current pose
+      # first; only if no pose on it works, at search_step_m (the coarse grid is anchored at
+      # the start pose: from the state measured after 33 s against the h_t riser, joints a
+      # few mrad off home, no coarse pose served the phase 2a rear lift; a finer one did).
       max_body_shift_x_m: 0.2
       max_body_shift_z_m: 0.2
       max_body_shift_y_m: 0.06

@@ -384,6 +384,55 @@ mod tests {
         assert_eq!(plan, plan_whole_body(&robot, &params, start, step).unwrap());
     }
 
+    /// The state the gait node measured in the sim (`cricket negotiate --step-height 1ht`,
+    /// calibrated T_wb) after the robot had pushed on the h_t riser for 33 s, backed up
+    /// 0.011 m and settled 0.5 s: all four tracks on the ground, joints a few mrad off the
+    /// home pose (PD lag under load), the body 31 mm to the left (the tracks slid sideways
+    /// while pushing). Riser at x = 0.300 m (front left tip roller 10.7 mm short of it).
+    fn pushed_start(robot: &GaitRobot) -> GaitState {
+        use crate::gait::control::{Measured, measured_state};
+        use nalgebra::{Isometry3, Translation3, UnitQuaternion};
+        let q: [[f64; 4]; 4] = [
+            [-0.0005802925443276763, -0.7857717871665955, 0.786095142364502, -1.5703965425491333],
+            [-0.0007797306170687079, -0.782433807849884, 0.7895826697349548, -1.5769340991973877],
+            [-0.004476998466998339, -0.7854955792427063, 0.7881787419319153, -1.574167251586914],
+            [-0.0037010405212640762, -0.7835162878036499, 0.7863163948059082, -1.5743188858032227],
+        ];
+        let mut joints = std::collections::HashMap::new();
+        for (i, l) in robot.legs.iter().enumerate() {
+            for (k, j) in LegJoint::DH.iter().enumerate() {
+                joints.insert(l.leg.joint_name(*j), q[i][k]);
+            }
+        }
+        // Nose up (> 0) is a rotation about -y (`control::pitch_of`).
+        let rot = UnitQuaternion::from_euler_angles(0.0, -0.0007884748005377839, 0.0);
+        let body = Isometry3::from_parts(Translation3::new(-0.27349868416786194, 0.03141246363520622, 0.32785969972610474), rot);
+        measured_state(robot, &Measured { joints: &joints, body }).unwrap()
+    }
+
+    #[test]
+    fn whole_body_gait_plans_from_the_state_measured_after_a_long_push() {
+        let (robot, params) = setup();
+        let start = pushed_start(&robot);
+        assert!((crate::gait::control::pitch_of(&start.body.isometry().rotation) - 0.0007884748005377839).abs() < 1e-9);
+        let step = Step::new(0.098, 0.300).unwrap();
+        let plan = plan_whole_body(&robot, &params, start, step).unwrap_or_else(|e| panic!("refused: {e}"));
+        assert!(plan.min_margin_m >= params.safety_margin_m);
+        let end = plan.final_state();
+        let frames = robot.frames(&end.q);
+        let iso = end.body.isometry();
+        let r = robot.roller_radius_m;
+        // Within 1 mm: the measured start's joints are not exactly the home pose, so a track
+        // kept level in the body frame lands within a fraction of a mm of level.
+        for (i, f) in frames.iter().enumerate() {
+            let ends = [iso * f.tip, iso * f.ankle()];
+            assert!(
+                ends.iter().any(|p| p.x >= step.riser_x_m + r - 1e-9 && (p.z - (step.height_m + r)).abs() < 1e-3),
+                "leg {i} not on the top: {ends:?}"
+            );
+        }
+    }
+
     #[test]
     #[ignore]
     fn explore_heights() {

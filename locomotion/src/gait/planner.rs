@@ -320,10 +320,10 @@ impl<'a> Planner<'a> {
     /// Candidate body poses around the current one, with their quick checks: stance IK,
     /// swing knots reachable, margin of the other three feet, terrain. Returns (cost,
     /// margin, pose).
-    fn candidates(&self, leg: usize, target: &Point3<f64>, sideways: bool, pitch_free: bool) -> Vec<(f64, f64, BodyPose)> {
+    fn candidates(&self, leg: usize, target: &Point3<f64>, sideways: bool, pitch_free: bool, fine: bool) -> Vec<(f64, f64, BodyPose)> {
         let p = self.params;
         let c = self.state.body;
-        let step = p.search_step_m * 2.0;
+        let step = if fine { p.search_step_m } else { p.search_step_m * 2.0 };
         let nx = (p.max_body_shift_x_m / step).round() as i64;
         let nz = (p.max_body_shift_z_m / step).round() as i64;
         let ny = if sideways { (p.max_body_shift_y_m / p.search_step_m / 2.0).round() as i64 } else { 0 };
@@ -410,8 +410,13 @@ impl<'a> Planner<'a> {
         let name = self.robot.legs[leg].leg;
         let description = format!("{name} to ({:.3}, {:.3}, {:.3})", target.x, target.y, target.z);
         let mut last_err = None;
-        for pitch_free in [false, true] {
-            let mut cands = self.candidates(leg, &target, sideways, pitch_free);
+        // Coarse grid (twice `search_step_m`) first, pitch held then free; only if no pose
+        // on it works, the same range at `search_step_m`. The coarse grid is anchored at
+        // the current pose, so a start a few mm or mrad off the nominal one (a measured
+        // state: PD lag under load, a robot backed up from a riser) can put every coarse
+        // pose just outside the legs' reach where a pose between them is safe.
+        for (pitch_free, fine) in [(false, false), (true, false), (false, true), (true, true)] {
+            let mut cands = self.candidates(leg, &target, sideways, pitch_free, fine);
             if cands.is_empty() {
                 continue;
             }
@@ -469,10 +474,12 @@ impl<'a> Planner<'a> {
             }
             let mut counts = std::collections::BTreeMap::new();
             for pitch_free in [false, true] {
-                let n = self.candidates(leg, &target, sideways, pitch_free).len();
-                counts.insert(pitch_free, n);
+                for fine in [false, true] {
+                    let n = self.candidates(leg, &target, sideways, pitch_free, fine).len();
+                    counts.insert((pitch_free, fine), n);
+                }
             }
-            eprintln!("  candidates (pitch held, pitch free): {counts:?}");
+            eprintln!("  candidates ((pitch free, fine grid) -> count): {counts:?}");
         }
         Err(last_err.unwrap_or(GaitError::NoSafeMove {
             phase,

@@ -139,6 +139,12 @@ async fn gait_node() -> Result<(), RosError> {
                 };
                 let planned = Step::new(c.step_height_m, riser).and_then(|step| {
                     let start = control::measured_state(&robot, &Measured { joints: &joints, body: b })?;
+                    if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+                        eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
+                        for (i, t) in robot.tips_world(&start).iter().enumerate() {
+                            eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, step.riser_x_m - robot.roller_radius_m - t.x, start.q[i]);
+                        }
+                    }
                     match kind {
                         GaitKind::WholeBody => plan_whole_body(&robot, &params, start, step),
                         GaitKind::RearBody => plan_rear_body(&robot, &params, start, step),
