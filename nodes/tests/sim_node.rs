@@ -22,7 +22,13 @@ impl Drop for Kill {
 
 const PERIODS: usize = 60;
 
-fn run(domain: u16, rt: &tokio::runtime::Runtime) -> (Vec<[f64; 3]>, Vec<MotorStates>) {
+/// How long the first state may take to arrive: DDS discovery plus the sim's start-up.
+const FIRST_STATE_WITHIN: Duration = Duration::from_secs(20);
+
+/// One lockstep run of the sim binary on `domain`, or `None` when no state ever arrived
+/// within [`FIRST_STATE_WITHIN`] (discovery never matched: seen once in a CI-like run, both
+/// processes idle, each waiting for the other). Never waits unboundedly.
+fn run(domain: u16, rt: &tokio::runtime::Runtime) -> Option<(Vec<[f64; 3]>, Vec<MotorStates>)> {
     let _sim = Kill(
         Command::new(env!("CARGO_BIN_EXE_cricket_sim"))
             .args(["--ros-args", "-p", "lockstep:=true", "-p", "lockstep_wait_s:=60.0", "-p", "sim.step.height_m:=0.05"])
@@ -32,6 +38,9 @@ fn run(domain: u16, rt: &tokio::runtime::Runtime) -> (Vec<[f64; 3]>, Vec<MotorSt
             .spawn()
             .unwrap(),
     );
+    // SAFETY: this binary has one test, and nothing else reads the environment while the
+    // node is being created (the nodes of earlier runs have been dropped).
+    unsafe { std::env::set_var("ROS_DOMAIN_ID", domain.to_string()) };
     rt.block_on(async {
         let argv = vec!["sim_test".to_string()];
         let mut me =
@@ -48,10 +57,15 @@ fn run(domain: u16, rt: &tokio::runtime::Runtime) -> (Vec<[f64; 3]>, Vec<MotorSt
         // waits for it, so the first period gets it whatever the discovery timing. Every
         // command has the same value, so an early or duplicate one can change when the sim
         // advances, never what it computes.
+        let started = std::time::Instant::now();
         let first = loop {
             answer();
             if let Ok(o) = tokio::time::timeout(Duration::from_millis(200), odom.recv()).await {
                 break o;
+            }
+            if started.elapsed() > FIRST_STATE_WITHIN {
+                eprintln!("no state from the sim on domain {domain} within {FIRST_STATE_WITHIN:?}");
+                return None;
             }
         };
         answer();
@@ -65,18 +79,28 @@ fn run(domain: u16, rt: &tokio::runtime::Runtime) -> (Vec<[f64; 3]>, Vec<MotorSt
         while let Ok(m) = tokio::time::timeout(Duration::from_millis(300), motors.recv()).await {
             ms.push(m);
         }
-        (xs, ms)
+        Some((xs, ms))
     })
+}
+
+/// A pair of runs on one domain; a pair in which either run never matched is tried again
+/// on another domain (at most three pairs), so a lost discovery fails loudly, never hangs.
+fn two_runs(rt: &tokio::runtime::Runtime) -> ((Vec<[f64; 3]>, Vec<MotorStates>), Vec<[f64; 3]>) {
+    for attempt in 0..3u16 {
+        let domain = 100 + (std::process::id() % 110) as u16 + 3 + 7 * attempt;
+        if let Some(a) = run(domain, rt) {
+            if let Some((b, _)) = run(domain, rt) {
+                return (a, b);
+            }
+        }
+    }
+    panic!("the sim never answered on three domains: DDS discovery failed");
 }
 
 #[test]
 fn lockstep_runs_repeat_exactly() {
-    let domain = 100 + (std::process::id() % 120) as u16 + 3;
-    // SAFETY: set before any thread of this test binary reads the environment (one test).
-    unsafe { std::env::set_var("ROS_DOMAIN_ID", domain.to_string()) };
     let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap();
-    let (a, ma) = run(domain, &rt);
-    let (b, _) = run(domain, &rt);
+    let ((a, ma), b) = two_runs(&rt);
     assert_eq!(a.len(), PERIODS);
     // One control period (10 ms) per answer.
     for w in a.windows(2) {
