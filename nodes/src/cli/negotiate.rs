@@ -75,7 +75,7 @@ pub struct Args {
     /// Threshold table (default: params/thresholds.yaml).
     #[arg(long)]
     thresholds: Option<PathBuf>,
-    /// Where to write the energy plot (default: negotiate_<height>_<mode>.png here).
+    /// Where to write the energy plot (default: out/negotiate_<height>_<mode>.png).
     #[arg(long)]
     plot: Option<PathBuf>,
     /// Confirmation window: the threshold crossing must hold this long [s] before the switch
@@ -694,8 +694,12 @@ pub fn run(a: Args) -> CliResult {
     let (outcome, seen) = result?;
     let wall_s = wall.elapsed().as_secs_f64();
     let mode = if a.no_transition { "rolling_only" } else { "transition" };
-    let plot = a.plot.clone().unwrap_or_else(|| PathBuf::from(format!("negotiate_{:.3}m_{mode}.png", s.height_m)));
-    let plot_written = match write_plot(&plot, s.height_m, &s.thresholds, &seen) {
+    let plot = a.plot.clone().unwrap_or_else(|| PathBuf::from(format!("out/negotiate_{:.3}m_{mode}.png", s.height_m)));
+    let made_dir = match plot.parent() {
+        Some(d) if !d.as_os_str().is_empty() => std::fs::create_dir_all(d).map_err(|e| format!("cannot create {}: {e}", d.display())),
+        _ => Ok(()),
+    };
+    let plot_written = match made_dir.and_then(|()| write_plot(&plot, s.height_m, &s.thresholds, &seen).map_err(|e| e.to_string())) {
         Ok(()) => Some(plot),
         Err(e) => {
             eprintln!("warning: no plot: {e}");
