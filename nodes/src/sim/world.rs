@@ -573,21 +573,8 @@ impl World {
                 (*h, (rb.linvel(), rb.angvel(), rb.center_of_mass()))
             })
             .collect();
-        self.pipeline.step(
-            self.gravity,
-            &self.integration,
-            &mut self.islands,
-            &mut self.broad_phase,
-            &mut self.narrow_phase,
-            &mut self.bodies,
-            &mut self.colliders,
-            &mut self.impulse_joints,
-            &mut self.multibodies,
-            &mut self.soft_bodies,
-            &mut self.ccd,
-            &self.hooks,
-            &(),
-        );
+        let ip = self.integration;
+        self.run_pipeline(&ip);
 
         // Contacts: dissipation, belt reactions, what touches what.
         let mut belt_impulse = [0.0f64; 4];
@@ -956,16 +943,11 @@ impl World {
         Some((rb.mass() as f64, v3(rb.center_of_mass())))
     }
 
-    /// Make the robot's root body fixed in the world (for bench-top checks of one leg).
-    pub fn fix_root(&mut self) {
-        self.bodies[self.root].set_body_type(RigidBodyType::Fixed, true);
-        // A zero-length step applies the change (the multibody loses its 6 root dofs and
-        // rebuilds its per-dof vectors), then the damping and armature are set again.
-        let mut ip = self.integration;
-        ip.dt = 0.0;
+    /// One rapier pipeline step of the whole world with the given integration parameters.
+    fn run_pipeline(&mut self, ip: &IntegrationParameters) {
         self.pipeline.step(
             self.gravity,
-            &ip,
+            ip,
             &mut self.islands,
             &mut self.broad_phase,
             &mut self.narrow_phase,
@@ -978,6 +960,16 @@ impl World {
             &self.hooks,
             &(),
         );
+    }
+
+    /// Make the robot's root body fixed in the world (for bench-top checks of one leg).
+    pub fn fix_root(&mut self) {
+        self.bodies[self.root].set_body_type(RigidBodyType::Fixed, true);
+        // A zero-length step applies the change (the multibody loses its 6 root dofs and
+        // rebuilds its per-dof vectors), then the damping and armature are set again.
+        let mut ip = self.integration;
+        ip.dt = 0.0;
+        self.run_pipeline(&ip);
         self.read_joint_state();
         let (mb, _) = self.multibodies.get_mut(self.mb_handle).expect("multibody");
         mb.damping_mut().fill(0.0);
