@@ -223,7 +223,12 @@ impl Supervisor {
         }
         let child = cmd
             .spawn()
-            .map_err(|e| CliError(format!("cannot start {name} ({}): {e}", program.display())))?;
+            .map_err(|e| {
+                CliError(format!(
+                    "cannot start {name} ({}): {e} (the node binaries come from `cargo build --release --bins`)",
+                    program.display()
+                ))
+            })?;
         self.children.push((name.to_string(), child));
         Ok(())
     }
