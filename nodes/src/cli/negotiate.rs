@@ -69,6 +69,9 @@ pub struct Args {
     /// Record every topic into a bag in this directory (must not exist).
     #[arg(long)]
     record: Option<PathBuf>,
+    /// With --record: only these topics (e.g. /energy_state /locomotion_mode); default all.
+    #[arg(long, num_args = 1.., requires = "record")]
+    record_topics: Vec<String>,
     /// Print exactly one JSON object instead of the text summary.
     #[arg(long)]
     json: bool,
@@ -473,21 +476,19 @@ fn start_graph(
     s: &Setup,
     no_transition: bool,
     domain: u16,
-    record: Option<&Path>,
+    record: Option<(&Path, &[String])>,
     transition_extra: &[String],
 ) -> Result<(), CliError> {
     let (exe, dir) = node_dir()?;
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
-    if let Some(bag) = record {
+    if let Some((bag, topics)) = record {
         // On the sim's time line, like every node of the graph.
-        let args = vec![
-            "bag".into(),
-            "record".into(),
-            "-o".into(),
-            bag.display().to_string(),
-            "--all".into(),
-            "--use-sim-time".into(),
-        ];
+        let mut args = vec!["bag".into(), "record".into(), "-o".into(), bag.display().to_string(), "--use-sim-time".into()];
+        if topics.is_empty() {
+            args.push("--all".into());
+        } else {
+            args.extend(topics.iter().cloned());
+        }
         sup.spawn("bag_recorder", &exe, &args, &env)?;
     }
     let p = &s.params;
@@ -687,7 +688,8 @@ pub fn run(a: Args) -> CliResult {
     let log_dir = std::env::temp_dir().join(format!("cricket-negotiate-{}", std::process::id()));
     let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;
     let wall = Instant::now();
-    start_graph(&mut sup, &s, a.no_transition, domain, a.record.as_deref(), &confirm)?;
+    let record = a.record.as_deref().map(|d| (d, a.record_topics.as_slice()));
+    start_graph(&mut sup, &s, a.no_transition, domain, record, &confirm)?;
     let rt = runtime()?;
     let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| start_sim(sup, &s, domain, &s.params.sim_args)));
     // Stop the nodes first (the recorder last, so it gets everything), then report.
