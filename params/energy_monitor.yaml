@@ -23,3 +23,8 @@ cricket_energy_monitor:
     # joints `FL_track` ...) and use motor.track.resistance_ohm; the others are leg motors
     # and use motor.leg.resistance_ohm.
     track_motor_match: "_track"
+    # History depth of the energy_state publisher: rclpy's default 10 in real time; in
+    # lockstep one state per control period (~1 kHz of wall time) goes to `cricket
+    # negotiate`, whose summary needs the one at the end of the negotiation, so 1000
+    # (about a second of a reader's lag; ~0.5 MB).
+    energy_state_depth: 1000

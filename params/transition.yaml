@@ -9,6 +9,12 @@
     # lost; the sim would wait its lockstep_wait_s), and keeps a real-time sim's watchdog
     # fed. 50 ms: 5 control periods of the sim (params/sim.yaml, 10 ms).
     cmd_keepalive_s: 0.05
+    # Lockstep (`cricket negotiate`): how long [s, wall] the node waits for the energy state
+    # and gait status of the previous period before it answers the next one anyway (with a
+    # warning: that run is not reproducible). The gait node plans a whole gait (seconds of
+    # wall time, more on a loaded machine) before its first answer, so 120 s: only a dead
+    # or stuck node reaches it (and `cricket negotiate` reports a dead one by name).
+    lockstep_input_wait_s: 120.0
     transition:
       # Switching on. `cricket negotiate --no-transition` sets it false: rolling only, the
       # comparison runs of Fig. 9-6..9-8.
@@ -79,10 +85,18 @@
       # After the negotiation is finished, keep listening this long [s, wall] for the last
       # energy state (the monitor publishes one on the FINISHED event).
       settle_s: 0.5
+      # History depth of this command's energy_state reader: the lockstep monitor publishes
+      # one state per control period (100 Hz of sim time, ~1 kHz of wall time), and the
+      # summary needs the one at the end of the negotiation; 1000 covers a second of lag.
+      energy_depth: 1000
       # Extra `--ros-args` arguments of each node, so the launch contract can follow the
       # nodes without code changes. The step height is passed to the sim as
       # `-p sim.step.height_m:=H` and every node gets `-p use_sim_time:=true`.
-      sim_args: ["-p", "lockstep:=true"]
+      # In lockstep the energy monitor, gait and transition get `-p lockstep:=true` too, and
+      # the sim the peers to wait for (`lockstep_peers`). lockstep_wait_s: the sim waits this
+      # long [s, wall] for a period's answer; the gait node plans a whole gait before its
+      # first answer (seconds), so 120 s, as lockstep_input_wait_s above.
+      sim_args: ["-p", "lockstep:=true", "-p", "lockstep_wait_s:=120.0"]
       energy_monitor_args: []
       gait_args: []
       transition_args: []

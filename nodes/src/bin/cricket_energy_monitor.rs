@@ -6,12 +6,20 @@
 //! Topics (relative names, remappable with `-r`):
 //! - in  `motor_states` (cricket_msgs/msg/MotorStates, reliable keep last 200);
 //! - in  `negotiation_events` (cricket_msgs/msg/NegotiationEvent, reliable keep last 10);
-//! - out `energy_state` (cricket_msgs/msg/EnergyState, reliable keep last 10) at
-//!   `publish_rate_hz` on the node's clock and on every event.
+//! - out `energy_state` (cricket_msgs/msg/EnergyState, reliable keep last
+//!   `energy_state_depth`) at `publish_rate_hz` on the node's clock and on every event.
 //!
 //! Energy is integrated over the motor states' header stamps, whatever the node's clock;
 //! with `use_sim_time` the periodic publishing and the stamps of the energy state follow
 //! /clock (nothing periodic is published before the first /clock).
+//!
+//! With `lockstep:=true` (the lockstep graph of `cricket negotiate`) the monitor is part of
+//! the handshake instead: it answers every motor state with one energy state stamped with
+//! that motor state's stamp (`TRIGGER_EVENT` when an event was applied since the previous
+//! one), after applying every event already received (the sim publishes a period's events
+//! before its motor state). What it publishes then depends only on the sim's data, never
+//! on arrival timing or a timer, and the transition node can wait for the state of a given
+//! period.
 //!
 //! Parameters: `params/energy_monitor.yaml`, resistances from `params/motors.yaml`.
 //! The logic is `locomotion::energy_monitor`; this file only wires it to topics.
@@ -19,6 +27,7 @@ use std::time::Duration;
 
 use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::cricket::{EnergyState, MotorStates, NegotiationEvent};
+use cricket_msgs::std_msgs::Header;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::energy_monitor::{EnergyMonitor, Event, EventOutcome, MonitorConfig, MotorSample, Snapshot};
 use ros2_client::qos::History;
@@ -38,6 +47,9 @@ async fn energy_monitor() -> Result<(), RosError> {
             ParamDecl::string("track_motor_match", "substring naming track motors"),
             ParamDecl::double("motor.leg.resistance_ohm", "leg motor armature resistance [ohm]").range(1e-6, 1e3),
             ParamDecl::double("motor.track.resistance_ohm", "track motor armature resistance [ohm]").range(1e-6, 1e3),
+            ParamDecl::bool("lockstep", "answer every motor state with an energy state stamped with it")
+                .default(locomotion::params::ParamValue::Bool(false)),
+            ParamDecl::integer("energy_state_depth", "history depth of the energy_state publisher").range(1.0, 100_000.0),
         ],
     })?;
     let p = node.params();
@@ -53,14 +65,42 @@ async fn energy_monitor() -> Result<(), RosError> {
     let motor_qos = ros2_client::QosProfile { history: History::KeepLast { depth: 200 }, ..qos::reliable() };
     let motors = node.subscription::<MotorStates>("motor_states", motor_qos)?;
     let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
-    let out = node.publisher::<EnergyState>("energy_state", qos::reliable())?;
+    let lockstep = node.params().bool("lockstep")?;
+    let depth = node.params().integer("energy_state_depth")? as usize;
+    let out_qos = ros2_client::QosProfile { history: History::KeepLast { depth }, ..qos::reliable() };
+    let out = node.publisher::<EnergyState>("energy_state", out_qos)?;
     let log = node.log().clone();
     log.info(&format!("integrating {} into {} at {rate_hz} Hz", motors.topic(), out.topic()));
 
     let mut timer = node.clock().timer(Duration::from_secs_f64(1.0 / rate_hz));
+    let mut event_since_last = false;
     loop {
         tokio::select! {
+            // Events before motor states: the sim publishes a period's events first.
+            biased;
             _ = node.shutdown_requested() => break,
+            e = events.recv() => {
+                let ev = match e.event {
+                    NegotiationEvent::FRONT_REACHED => Event::FrontReached,
+                    NegotiationEvent::REAR_REACHED => Event::RearReached,
+                    NegotiationEvent::FINISHED => Event::Finished,
+                    NegotiationEvent::RESET => Event::Reset,
+                    other => {
+                        log.warn(&format!("ignored a negotiation event with unknown code {other}"));
+                        continue;
+                    }
+                };
+                let t = e.header.stamp.as_secs();
+                match monitor.event(ev, t) {
+                    EventOutcome::Ignored(why) => log.warn(&format!("{ev:?} at {t:.3} s ignored: {why}")),
+                    o => log.info(&format!("{ev:?} at {t:.3} s: {o:?}")),
+                }
+                if lockstep {
+                    event_since_last = true;
+                } else {
+                    out.publish(energy_state(node.header(""), &monitor.snapshot(), EnergyState::TRIGGER_EVENT, &motors));
+                }
+            }
             m = motors.recv() => {
                 let sample = MotorSample {
                     stamp_s: m.header.stamp.as_secs(),
@@ -80,37 +120,24 @@ async fn energy_monitor() -> Result<(), RosError> {
                         log.warn_throttled("rejected", Duration::from_secs(2), &format!("dropped a motor state at {:.6} s: {why}", sample.stamp_s));
                     }
                 }
-            }
-            e = events.recv() => {
-                let ev = match e.event {
-                    NegotiationEvent::FRONT_REACHED => Event::FrontReached,
-                    NegotiationEvent::REAR_REACHED => Event::RearReached,
-                    NegotiationEvent::FINISHED => Event::Finished,
-                    NegotiationEvent::RESET => Event::Reset,
-                    other => {
-                        log.warn(&format!("ignored a negotiation event with unknown code {other}"));
-                        continue;
-                    }
-                };
-                let t = e.header.stamp.as_secs();
-                match monitor.event(ev, t) {
-                    EventOutcome::Ignored(why) => log.warn(&format!("{ev:?} at {t:.3} s ignored: {why}")),
-                    o => log.info(&format!("{ev:?} at {t:.3} s: {o:?}")),
+                if lockstep {
+                    let trigger = if event_since_last { EnergyState::TRIGGER_EVENT } else { EnergyState::TRIGGER_PERIODIC };
+                    event_since_last = false;
+                    out.publish(energy_state(m.header.clone(), &monitor.snapshot(), trigger, &motors));
                 }
-                out.publish(energy_state(&node, &monitor.snapshot(), EnergyState::TRIGGER_EVENT, &motors));
             }
-            _ = timer.tick() => {
-                out.publish(energy_state(&node, &monitor.snapshot(), EnergyState::TRIGGER_PERIODIC, &motors));
+            _ = timer.tick(), if !lockstep => {
+                out.publish(energy_state(node.header(""), &monitor.snapshot(), EnergyState::TRIGGER_PERIODIC, &motors));
             }
         }
     }
     Ok(())
 }
 
-fn energy_state(node: &RosNode, s: &Snapshot, trigger: u8, motors: &ros::Sub<MotorStates>) -> EnergyState {
+fn energy_state(header: Header, s: &Snapshot, trigger: u8, motors: &ros::Sub<MotorStates>) -> EnergyState {
     let t = |secs: f64| Time::from_secs(secs).unwrap_or_default();
     EnergyState {
-        header: node.header(""),
+        header: Header { frame_id: String::new(), ..header },
         trigger,
         negotiation: s.negotiation,
         whole_window_open: s.whole.open,

@@ -19,16 +19,27 @@
 //! pose keeping the safety margin, bad start) is reported FAILED with the reason and the
 //! robot does not move. A measured margin below zero while walking stops the gait (FAILED).
 //!
+//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the gait node is
+//! the sim's handshake partner while a gait runs, and acts only on stamps, never on arrival
+//! order or its clock. A START stamped t (the period the transition node decided in) is
+//! planned from the joint state and odometry stamped t (it waits for them); the gait's
+//! time is the joint states' stamps minus t. From t on, every joint state (once the
+//! odometry of the same stamp is in) is answered with its joint targets, then a `cmd_vel`
+//! of 0 that closes the sim's period, then the gait status, all stamped with the joint
+//! state's stamp, until the DONE or FAILED status (inclusive). A refused plan is answered
+//! with FAILED and a `cmd_vel` of 0, stamped t.
+//!
 //! Parameters: `gait_params_file` (empty: `params/gait.yaml`), `urdf_path` (empty:
-//! `urdf/cricket.urdf`).
-use std::collections::HashMap;
+//! `urdf/cricket.urdf`), `lockstep` (default false).
+use std::collections::{HashMap, VecDeque};
 use std::path::Path;
 
-use cricket_msgs::builtin_interfaces::Duration as RosDuration;
+use cricket_msgs::builtin_interfaces::{Duration as RosDuration, Time};
 use cricket_msgs::cricket::{GaitCommand, GaitStatus, LocomotionMode, StepDescription};
 use cricket_msgs::geometry_msgs::Twist;
 use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::sensor_msgs::JointState;
+use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::gait::control::{self, Measured};
@@ -44,6 +55,20 @@ struct Running {
     plan: Plan,
     t0: f64,
     min_margin: f64,
+    /// Lockstep: joint states stamped before this are not answered [s].
+    answer_from_s: f64,
+}
+
+/// Joint states and odometry kept for lockstep (a period's pair is looked up by stamp).
+const HISTORY: usize = 64;
+
+fn joints_of(js: &JointState) -> HashMap<String, f64> {
+    js.name.iter().zip(&js.position).map(|(n, p)| (n.clone(), *p)).collect()
+}
+
+/// The newest entry stamped at or before `t_s`.
+fn at_or_before<T>(h: &VecDeque<(f64, T)>, t_s: f64) -> Option<&T> {
+    h.iter().rev().find(|(t, _)| *t <= t_s).map(|(_, v)| v)
 }
 
 fn pose_of(o: &Odometry) -> Isometry3<f64> {
@@ -67,8 +92,10 @@ async fn gait_node() -> Result<(), RosError> {
             ParamDecl::string("gait_params_file", "gait parameter file (empty: params/gait.yaml)")
                 .default(ParamValue::String(String::new())),
             ParamDecl::string("urdf_path", "robot URDF (empty: urdf/cricket.urdf)").default(ParamValue::String(String::new())),
+            ParamDecl::bool("lockstep", "answer by stamps as the sim's lockstep partner").default(ParamValue::Bool(false)),
         ],
     })?;
+    let lockstep = node.params().bool("lockstep")?;
     let file = node.params().string("gait_params_file")?;
     let params = if file.is_empty() {
         GaitParams::load_default()
@@ -95,10 +122,14 @@ async fn gait_node() -> Result<(), RosError> {
 
     let mut joints: HashMap<String, f64> = HashMap::new();
     let mut body: Option<Isometry3<f64>> = None;
+    // Lockstep: (stamp, message) of the last joint states and body poses.
+    let mut js_hist: VecDeque<(f64, JointState)> = VecDeque::new();
+    let mut odom_hist: VecDeque<(f64, Isometry3<f64>)> = VecDeque::new();
+    let mut pending_start: Option<GaitCommand> = None;
     let mut step_msg: Option<StepDescription> = None;
     let mut running: Option<(Running, GaitKind)> = None;
-    let status = |gait: u8, state: u8, phase: &str, progress: f64, m: f64, min: f64, message: String| GaitStatus {
-        header: node.header("base_link"),
+    let status = |stamp: Time, gait: u8, state: u8, phase: &str, progress: f64, m: f64, min: f64, message: String| GaitStatus {
+        header: Header::new(stamp, "base_link"),
         gait,
         state,
         phase: phase.into(),
@@ -107,64 +138,29 @@ async fn gait_node() -> Result<(), RosError> {
         min_stability_margin_m: min,
         message,
     };
-    status_pub.publish(status(LocomotionMode::GAIT_NONE, GaitStatus::STATE_IDLE, "", 0.0, 0.0, 0.0, String::new()));
+    let stop_tracks = || cmd_pub.publish(Twist::default());
+    status_pub.publish(status(node.clock().now(), LocomotionMode::GAIT_NONE, GaitStatus::STATE_IDLE, "", 0.0, 0.0, 0.0, String::new()));
     loop {
+        // What arrived: a command to handle now (real time), or new joint states to answer.
+        let mut now_cmd: Option<GaitCommand> = None;
+        let mut new_js: Option<JointState> = None;
         tokio::select! {
+            biased;
             _ = node.shutdown_requested() => break,
             s = step_sub.recv() => step_msg = Some(s),
-            o = odom_sub.recv() => body = Some(pose_of(&o)),
             c = commands.recv() => {
-                if c.command == GaitCommand::ABORT {
-                    if let Some((r, g)) = running.take() {
-                        status_pub.publish(status(gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, "aborted".into()));
-                    }
-                    continue;
+                if lockstep && c.command != GaitCommand::ABORT {
+                    pending_start = Some(c);
+                } else {
+                    now_cmd = Some(c);
                 }
-                let kind = match c.gait {
-                    LocomotionMode::GAIT_WHOLE_BODY => GaitKind::WholeBody,
-                    LocomotionMode::GAIT_REAR_BODY => GaitKind::RearBody,
-                    other => {
-                        status_pub.publish(status(other, GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, format!("unknown gait code {other}")));
-                        continue;
-                    }
-                };
-                let fail = |why: String| status(gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, why);
-                let Some(b) = body else {
-                    status_pub.publish(fail("no odometry yet".into()));
-                    continue;
-                };
-                let riser = match &step_msg {
-                    Some(s) if s.height_m > 0.0 => s.riser_x_m,
-                    _ => b.translation.vector.x + c.step_distance_m,
-                };
-                let planned = Step::new(c.step_height_m, riser).and_then(|step| {
-                    let start = control::measured_state(&robot, &Measured { joints: &joints, body: b })?;
-                    if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
-                        eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
-                        for (i, t) in robot.tips_world(&start).iter().enumerate() {
-                            eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, step.riser_x_m - robot.roller_radius_m - t.x, start.q[i]);
-                        }
-                    }
-                    match kind {
-                        GaitKind::WholeBody => plan_whole_body(&robot, &params, start, step),
-                        GaitKind::RearBody => plan_rear_body(&robot, &params, start, step),
-                    }
-                });
-                match planned {
-                    Ok(plan) => {
-                        log.info(&format!(
-                            "{} gait planned for a {:.3} m step: {:.1} s, {} moves, planned min margin {:.3} m",
-                            kind.name(), plan.step.height_m, plan.duration_s, plan.segments.len(), plan.min_margin_m
-                        ));
-                        let mut t = Twist::default();
-                        t.linear.x = 0.0;
-                        cmd_pub.publish(t);
-                        running = Some((Running { plan, t0: node.clock().now().as_secs(), min_margin: f64::INFINITY }, kind));
-                    }
-                    Err(e) => {
-                        log.warn(&format!("{} gait refused: {e}", kind.name()));
-                        status_pub.publish(fail(e.to_string()));
-                    }
+            }
+            o = odom_sub.recv() => {
+                let b = pose_of(&o);
+                body = Some(b);
+                odom_hist.push_back((o.header.stamp.as_secs(), b));
+                if odom_hist.len() > HISTORY {
+                    odom_hist.pop_front();
                 }
             }
             js = joints_sub.recv() => {
@@ -173,46 +169,159 @@ async fn gait_node() -> Result<(), RosError> {
                         joints.insert(n.clone(), *p);
                     }
                 }
-                let Some((r, kind)) = running.as_mut() else { continue };
-                let kind = *kind;
-                let t = node.clock().now().as_secs() - r.t0;
-                let sample = match control::sample(&r.plan, &robot, t) {
-                    Ok(s) => s,
-                    Err(e) => {
-                        status_pub.publish(status(gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
-                        running = None;
-                        continue;
+                if lockstep {
+                    js_hist.push_back((js.header.stamp.as_secs(), js));
+                    if js_hist.len() > HISTORY {
+                        js_hist.pop_front();
                     }
-                };
-                let (pos, vel, acc) = control::targets(&sample);
-                targets_pub.publish(JointTrajectory {
-                    header: node.header("base_link"),
-                    joint_names: names.clone(),
-                    points: vec![JointTrajectoryPoint {
-                        positions: pos,
-                        velocities: vel,
-                        accelerations: acc,
-                        effort: vec![],
-                        time_from_start: RosDuration::default(),
-                    }],
-                });
-                let margin = match body {
-                    Some(b) => control::measured_margin(&robot, &Measured { joints: &joints, body: b }, &sample.stance, &r.plan.step)
-                        .unwrap_or(f64::NEG_INFINITY),
-                    None => f64::NEG_INFINITY,
-                };
-                r.min_margin = r.min_margin.min(margin);
-                let (state, message) = if margin < 0.0 {
-                    (GaitStatus::STATE_FAILED, format!("measured stability margin {margin:.3} m < 0 in phase {}: stopped", sample.phase))
-                } else if t >= r.plan.duration_s {
-                    (GaitStatus::STATE_DONE, String::new())
                 } else {
-                    (GaitStatus::STATE_RUNNING, String::new())
-                };
-                status_pub.publish(status(gait_code(kind), state, sample.phase, sample.progress, margin, r.min_margin, message));
-                if state != GaitStatus::STATE_RUNNING {
-                    running = None;
+                    new_js = Some(js);
                 }
+            }
+        }
+        // Lockstep: a START is handled once the state of its period is in.
+        if let Some(c) = &pending_start {
+            let t_c = c.header.stamp.as_secs();
+            let js_in = js_hist.back().is_some_and(|(t, _)| *t >= t_c);
+            let odom_in = odom_hist.back().is_some_and(|(t, _)| *t >= t_c);
+            if js_in && odom_in {
+                now_cmd = pending_start.take();
+            }
+        }
+        if let Some(c) = now_cmd {
+            let t_c = if lockstep { c.header.stamp.as_secs() } else { node.clock().now().as_secs() };
+            let stamp_c = if lockstep { c.header.stamp.clone() } else { node.clock().now() };
+            if c.command == GaitCommand::ABORT {
+                if let Some((r, g)) = running.take() {
+                    status_pub.publish(status(stamp_c, gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, "aborted".into()));
+                }
+                continue;
+            }
+            // The measured state the plan starts from: of the command's period in lockstep.
+            let (start_joints, start_body) = if lockstep {
+                (at_or_before(&js_hist, t_c).map(joints_of), at_or_before(&odom_hist, t_c).copied())
+            } else {
+                (Some(joints.clone()), body)
+            };
+            let refuse = |gait: u8, why: String| {
+                status_pub.publish(status(stamp_c.clone(), gait, GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, why));
+                if lockstep {
+                    // This period's answer: the robot stays still.
+                    stop_tracks();
+                }
+            };
+            let kind = match c.gait {
+                LocomotionMode::GAIT_WHOLE_BODY => GaitKind::WholeBody,
+                LocomotionMode::GAIT_REAR_BODY => GaitKind::RearBody,
+                other => {
+                    refuse(other, format!("unknown gait code {other}"));
+                    continue;
+                }
+            };
+            let (Some(sj), Some(b)) = (start_joints, start_body) else {
+                refuse(gait_code(kind), "no joint state or odometry yet".into());
+                continue;
+            };
+            let riser = match &step_msg {
+                Some(s) if s.height_m > 0.0 => s.riser_x_m,
+                _ => b.translation.vector.x + c.step_distance_m,
+            };
+            let planned = Step::new(c.step_height_m, riser).and_then(|step| {
+                let start = control::measured_state(&robot, &Measured { joints: &sj, body: b })?;
+                if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+                    eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
+                    for (i, t) in robot.tips_world(&start).iter().enumerate() {
+                        eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, step.riser_x_m - robot.roller_radius_m - t.x, start.q[i]);
+                    }
+                }
+                match kind {
+                    GaitKind::WholeBody => plan_whole_body(&robot, &params, start, step),
+                    GaitKind::RearBody => plan_rear_body(&robot, &params, start, step),
+                }
+            });
+            match planned {
+                Ok(plan) => {
+                    log.info(&format!(
+                        "{} gait planned for a {:.3} m step: {:.1} s, {} moves, planned min margin {:.3} m",
+                        kind.name(), plan.step.height_m, plan.duration_s, plan.segments.len(), plan.min_margin_m
+                    ));
+                    if !lockstep {
+                        stop_tracks();
+                    }
+                    running = Some((Running { plan, t0: t_c, min_margin: f64::INFINITY, answer_from_s: t_c }, kind));
+                }
+                Err(e) => {
+                    log.warn(&format!("{} gait refused: {e}", kind.name()));
+                    refuse(gait_code(kind), e.to_string());
+                }
+            }
+        }
+        // The joint states to answer now: in lockstep every one not yet answered whose
+        // period's odometry is in, in stamp order.
+        let mut to_answer: Vec<(JointState, Option<Isometry3<f64>>)> = vec![];
+        if let Some((r, _)) = &running {
+            if lockstep {
+                let odom_upto = odom_hist.back().map_or(f64::NEG_INFINITY, |(t, _)| *t);
+                for (t, js) in &js_hist {
+                    if *t >= r.answer_from_s && *t <= odom_upto {
+                        to_answer.push((js.clone(), at_or_before(&odom_hist, *t).copied()));
+                    }
+                }
+            } else if let Some(js) = new_js.take() {
+                to_answer.push((js, body));
+            }
+        }
+        for (js, b) in to_answer {
+            let Some((r, kind)) = running.as_mut() else { break };
+            let kind = *kind;
+            let stamp_js = js.header.stamp.clone();
+            let t_js = stamp_js.as_secs();
+            r.answer_from_s = t_js + 1e-9;
+            let (stamp, t) = if lockstep { (stamp_js, t_js - r.t0) } else { (node.clock().now(), node.clock().now().as_secs() - r.t0) };
+            let sample = match control::sample(&r.plan, &robot, t) {
+                Ok(s) => s,
+                Err(e) => {
+                    if lockstep {
+                        stop_tracks();
+                    }
+                    status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
+                    running = None;
+                    break;
+                }
+            };
+            let (pos, vel, acc) = control::targets(&sample);
+            targets_pub.publish(JointTrajectory {
+                header: Header::new(stamp.clone(), "base_link"),
+                joint_names: names.clone(),
+                points: vec![JointTrajectoryPoint {
+                    positions: pos,
+                    velocities: vel,
+                    accelerations: acc,
+                    effort: vec![],
+                    time_from_start: RosDuration::default(),
+                }],
+            });
+            if lockstep {
+                // Closes the sim's period (after the targets: the sim takes what is queued).
+                stop_tracks();
+            }
+            let js_joints = joints_of(&js);
+            let margin = match b {
+                Some(b) => control::measured_margin(&robot, &Measured { joints: &js_joints, body: b }, &sample.stance, &r.plan.step)
+                    .unwrap_or(f64::NEG_INFINITY),
+                None => f64::NEG_INFINITY,
+            };
+            r.min_margin = r.min_margin.min(margin);
+            let (state, message) = if margin < 0.0 {
+                (GaitStatus::STATE_FAILED, format!("measured stability margin {margin:.3} m < 0 in phase {}: stopped", sample.phase))
+            } else if t >= r.plan.duration_s {
+                (GaitStatus::STATE_DONE, String::new())
+            } else {
+                (GaitStatus::STATE_RUNNING, String::new())
+            };
+            status_pub.publish(status(stamp, gait_code(kind), state, sample.phase, sample.progress, margin, r.min_margin, message));
+            if state != GaitStatus::STATE_RUNNING {
+                running = None;
             }
         }
     }

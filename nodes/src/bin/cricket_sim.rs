@@ -15,15 +15,27 @@
 //!   point's positions [rad] with velocities and accelerations as feed-forward (missing
 //!   velocity/acceleration arrays mean 0).
 //!
-//! Modes: real time at `real_time_rate` (default 1.0); `lockstep:=true` advances one control
-//! period only after a command (either input) answered the state of the previous one, or
-//! after `lockstep_wait_s` of wall time without an answer (the watchdog, on sim time, then
-//! stops the tracks). Commands take effect at control-period boundaries only, so two
-//! lockstep runs with the same inputs give the same outputs.
+//! Modes: real time at `real_time_rate` (default 1.0), commands applied as they arrive; or
+//! `lockstep:=true`, the handshake that makes two runs with the same inputs give identical
+//! outputs:
+//! 1. before the first period the sim waits until the peers named in `lockstep_peers`
+//!    (`"topic=N"`: that publisher has N matched subscriptions, or that subscription N
+//!    matched publishers) are matched, then `lockstep_settle_s` more, so no reader of the
+//!    graph misses the first state (a reliable volatile writer drops what it wrote before
+//!    matching);
+//! 2. each period it publishes the events of the period first, then motor states, joint
+//!    states, odometry and /clock, all stamped with the period's sim time;
+//! 3. it advances only when a `cmd_vel` answers that state (exactly one controller answers
+//!    each period: the transition node while rolling, the gait node while walking, which
+//!    sends its joint targets before its `cmd_vel`); joint targets are applied when they
+//!    arrive and every command still queued is taken before stepping. Without an answer
+//!    within `lockstep_wait_s` of wall time it warns and advances (the watchdog, on sim
+//!    time, then stops the tracks): a run where that happened is not reproducible.
 //!
 //! Parameters: every `sim.*` of `params/sim.yaml`, `motor.*` of `params/motors.yaml` and
 //! `robot.track_height_m` of `params/robot.yaml`, overridable with `-p`, plus `lockstep`,
-//! `real_time_rate`, `lockstep_wait_s`, `urdf_path` (empty: `urdf/cricket.urdf`).
+//! `real_time_rate`, `lockstep_wait_s`, `lockstep_peers`, `lockstep_peers_timeout_s`,
+//! `lockstep_settle_s`, `urdf_path` (empty: `urdf/cricket.urdf`).
 use std::time::{Duration, Instant};
 
 use cricket_msgs::builtin_interfaces::Time;
@@ -39,7 +51,6 @@ use cricket_nodes::sim::events::NegotiationEvent;
 use cricket_nodes::sim::load::{NODE, default_param_sets, default_urdf_path, spec_from};
 use cricket_nodes::sim::watchdog::WatchdogChange;
 use cricket_nodes::sim::{JointTarget, SimNotice, World};
-use futures::FutureExt;
 use locomotion::params::{ParamSet, ParamValue};
 
 fn main() -> std::process::ExitCode {
@@ -58,6 +69,14 @@ fn declarations() -> Result<Vec<ParamDecl>, RosError> {
             .range(1e-3, 3600.0)
             .default(ParamValue::Double(2.0)),
         ParamDecl::string("urdf_path", "robot description (empty: urdf/cricket.urdf)").default(ParamValue::String(String::new())),
+        ParamDecl::string_array("lockstep_peers", "lockstep: `topic=N` matches to wait for before the first period")
+            .default(ParamValue::StringArray(vec![])),
+        ParamDecl::double("lockstep_peers_timeout_s", "lockstep: wall time to wait for the peers [s]")
+            .range(0.0, 3600.0)
+            .default(ParamValue::Double(30.0)),
+        ParamDecl::double("lockstep_settle_s", "lockstep: wall time after the peers matched, before the first state [s]")
+            .range(0.0, 60.0)
+            .default(ParamValue::Double(0.3)),
     ];
     for set in [&sim, &motors, &robot] {
         for (name, v) in set.iter() {
@@ -160,12 +179,86 @@ async fn sim_node() -> Result<(), RosError> {
         if lockstep { "lockstep".to_string() } else { format!("real-time (rate {rate})") }
     ));
 
+    if lockstep {
+        let peers = node.params().string_array("lockstep_peers")?;
+        let timeout = Duration::from_secs_f64(node.params().double("lockstep_peers_timeout_s")?);
+        let settle = Duration::from_secs_f64(node.params().double("lockstep_settle_s")?);
+        let mut wanted = vec![];
+        for p in &peers {
+            let bad = || RosError::Param(format!("lockstep_peers entry `{p}` is not `topic=N`"));
+            let (topic, n) = p.split_once('=').ok_or_else(bad)?;
+            let n: usize = n.trim().parse().map_err(|_| bad())?;
+            wanted.push((topic.trim().to_string(), n));
+        }
+        let matched = |topic: &str| -> Option<usize> {
+            let t = topic.trim_start_matches('/');
+            Some(match t {
+                "clock" => clock_pub.matched(&node),
+                "joint_states" => js_pub.matched(&node),
+                "motor_states" => ms_pub.matched(&node),
+                "odom" => odom_pub.matched(&node),
+                "step_description" => step_pub.matched(&node),
+                "negotiation_events" => ev_pub.matched(&node),
+                "cmd_vel" => cmd_sub.matched(&node),
+                "joint_targets" => tgt_sub.matched(&node),
+                _ => return None,
+            })
+        };
+        for (t, _) in &wanted {
+            if matched(t).is_none() {
+                return Err(RosError::Param(format!("lockstep_peers: `{t}` is not a topic of the sim")));
+            }
+        }
+        let t0 = Instant::now();
+        loop {
+            let missing: Vec<String> = wanted
+                .iter()
+                .filter_map(|(t, n)| {
+                    let m = matched(t).unwrap_or(0);
+                    (m < *n).then(|| format!("{t} {m}/{n}"))
+                })
+                .collect();
+            if missing.is_empty() {
+                break;
+            }
+            if t0.elapsed() >= timeout {
+                log.warn(&format!("lockstep peers not all matched after {timeout:?} ({}); starting anyway", missing.join(", ")));
+                break;
+            }
+            tokio::select! {
+                _ = node.shutdown_requested() => return Ok(()),
+                _ = tokio::time::sleep(Duration::from_millis(10)) => {}
+            }
+        }
+        tokio::select! {
+            _ = node.shutdown_requested() => return Ok(()),
+            _ = tokio::time::sleep(settle) => {}
+        }
+    }
+
     let wall0 = Instant::now();
     loop {
-        // Publish the state of this period boundary.
+        // Publish the state of this period boundary: events first (the energy monitor
+        // applies them before the motor state of the same period), /clock last.
         let t = world.time_s();
         let header = Header::new(stamp(t), "odom");
-        clock_pub.publish(Clock { clock: stamp(t) });
+        for n in world.drain_notices() {
+            match n {
+                SimNotice::Negotiation { event, time_s } => {
+                    log.info(&format!("{} at {time_s:.3} s", event.name()));
+                    ev_pub.publish(EventMsg {
+                        header: Header::new(stamp(time_s), "odom"),
+                        event: event_code(event),
+                        detail: event.name().into(),
+                    });
+                }
+                SimNotice::Watchdog(WatchdogChange::Tripped { silent_s }) => {
+                    log.warn(&format!("no command for {silent_s:.2} s: tracks stopped, joints holding"))
+                }
+                SimNotice::Watchdog(WatchdogChange::Resumed) => log.info("commands resumed"),
+                SimNotice::BadCommand(m) => log.warn(&m),
+            }
+        }
         let js = world.joint_states();
         js_pub.publish(JointState {
             header: header.clone(),
@@ -207,23 +300,7 @@ async fn sim_node() -> Result<(), RosError> {
                 ..Default::default()
             },
         });
-        for n in world.drain_notices() {
-            match n {
-                SimNotice::Negotiation { event, time_s } => {
-                    log.info(&format!("{} at {time_s:.3} s", event.name()));
-                    ev_pub.publish(EventMsg {
-                        header: Header::new(stamp(time_s), "odom"),
-                        event: event_code(event),
-                        detail: event.name().into(),
-                    });
-                }
-                SimNotice::Watchdog(WatchdogChange::Tripped { silent_s }) => {
-                    log.warn(&format!("no command for {silent_s:.2} s: tracks stopped, joints holding"))
-                }
-                SimNotice::Watchdog(WatchdogChange::Resumed) => log.info("commands resumed"),
-                SimNotice::BadCommand(m) => log.warn(&m),
-            }
-        }
+        clock_pub.publish(Clock { clock: stamp(t) });
 
         // Wait for the controllers (lockstep) or for the wall clock (real time).
         let mut answered = false;
@@ -242,33 +319,36 @@ async fn sim_node() -> Result<(), RosError> {
                 break;
             }
             tokio::select! {
+                biased;
                 _ = node.shutdown_requested() => return Ok(()),
-                _ = tokio::time::sleep(remaining) => {}
+                // Joint targets first: a period's targets are sent before its cmd_vel.
+                m = tgt_sub.recv() => {
+                    // In lockstep only a cmd_vel closes the period.
+                    answered |= !lockstep;
+                    for w in apply_targets(&mut world, &m) {
+                        log.warn(&w);
+                    }
+                }
                 c = cmd_sub.recv() => {
                     answered = true;
                     if let Err(e) = world.set_belt_speed_all(c.linear.x) {
                         log.warn(&e.to_string());
                     }
                 }
-                m = tgt_sub.recv() => {
-                    answered = true;
-                    for w in apply_targets(&mut world, &m) {
-                        log.warn(&w);
-                    }
-                }
+                _ = tokio::time::sleep(remaining) => {}
             }
         }
         // In lockstep, take every command already queued too, so the inputs of a period
         // do not depend on arrival timing within it.
         if lockstep {
-            while let Some(c) = cmd_sub.recv().now_or_never() {
-                if let Err(e) = world.set_belt_speed_all(c.linear.x) {
-                    log.warn(&e.to_string());
-                }
-            }
-            while let Some(m) = tgt_sub.recv().now_or_never() {
+            while let Some(m) = tgt_sub.try_recv() {
                 for w in apply_targets(&mut world, &m) {
                     log.warn(&w);
+                }
+            }
+            while let Some(c) = cmd_sub.try_recv() {
+                if let Err(e) = world.set_belt_speed_all(c.linear.x) {
+                    log.warn(&e.to_string());
                 }
             }
         }

@@ -17,11 +17,29 @@
 //!   drives the tracks then);
 //! - out `gait_command` (cricket_msgs/msg/GaitCommand, reliable): START one gait cycle.
 //!
+//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the node acts on
+//! stamps only, never on arrival order, its clock or a wall-clock timer, so two runs give
+//! the same modes at the same sim times. Each odometry message (period k, stamp t_k) is
+//! handled once the inputs of the previous period are in: the energy state of t_{k-1}
+//! (the monitor answers every motor state) and, while the gait node drives the robot, its
+//! status of t_{k-1}. The machine is then fed, in stamp order (events, gait status, energy
+//! on equal stamps), every event stamped up to t_k and every gait status and energy state
+//! stamped up to t_{k-1}, each at its own stamp, then the odometry at t_k. So the energy
+//! rule acts on the energy of the period before (one control period, 10 ms, of decision
+//! latency), which keeps the monitor off the handshake's critical path. Then exactly one
+//! `cmd_vel` answers period k, unless the gait node answers it: from the period a gait
+//! START is sent in (stamped t_k) to the period of its DONE or FAILED status. Without the
+//! inputs within `lockstep_input_wait_s` of wall time it goes on with a warning (that run
+//! is not reproducible). The keepalive is off in lockstep.
+//!
 //! Parameters: `params/transition.yaml` (section `transition`), `thresholds_file` (empty:
-//! `params/thresholds.yaml`). The logic is `locomotion::transition`; this file only wires it.
+//! `params/thresholds.yaml`), `lockstep`, `lockstep_input_wait_s`. The logic is
+//! `locomotion::transition`; this file only wires it.
+use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::cricket::{EnergyState, GaitCommand, GaitStatus, LocomotionMode, NegotiationEvent, StepDescription};
 use cricket_msgs::geometry_msgs::Twist;
 use cricket_msgs::nav_msgs::Odometry;
+use cricket_msgs::std_msgs::Header;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::params::ParamValue;
 use locomotion::thresholds::ThresholdTable;
@@ -41,9 +59,13 @@ fn gait_code(g: Option<Gait>) -> u8 {
     }
 }
 
-fn mode_msg(node: &RosNode, r: &ModeReport) -> LocomotionMode {
+fn stamp(t_s: f64) -> Time {
+    Time::from_secs(t_s).unwrap_or_default()
+}
+
+fn mode_msg(r: &ModeReport) -> LocomotionMode {
     LocomotionMode {
-        header: node.header("base_link"),
+        header: Header::new(stamp(r.t_s), "base_link"),
         mode: match r.mode {
             Mode::Rolling => LocomotionMode::ROLLING,
             Mode::Preparing(_) => LocomotionMode::PREPARING,
@@ -60,6 +82,46 @@ fn mode_msg(node: &RosNode, r: &ModeReport) -> LocomotionMode {
         t_rb_j: r.t_rb_j.unwrap_or(0.0),
         step_height_m: r.step_height_m,
     }
+}
+
+/// Kinds of lockstep inputs, in the order they are fed on equal stamps.
+const RANK_EVENT: u8 = 0;
+const RANK_GAIT: u8 = 1;
+const RANK_ENERGY: u8 = 2;
+
+fn gait_input(g: &GaitStatus) -> (Input, bool) {
+    let gait = match g.gait {
+        LocomotionMode::GAIT_WHOLE_BODY => Some(Gait::WholeBody),
+        LocomotionMode::GAIT_REAR_BODY => Some(Gait::RearBody),
+        _ => None,
+    };
+    let state = match g.state {
+        GaitStatus::STATE_RUNNING => GaitState::Running { progress: g.progress },
+        GaitStatus::STATE_DONE => GaitState::Done,
+        GaitStatus::STATE_FAILED => GaitState::Failed { progress: g.progress, message: g.message.clone() },
+        _ => GaitState::Idle,
+    };
+    let terminal = matches!(state, GaitState::Done | GaitState::Failed { .. });
+    (Input::Gait { gait, state }, terminal)
+}
+
+fn energy_input(e: &EnergyState) -> Input {
+    Input::Energy(EnergySample {
+        whole_open: e.whole_window_open,
+        e_rw_j: e.whole_energy_j,
+        rear_open: e.rear_window_open,
+        e_rr_j: e.rear_energy_j,
+    })
+}
+
+fn event_input(e: &NegotiationEvent) -> Result<Input, u8> {
+    Ok(match e.event {
+        NegotiationEvent::FRONT_REACHED => Input::Event(Ev::FrontReached),
+        NegotiationEvent::REAR_REACHED => Input::Event(Ev::RearReached),
+        NegotiationEvent::FINISHED => Input::Event(Ev::Finished),
+        NegotiationEvent::RESET => Input::Event(Ev::Reset),
+        other => return Err(other),
+    })
 }
 
 async fn transition() -> Result<(), RosError> {
@@ -84,8 +146,13 @@ async fn transition() -> Result<(), RosError> {
                 .range(1e-3, 60.0),
             ParamDecl::string("thresholds_file", "threshold table (empty: params/thresholds.yaml)")
                 .default(ParamValue::String(String::new())),
+            ParamDecl::bool("lockstep", "act on stamps as the lockstep sim's partner").default(ParamValue::Bool(false)),
+            ParamDecl::double("lockstep_input_wait_s", "lockstep: wall time to wait for a period's inputs [s]")
+                .range(1e-3, 3600.0),
         ],
     })?;
+    let lockstep = node.params().bool("lockstep")?;
+    let input_wait = std::time::Duration::from_secs_f64(node.params().double("lockstep_input_wait_s")?);
     let params = TransitionParams::from_params(node.params().set()).map_err(|e| RosError::Param(e.to_string()))?;
     let file = node.params().string("thresholds_file")?;
     let table = if file.is_empty() {
@@ -95,7 +162,8 @@ async fn transition() -> Result<(), RosError> {
     }
     .map_err(|e| RosError::Param(e.to_string()))?;
     let (lo, hi) = table.range_m();
-    let mut machine = TransitionMachine::new(params, table, node.clock().now().as_secs());
+    let t_start = if lockstep { 0.0 } else { node.clock().now().as_secs() };
+    let mut machine = TransitionMachine::new(params, table, t_start);
 
     let energy = node.subscription::<EnergyState>("energy_state", qos::reliable())?;
     let step = node.subscription::<StepDescription>("step_description", qos::latched())?;
@@ -107,85 +175,163 @@ async fn transition() -> Result<(), RosError> {
     let gait_cmd = node.publisher::<GaitCommand>("gait_command", qos::reliable())?;
     let log = node.log().clone();
     log.info(&format!(
-        "thresholds for steps of {lo} m to {hi} m; switching {}",
-        if machine.params().enabled { "on" } else { "off (rolling only)" }
+        "thresholds for steps of {lo} m to {hi} m; switching {}{}",
+        if machine.params().enabled { "on" } else { "off (rolling only)" },
+        if lockstep { "; lockstep" } else { "" }
     ));
-    mode_pub.publish(mode_msg(&node, &machine.history()[0]));
+    mode_pub.publish(mode_msg(&machine.history()[0]));
 
-    let send_speed = |m: &TransitionMachine| {
-        if let Some(v) = m.track_speed_m_per_s() {
-            let mut t = Twist::default();
-            t.linear.x = v;
-            cmd.publish(t);
-        }
+    let send_speed = |v: f64| {
+        let mut t = Twist::default();
+        t.linear.x = v;
+        cmd.publish(t);
     };
-    send_speed(&machine);
-    let keepalive = std::time::Duration::from_secs_f64(node.params().double("cmd_keepalive_s")?);
-    let mut last_cmd = std::time::Instant::now();
-    loop {
-        let input = tokio::select! {
-            _ = node.shutdown_requested() => break,
-            _ = tokio::time::sleep_until((last_cmd + keepalive).into()) => {
-                send_speed(&machine);
-                last_cmd = std::time::Instant::now();
-                continue;
-            }
-            e = energy.recv() => Input::Energy(EnergySample {
-                whole_open: e.whole_window_open,
-                e_rw_j: e.whole_energy_j,
-                rear_open: e.rear_window_open,
-                e_rr_j: e.rear_energy_j,
-            }),
-            s = step.recv() => Input::Step { height_m: s.height_m, riser_x_m: s.riser_x_m },
-            e = events.recv() => match e.event {
-                NegotiationEvent::FRONT_REACHED => Input::Event(Ev::FrontReached),
-                NegotiationEvent::REAR_REACHED => Input::Event(Ev::RearReached),
-                NegotiationEvent::FINISHED => Input::Event(Ev::Finished),
-                NegotiationEvent::RESET => Input::Event(Ev::Reset),
-                other => {
-                    log.warn(&format!("ignored a negotiation event with unknown code {other}"));
-                    continue;
-                }
-            },
-            g = gait_status.recv() => {
-                let gait = match g.gait {
-                    LocomotionMode::GAIT_WHOLE_BODY => Some(Gait::WholeBody),
-                    LocomotionMode::GAIT_REAR_BODY => Some(Gait::RearBody),
-                    _ => None,
-                };
-                let state = match g.state {
-                    GaitStatus::STATE_RUNNING => GaitState::Running { progress: g.progress },
-                    GaitStatus::STATE_DONE => GaitState::Done,
-                    GaitStatus::STATE_FAILED => GaitState::Failed { progress: g.progress, message: g.message.clone() },
-                    _ => GaitState::Idle,
-                };
-                Input::Gait { gait, state }
-            }
-            o = odom.recv() => Input::Odometry { x_m: o.pose.pose.position.x },
-        };
-        let is_odom = matches!(input, Input::Odometry { .. });
-        let out = machine.handle(node.clock().now().as_secs(), input);
+    // Handle one input at `t_s`: publish the switch and the gait request it causes (stamped
+    // `period_s`, the period it is decided in). Returns whether it switched and whether it
+    // asked for a gait.
+    let feed = |machine: &mut TransitionMachine, t_s: f64, period_s: f64, input: Input| -> (bool, bool) {
+        let out = machine.handle(t_s, input);
         if let Some(r) = &out.report {
             log.info(&format!("{} at {:.3} s: {}", r.mode.name(), r.t_s, r.reason));
-            mode_pub.publish(mode_msg(&node, r));
+            mode_pub.publish(mode_msg(r));
         }
+        let started = out.start_gait.is_some();
         if let Some(req) = out.start_gait {
             gait_cmd.publish(GaitCommand {
-                header: node.header("base_link"),
+                header: Header::new(stamp(period_s), "base_link"),
                 command: GaitCommand::START,
                 gait: gait_code(Some(req.gait)),
                 step_height_m: req.step_height_m,
                 step_distance_m: req.step_distance_m,
             });
         }
-        if is_odom || out.report.is_some() {
-            send_speed(&machine);
-            last_cmd = std::time::Instant::now();
+        (out.report.is_some(), started)
+    };
+
+    if !lockstep {
+        if let Some(v) = machine.track_speed_m_per_s() {
+            send_speed(v);
+        }
+        let keepalive = std::time::Duration::from_secs_f64(node.params().double("cmd_keepalive_s")?);
+        let mut last_cmd = std::time::Instant::now();
+        loop {
+            let input = tokio::select! {
+                _ = node.shutdown_requested() => break,
+                _ = tokio::time::sleep_until((last_cmd + keepalive).into()) => {
+                    if let Some(v) = machine.track_speed_m_per_s() {
+                        send_speed(v);
+                    }
+                    last_cmd = std::time::Instant::now();
+                    continue;
+                }
+                e = energy.recv() => energy_input(&e),
+                s = step.recv() => Input::Step { height_m: s.height_m, riser_x_m: s.riser_x_m },
+                e = events.recv() => match event_input(&e) {
+                    Ok(i) => i,
+                    Err(other) => {
+                        log.warn(&format!("ignored a negotiation event with unknown code {other}"));
+                        continue;
+                    }
+                },
+                g = gait_status.recv() => gait_input(&g).0,
+                o = odom.recv() => Input::Odometry { x_m: o.pose.pose.position.x },
+            };
+            let is_odom = matches!(input, Input::Odometry { .. });
+            let now = node.clock().now().as_secs();
+            let (switched, _) = feed(&mut machine, now, now, input);
+            if is_odom || switched {
+                if let Some(v) = machine.track_speed_m_per_s() {
+                    send_speed(v);
+                }
+                last_cmd = std::time::Instant::now();
+            }
+        }
+    } else {
+        // Received, not yet fed: (stamp, rank, input, terminal gait status).
+        let mut pending: Vec<(f64, u8, Input, bool)> = vec![];
+        let mut odoms: std::collections::VecDeque<(f64, f64)> = Default::default();
+        let mut step_in: Option<Input> = None;
+        let mut step_seen = false;
+        let mut newest_energy = f64::NEG_INFINITY;
+        let mut newest_gait = f64::NEG_INFINITY;
+        let mut prev_odom: Option<f64> = None;
+        // The gait node answers the sim (from its START to its DONE/FAILED status).
+        let mut gait_answers = false;
+        let mut waiting_since: Option<std::time::Instant> = None;
+        loop {
+            let deadline = waiting_since.map(|w| w + input_wait);
+            tokio::select! {
+                biased;
+                _ = node.shutdown_requested() => break,
+                s = step.recv() => {
+                    step_in = Some(Input::Step { height_m: s.height_m, riser_x_m: s.riser_x_m });
+                    step_seen = true;
+                }
+                e = events.recv() => match event_input(&e) {
+                    Ok(i) => pending.push((e.header.stamp.as_secs(), RANK_EVENT, i, false)),
+                    Err(other) => log.warn(&format!("ignored a negotiation event with unknown code {other}")),
+                },
+                g = gait_status.recv() => {
+                    let t = g.header.stamp.as_secs();
+                    let (i, terminal) = gait_input(&g);
+                    newest_gait = newest_gait.max(t);
+                    pending.push((t, RANK_GAIT, i, terminal));
+                }
+                e = energy.recv() => {
+                    let t = e.header.stamp.as_secs();
+                    newest_energy = newest_energy.max(t);
+                    pending.push((t, RANK_ENERGY, energy_input(&e), false));
+                }
+                o = odom.recv() => odoms.push_back((o.header.stamp.as_secs(), o.pose.pose.position.x)),
+                _ = tokio::time::sleep_until(deadline.unwrap_or_else(std::time::Instant::now).into()), if deadline.is_some() => {}
+            }
+            while let Some(&(t_k, x_k)) = odoms.front() {
+                let terminal_in = pending.iter().any(|p| p.3);
+                let ready = step_seen
+                    && prev_odom.is_none_or(|prev| newest_energy >= prev && (!gait_answers || newest_gait >= prev || terminal_in));
+                if !ready {
+                    let since = *waiting_since.get_or_insert_with(std::time::Instant::now);
+                    if since.elapsed() < input_wait {
+                        break;
+                    }
+                    log.warn(&format!(
+                        "lockstep: the inputs of the period before {t_k:.3} s did not come within {input_wait:?}; going on (this run is not reproducible)"
+                    ));
+                }
+                waiting_since = None;
+                odoms.pop_front();
+                if let Some(s) = step_in.take() {
+                    feed(&mut machine, t_k, t_k, s);
+                }
+                // Events up to t_k; gait status and energy up to the previous period.
+                let cutoff = |rank: u8| if rank == RANK_EVENT { t_k } else { prev_odom.unwrap_or(f64::NEG_INFINITY) };
+                let mut due: Vec<(f64, u8, Input, bool)> = vec![];
+                let mut rest = vec![];
+                for p in pending.drain(..) {
+                    if p.0 <= cutoff(p.1) { due.push(p) } else { rest.push(p) }
+                }
+                pending = rest;
+                due.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                for (t, _, input, terminal) in due {
+                    if terminal {
+                        // The gait answered the period of this status; the next ones are ours.
+                        gait_answers = false;
+                    }
+                    if feed(&mut machine, t, t_k, input).1 {
+                        gait_answers = true;
+                    }
+                }
+                if feed(&mut machine, t_k, t_k, Input::Odometry { x_m: x_k }).1 {
+                    gait_answers = true;
+                }
+                if !gait_answers {
+                    send_speed(machine.track_speed_m_per_s().unwrap_or(0.0));
+                }
+                prev_odom = Some(t_k);
+            }
         }
     }
     // Leave the robot still.
-    let mut t = Twist::default();
-    t.linear.x = 0.0;
-    cmd.publish(t);
+    send_speed(0.0);
     Ok(())
 }

@@ -134,6 +134,7 @@ pub struct NegotiateParams {
     pub startup_timeout_s: f64,
     pub stop_grace_s: f64,
     pub settle_s: f64,
+    pub energy_depth: usize,
     pub sim_args: Vec<String>,
     pub energy_monitor_args: Vec<String>,
     pub gait_args: Vec<String>,
@@ -154,6 +155,9 @@ impl NegotiateParams {
             if !v.is_finite() || v <= 0.0 {
                 return Err(CliError(format!("parameter `negotiate.{n}` = {v}: must be finite and > 0")));
             }
+        }
+        if p.energy_depth == 0 {
+            return Err(CliError(format!("parameter `negotiate.energy_depth` = {}: must be >= 1", p.energy_depth)));
         }
         Ok(p)
     }
@@ -375,8 +379,8 @@ pub struct Observed {
     /// Energy since the energy monitor started [J], at the end of the negotiation.
     pub total_energy_j: f64,
     pub sim_time_s: f64,
-    /// The energies are final (the state at FINISHED was received).
-    pub frozen: bool,
+    /// End of the negotiation on the sim's time line [s]: FINISHED, or the STOPPED mode.
+    pub end_s: Option<f64>,
     /// Wall time [s since start] and sim time [s] of the first and last /clock heard.
     pub clock_wall_s: Option<(f64, f64, f64, f64)>,
 }
@@ -391,6 +395,27 @@ impl Observed {
         match self.event_time(NegotiationEvent::FRONT_REACHED) {
             None => 0.0,
             Some(t0) => self.event_time(NegotiationEvent::FINISHED).unwrap_or(self.sim_time_s) - t0,
+        }
+    }
+    /// An energy state stamped at or after the end of the negotiation has been received.
+    fn has_end_state(&self) -> bool {
+        self.end_s.is_some_and(|te| self.energy.iter().any(|p| p.t_s >= te))
+    }
+    /// The summary's numbers: the energy state at the end of the negotiation (the first one
+    /// stamped at or after it; the lockstep sim runs on while this command stops the
+    /// graph, and that tail is not part of the negotiation), else the last one received;
+    /// the sim time is the end of the negotiation when known. Chosen by stamps, so two
+    /// lockstep runs give the same numbers.
+    fn summarize(&mut self) {
+        let end = self.end_s;
+        let at_end = end.and_then(|te| self.energy.iter().filter(|p| p.t_s >= te).min_by(|a, b| a.t_s.total_cmp(&b.t_s)));
+        if let Some(p) = at_end.or(self.energy.last()).copied() {
+            self.e_rw_j = p.e_rw_j;
+            self.e_rr_j = p.e_rr_j;
+            self.total_energy_j = p.total_j;
+        }
+        if let Some(te) = end {
+            self.sim_time_s = te;
         }
     }
     /// Sim seconds per wall second while the sim ran (start-up excluded).
@@ -461,13 +486,41 @@ fn node_dir() -> Result<(PathBuf, PathBuf), CliError> {
     Ok((exe, dir))
 }
 
+/// The matches the lockstep sim waits for before its first period (`lockstep_peers`), so
+/// no node of this graph misses a message of the sim: the subscribers of each of its
+/// topics (and the recorder, if any), the publishers of its inputs. `/clock` counts the
+/// clock followers of the three other nodes (`use_sim_time`) and this command.
+fn lockstep_peers(recorded: &dyn Fn(&str) -> bool) -> String {
+    let peers = [
+        ("/clock", 4),
+        ("odom", 2),               // gait, transition
+        ("joint_states", 1),       // gait
+        ("motor_states", 1),       // energy monitor
+        ("negotiation_events", 3), // energy monitor, transition, this command
+        ("step_description", 2),   // gait, transition
+    ];
+    let mut v: Vec<String> = peers.iter().map(|(t, n)| format!("{t}={}", n + usize::from(recorded(t)))).collect();
+    v.push("cmd_vel=3".into()); // publishers: transition, gait, this command
+    v.push("joint_targets=1".into()); // gait
+    format!("lockstep_peers:=[{}]", v.join(","))
+}
+
+/// The sim runs in lockstep with these arguments.
+fn is_lockstep(sim_args: &[String]) -> bool {
+    sim_args.iter().any(|a| a.replace(' ', "") == "lockstep:=true")
+}
+
 /// Start the sim (last: the controllers and this command's listener are up by then, so
 /// its first lockstep period is answered and no early event is missed).
-fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String]) -> Result<(), CliError> {
+fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String], recorded: &dyn Fn(&str) -> bool) -> Result<(), CliError> {
     let (_, dir) = node_dir()?;
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
     let height = format!("sim.step.height_m:={}", s.height_m);
-    sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &["-p".into(), height]), &env)
+    let mut more = vec!["-p".into(), height];
+    if is_lockstep(sim_extra) {
+        more.extend(["-p".into(), lockstep_peers(recorded)]);
+    }
+    sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &more), &env)
 }
 
 /// Start the recorder (if any), energy monitor, gait and transition nodes.
@@ -478,6 +531,7 @@ fn start_graph(
     domain: u16,
     record: Option<(&Path, &[String])>,
     transition_extra: &[String],
+    lockstep: bool,
 ) -> Result<(), CliError> {
     let (exe, dir) = node_dir()?;
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
@@ -492,9 +546,12 @@ fn start_graph(
         sup.spawn("bag_recorder", &exe, &args, &env)?;
     }
     let p = &s.params;
-    sup.spawn("cricket_energy_monitor", &dir.join("cricket_energy_monitor"), &node_args(&p.energy_monitor_args, &[]), &env)?;
-    sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &[]), &env)?;
-    let mut tr = vec!["-p".to_string(), format!("thresholds_file:={}", s.table_path.display())];
+    // In lockstep the three controllers are the sim's handshake partners (see their docs).
+    let ls: Vec<String> = if lockstep { vec!["-p".into(), "lockstep:=true".into()] } else { vec![] };
+    sup.spawn("cricket_energy_monitor", &dir.join("cricket_energy_monitor"), &node_args(&p.energy_monitor_args, &ls), &env)?;
+    sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &ls), &env)?;
+    let mut tr = ls.clone();
+    tr.extend(["-p".to_string(), format!("thresholds_file:={}", s.table_path.display())]);
     if no_transition {
         tr.extend(["-p".to_string(), "transition.enabled:=false".to_string()]);
     }
@@ -514,13 +571,18 @@ async fn watch(
     let spec = NodeSpec { name: "cricket_negotiate", default_param_files: &[], params: vec![] };
     let mut node = RosNode::start_with_args(spec, &argv)?;
     let modes = node.subscription::<LocomotionMode>("locomotion_mode", qos::latched())?;
-    let energy = node.subscription::<EnergyState>("energy_state", qos::reliable())?;
+    // Deep: the summary takes the state at the end of the negotiation, and the lockstep
+    // monitor publishes one per control period.
+    let energy_qos = ros2_client::QosProfile { history: ros2_client::qos::History::KeepLast { depth: p.energy_depth }, ..qos::reliable() };
+    let energy = node.subscription::<EnergyState>("energy_state", energy_qos)?;
     let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
     let clock = node.subscription::<Clock>("/clock", qos::clock_subscription())?;
     let cmd = node.publisher::<Twist>("cmd_vel", qos::reliable())?;
     let mut seen = Observed::default();
     let start = Instant::now();
     let mut finished_at: Option<Instant> = None;
+    // A STOPPED mode ends the run once the energy state of its stamp is in.
+    let mut stopped: Option<(Outcome, Instant)> = None;
     let mut first_mode = false;
     let mut tick = tokio::time::interval(Duration::from_millis(100));
     let outcome = loop {
@@ -528,6 +590,9 @@ async fn watch(
             _ = node.shutdown_requested() => break Outcome::Interrupted,
             c = clock.recv() => {
                 seen.sim_time_s = c.clock.as_secs();
+                if run_to_end && seen.sim_time_s > p.sim_time_limit_s {
+                    seen.end_s.get_or_insert(seen.sim_time_s);
+                }
                 let now = start.elapsed().as_secs_f64();
                 if seen.clock_wall_s.is_none() {
                     seen.clock_wall_s = Some((now, seen.sim_time_s, now, seen.sim_time_s));
@@ -546,32 +611,38 @@ async fn watch(
                     seen.trigger = Some(trigger_of(&m));
                 }
                 seen.timeline.push(TimelineEntry { t_s: t, mode: mode_name(m.mode), gait: gait_name(m.gait), reason: m.reason.clone() });
-                if m.mode == LocomotionMode::STOPPED && run_to_end {
-                    break if m.reason.starts_with("cannot negotiate") {
+                if m.mode == LocomotionMode::STOPPED && run_to_end && stopped.is_none() {
+                    seen.end_s = Some(t);
+                    let o = if m.reason.starts_with("cannot negotiate") {
                         Outcome::CannotNegotiate(m.reason.trim_start_matches("cannot negotiate: ").to_string())
                     } else {
                         Outcome::Failed(m.reason.clone())
                     };
+                    stopped = Some((o, Instant::now()));
+                }
+                if let Some((o, _)) = &stopped && seen.has_end_state() {
+                    break o.clone();
                 }
             }
             e = energy.recv() => {
                 let t = e.header.stamp.as_secs();
-                // The numbers of the summary are those at the end of the negotiation (the
-                // monitor publishes a state on FINISHED); the lockstep sim runs on while
-                // this command settles, and that tail is not part of the negotiation.
-                let after_finish = seen.event_time(NegotiationEvent::FINISHED).is_some_and(|tf| t > tf);
-                if !(after_finish && seen.frozen) {
-                    seen.e_rw_j = e.whole_energy_j;
-                    seen.e_rr_j = e.rear_energy_j;
-                    seen.total_energy_j = e.total_energy_j;
-                    seen.frozen = after_finish || seen.event_time(NegotiationEvent::FINISHED).is_some_and(|tf| t >= tf);
-                }
                 seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
+                // The run is over once the state at the end of the negotiation is in.
+                if let Some((o, _)) = &stopped && seen.has_end_state() {
+                    break o.clone();
+                }
+                if finished_at.is_some() && seen.has_end_state() {
+                    break Outcome::Succeeded;
+                }
             }
             e = events.recv() => {
                 seen.events.push((e.header.stamp.as_secs(), e.event));
-                if e.event == NegotiationEvent::FINISHED && run_to_end {
+                if e.event == NegotiationEvent::FINISHED && run_to_end && finished_at.is_none() {
                     finished_at = Some(Instant::now());
+                    seen.end_s.get_or_insert(e.header.stamp.as_secs());
+                    if seen.has_end_state() {
+                        break Outcome::Succeeded;
+                    }
                 }
             }
             _ = tick.tick() => {
@@ -583,10 +654,16 @@ async fn watch(
                     cmd.publish(Twist::default());
                     break Outcome::NodeDied(msg);
                 }
+                // Fallbacks when the state at the end never came (the monitor lagged or died).
                 if let Some(f) = finished_at
                     && f.elapsed().as_secs_f64() >= p.settle_s
                 {
                     break Outcome::Succeeded;
+                }
+                if let Some((o, at)) = &stopped
+                    && at.elapsed().as_secs_f64() >= p.settle_s
+                {
+                    break o.clone();
                 }
                 let wall = start.elapsed().as_secs_f64();
                 if !first_mode && wall > p.startup_timeout_s {
@@ -608,6 +685,7 @@ async fn watch(
         cmd.publish(Twist::default());
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
+    seen.summarize();
     Ok((outcome, seen))
 }
 
@@ -689,9 +767,14 @@ pub fn run(a: Args) -> CliResult {
     let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;
     let wall = Instant::now();
     let record = a.record.as_deref().map(|d| (d, a.record_topics.as_slice()));
-    start_graph(&mut sup, &s, a.no_transition, domain, record, &confirm)?;
+    let lockstep = is_lockstep(&s.params.sim_args);
+    start_graph(&mut sup, &s, a.no_transition, domain, record, &confirm, lockstep)?;
     let rt = runtime()?;
-    let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| start_sim(sup, &s, domain, &s.params.sim_args)));
+    let recorded = |topic: &str| {
+        a.record.is_some()
+            && (a.record_topics.is_empty() || a.record_topics.iter().any(|t| t.trim_start_matches('/') == topic.trim_start_matches('/')))
+    };
+    let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| start_sim(sup, &s, domain, &s.params.sim_args, &recorded)));
     // Stop the nodes first (the recorder last, so it gets everything), then report.
     for n in ["cricket_transition", "cricket_gait", "cricket_sim", "cricket_energy_monitor"] {
         sup.stop(n);
@@ -766,13 +849,13 @@ pub fn launch(a: LaunchArgs) -> CliResult {
     let mut sup = Supervisor::new(log_dir.clone(), Duration::from_secs_f64(s.params.stop_grace_s))?;
     // Real time: the sim's own default mode (no lockstep argument).
     let sim_extra: Vec<String> = vec![];
-    start_graph(&mut sup, &s, a.no_transition, domain, None, &[])?;
+    start_graph(&mut sup, &s, a.no_transition, domain, None, &[], false)?;
     eprintln!(
         "cricket launch: sim, energy monitor, gait and transition running on ROS_DOMAIN_ID={domain} (logs in {}); Ctrl-C stops them",
         log_dir.display()
     );
     let rt = runtime()?;
-    let result = rt.block_on(watch(&mut sup, &s.params, false, |sup| start_sim(sup, &s, domain, &sim_extra)));
+    let result = rt.block_on(watch(&mut sup, &s.params, false, |sup| start_sim(sup, &s, domain, &sim_extra, &|_: &str| false)));
     sup.stop_all();
     rt.shutdown_timeout(Duration::from_millis(200));
     let (outcome, _) = result?;

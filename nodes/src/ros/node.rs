@@ -258,6 +258,10 @@ impl<T: RosMessage> Pub<T> {
     pub fn topic(&self) -> &str {
         &self.topic
     }
+    /// Subscriptions matched with this publisher now (DDS discovery done on the writer side).
+    pub fn matched(&self, node: &RosNode) -> usize {
+        self.inner.get_subscription_count(&node.node)
+    }
 }
 
 /// A subscription. [`Sub::recv`] skips (and counts, and warns about) messages that do not
@@ -293,6 +297,30 @@ impl<T: RosMessage> Sub<T> {
                 }
             }
         }
+    }
+
+    /// The next message already received, if any (never waits). Undecodable ones are
+    /// skipped and counted as in [`Sub::recv`].
+    pub fn try_recv(&self) -> Option<T> {
+        loop {
+            match self.inner.take() {
+                Ok(Some((m, _))) => return Some(m),
+                Ok(None) => return None,
+                Err(e) => {
+                    let n = self.undecodable.fetch_add(1, Ordering::Relaxed) + 1;
+                    self.log.warn_throttled(
+                        &format!("sub {}", self.topic),
+                        Duration::from_secs(2),
+                        &format!("dropped a message on {} that is not a valid {} ({n} so far): {e:?}", self.topic, T::TYPE_NAME),
+                    );
+                }
+            }
+        }
+    }
+
+    /// Publishers matched with this subscription now.
+    pub fn matched(&self, node: &RosNode) -> usize {
+        self.inner.get_publisher_count(&node.node)
     }
 
     /// Messages dropped because they did not decode.
