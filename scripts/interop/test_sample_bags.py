@@ -101,3 +101,45 @@ def test_rosbags_reads_and_decodes_every_message(name):
         assert prep and prep[0].e_rr_j > prep[0].t_rb_j
     else:  # negotiate names a trigger only when the robot walked
         assert not any(m.mode == 2 for m in modes)
+
+
+def test_decimation_keeps_one_per_period_the_key_changes_and_the_last(tmp_path):
+    """scripts/decimate_bag.py against a bag written by the rosbags writer: 300 messages at
+    100 Hz on a decimated topic, 3 on a low-rate one. At 2 Hz it keeps the first message of
+    each 0.5 s, the one where the key field changed, and the last; the low-rate topic whole;
+    payloads and times unchanged."""
+    import subprocess
+    import sys
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    ts = get_typestore(Stores.ROS2_JAZZY)
+    KV = ts.types["diagnostic_msgs/msg/KeyValue"]
+    src, dst = tmp_path / "src", tmp_path / "dst"
+    t0 = 5_000_000_000
+    with Writer(src, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        fast = w.add_connection("/fast", "diagnostic_msgs/msg/KeyValue", typestore=ts)
+        slow = w.add_connection("/slow", "diagnostic_msgs/msg/KeyValue", typestore=ts)
+        for i in range(300):
+            key = "before" if i < 137 else "after"
+            w.write(fast, t0 + i * 10_000_000, ts.serialize_cdr(KV(key=key, value=str(i)), KV.__msgtype__))
+            if i % 100 == 0:
+                w.write(slow, t0 + i * 10_000_000 + 1, ts.serialize_cdr(KV(key="s", value=str(i)), KV.__msgtype__))
+    script = Path(__file__).resolve().parents[1] / "decimate_bag.py"
+    r = subprocess.run([sys.executable, str(script), str(src), str(dst), "--rate-hz", "2", "--decimate", "/fast",
+                        "--key", "/fast=key"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    report = json.loads(r.stdout)
+    got = {"/fast": [], "/slow": []}
+    with Reader(dst) as rd:
+        for c, t, raw in rd.messages():
+            m = ts.deserialize_cdr(raw, c.msgtype)
+            got[c.topic].append((t, m.value))
+        assert rd.message_count == sum(len(v) for v in got.values())
+    want_fast = sorted({0, 50, 100, 150, 200, 250, 137, 299})
+    assert got["/fast"] == [(t0 + i * 10_000_000, str(i)) for i in want_fast]
+    assert got["/slow"] == [(t0 + i * 10_000_000 + 1, str(i)) for i in (0, 100, 200)]
+    assert report["topics"]["/fast"] == {"recorded": 300, "kept": len(want_fast)}
+    # Refuses to overwrite, and bad arguments are one-line errors.
+    for args in ([str(src), str(dst), "--rate-hz", "2"], [str(src), str(tmp_path / "x"), "--rate-hz", "0"],
+                 [str(tmp_path / "none"), str(tmp_path / "y"), "--rate-hz", "2"]):
+        r = subprocess.run([sys.executable, str(script), *args], capture_output=True, text=True)
+        assert r.returncode == 2 and r.stderr.startswith("error: "), (args, r.stderr)
