@@ -19,15 +19,15 @@
 //! pose keeping the safety margin, bad start) is reported FAILED with the reason and the
 //! robot does not move. A measured margin below zero while walking stops the gait (FAILED).
 //!
-//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the gait node is
-//! the sim's handshake partner while a gait runs, and acts only on stamps, never on arrival
-//! order or its clock. A START stamped t (the period the transition node decided in) is
-//! planned from the joint state and odometry stamped t (it waits for them); the gait's
-//! time is the joint states' stamps minus t. From t on, every joint state (once the
-//! odometry of the same stamp is in) is answered with its joint targets, then a `cmd_vel`
-//! of 0 that closes the sim's period, then the gait status, all stamped with the joint
-//! state's stamp, until the DONE or FAILED status (inclusive). A refused plan is answered
-//! with FAILED and a `cmd_vel` of 0, stamped t.
+//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the gait node
+//! acts only on stamps, never on arrival order or its clock. A START stamped t (the period
+//! the transition node decided in) is planned from the joint state and odometry stamped t
+//! (it waits for them); the gait's time is the joint states' stamps minus t. Every joint
+//! state stamped after t (once the odometry of the same stamp is in) is answered with its
+//! joint targets, then the gait status, both stamped with the joint state's stamp, until
+//! the DONE or FAILED status (inclusive); a refused plan is answered with FAILED stamped t.
+//! The transition node closes each period of the sim after that status (with a `cmd_vel`
+//! of 0 while walking), so the gait sends no `cmd_vel` in lockstep.
 //!
 //! Parameters: `gait_params_file` (empty: `params/gait.yaml`), `urdf_path` (empty:
 //! `urdf/cricket.urdf`), `lockstep` (default false).
@@ -144,6 +144,10 @@ async fn gait_node() -> Result<(), RosError> {
         // What arrived: a command to handle now (real time), or new joint states to answer.
         let mut now_cmd: Option<GaitCommand> = None;
         let mut new_js: Option<JointState> = None;
+        // Lockstep, idle: the joint states and odometry wait in their readers (the last 10,
+        // while the transition node holds the sim within a period of a START), not taken
+        // one wake-up per control period.
+        let follow = !lockstep || running.is_some() || pending_start.is_some();
         tokio::select! {
             biased;
             _ = node.shutdown_requested() => break,
@@ -155,7 +159,7 @@ async fn gait_node() -> Result<(), RosError> {
                     now_cmd = Some(c);
                 }
             }
-            o = odom_sub.recv() => {
+            o = odom_sub.recv(), if follow => {
                 let b = pose_of(&o);
                 body = Some(b);
                 odom_hist.push_back((o.header.stamp.as_secs(), b));
@@ -163,7 +167,7 @@ async fn gait_node() -> Result<(), RosError> {
                     odom_hist.pop_front();
                 }
             }
-            js = joints_sub.recv() => {
+            js = joints_sub.recv(), if follow => {
                 for (i, n) in js.name.iter().enumerate() {
                     if let Some(p) = js.position.get(i) {
                         joints.insert(n.clone(), *p);
@@ -205,10 +209,6 @@ async fn gait_node() -> Result<(), RosError> {
             };
             let refuse = |gait: u8, why: String| {
                 status_pub.publish(status(stamp_c.clone(), gait, GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, why));
-                if lockstep {
-                    // This period's answer: the robot stays still.
-                    stop_tracks();
-                }
             };
             let kind = match c.gait {
                 LocomotionMode::GAIT_WHOLE_BODY => GaitKind::WholeBody,
@@ -248,7 +248,8 @@ async fn gait_node() -> Result<(), RosError> {
                     if !lockstep {
                         stop_tracks();
                     }
-                    running = Some((Running { plan, t0: t_c, min_margin: f64::INFINITY, answer_from_s: t_c }, kind));
+                    // Lockstep: the START's own period is closed already; answer the next.
+                    running = Some((Running { plan, t0: t_c, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
                 }
                 Err(e) => {
                     log.warn(&format!("{} gait refused: {e}", kind.name()));
@@ -281,9 +282,6 @@ async fn gait_node() -> Result<(), RosError> {
             let sample = match control::sample(&r.plan, &robot, t) {
                 Ok(s) => s,
                 Err(e) => {
-                    if lockstep {
-                        stop_tracks();
-                    }
                     status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
                     running = None;
                     break;
@@ -301,10 +299,6 @@ async fn gait_node() -> Result<(), RosError> {
                     time_from_start: RosDuration::default(),
                 }],
             });
-            if lockstep {
-                // Closes the sim's period (after the targets: the sim takes what is queued).
-                stop_tracks();
-            }
             let js_joints = joints_of(&js);
             let margin = match b {
                 Some(b) => control::measured_margin(&robot, &Measured { joints: &js_joints, body: b }, &sample.stance, &r.plan.step)

@@ -25,10 +25,10 @@
 //!    matching);
 //! 2. each period it publishes the events of the period first, then motor states, joint
 //!    states, odometry and /clock, all stamped with the period's sim time;
-//! 3. it advances only when a `cmd_vel` answers that state (exactly one controller answers
-//!    each period: the transition node while rolling, the gait node while walking, which
-//!    sends its joint targets before its `cmd_vel`); joint targets are applied when they
-//!    arrive and every command still queued is taken before stepping. Without an answer
+//! 3. it advances only when a `cmd_vel` answers that state (one controller closes each
+//!    period: the transition node of `cricket negotiate`, after the gait node's joint
+//!    targets of the period while it walks); joint targets are applied when they arrive
+//!    and every command still queued is taken before stepping. Without an answer
 //!    within `lockstep_wait_s` of wall time it warns and advances (the watchdog, on sim
 //!    time, then stops the tracks): a run where that happened is not reproducible.
 //!

@@ -17,20 +17,22 @@
 //!   drives the tracks then);
 //! - out `gait_command` (cricket_msgs/msg/GaitCommand, reliable): START one gait cycle.
 //!
-//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the node acts on
-//! stamps only, never on arrival order, its clock or a wall-clock timer, so two runs give
-//! the same modes at the same sim times. Each odometry message (period k, stamp t_k) is
-//! handled once the inputs of the previous period are in: the energy state of t_{k-1}
-//! (the monitor answers every motor state) and, while the gait node drives the robot, its
-//! status of t_{k-1}. The machine is then fed, in stamp order (events, gait status, energy
-//! on equal stamps), every event stamped up to t_k and every gait status and energy state
-//! stamped up to t_{k-1}, each at its own stamp, then the odometry at t_k. So the energy
-//! rule acts on the energy of the period before (one control period, 10 ms, of decision
-//! latency), which keeps the monitor off the handshake's critical path. Then exactly one
-//! `cmd_vel` answers period k, unless the gait node answers it: from the period a gait
-//! START is sent in (stamped t_k) to the period of its DONE or FAILED status. Without the
-//! inputs within `lockstep_input_wait_s` of wall time it goes on with a warning (that run
-//! is not reproducible). The keepalive is off in lockstep.
+//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the node closes
+//! every control period of the sim and acts on stamps only, never on arrival order, its
+//! clock or a wall-clock timer, so two runs give the same modes at the same sim times.
+//! Each odometry message (period k, stamp t_k) is handled once the energy state of
+//! t_{k-1} is in (the monitor answers every motor state) and, while the gait node walks,
+//! its status of t_k (the gait answers every joint state after its START). The machine is
+//! then fed, in stamp order (events, gait status, energy on equal stamps), every event and
+//! gait status stamped up to t_k and every energy state stamped up to t_{k-1}, each at its
+//! own stamp, then the odometry at t_k; then exactly one `cmd_vel` answers period k (0
+//! while walking: the tracks stand still in the gait's stance; the gait node's joint
+//! targets of the period are at the sim before it, as the gait sends them before its
+//! status). The energy rule thus acts on the energy of the period before (one control
+//! period, 10 ms, of decision latency), which keeps the monitor off the handshake's
+//! critical path while bounding how far it can lag (one period: no message is lost).
+//! Without the inputs within `lockstep_input_wait_s` of wall time it goes on with a
+//! warning (that run is not reproducible). The keepalive is off in lockstep.
 //!
 //! Parameters: `params/transition.yaml` (section `transition`), `thresholds_file` (empty:
 //! `params/thresholds.yaml`), `lockstep`, `lockstep_input_wait_s`. The logic is
@@ -255,8 +257,9 @@ async fn transition() -> Result<(), RosError> {
         let mut newest_energy = f64::NEG_INFINITY;
         let mut newest_gait = f64::NEG_INFINITY;
         let mut prev_odom: Option<f64> = None;
-        // The gait node answers the sim (from its START to its DONE/FAILED status).
-        let mut gait_answers = false;
+        // The gait node answers every joint state after its START (stamped with the period
+        // it was sent in) until its DONE/FAILED status.
+        let mut gait_walks = false;
         let mut waiting_since: Option<std::time::Instant> = None;
         loop {
             let deadline = waiting_since.map(|w| w + input_wait);
@@ -288,7 +291,8 @@ async fn transition() -> Result<(), RosError> {
             while let Some(&(t_k, x_k)) = odoms.front() {
                 let terminal_in = pending.iter().any(|p| p.3);
                 let ready = step_seen
-                    && prev_odom.is_none_or(|prev| newest_energy >= prev && (!gait_answers || newest_gait >= prev || terminal_in));
+                    && prev_odom.is_none_or(|prev| newest_energy >= prev)
+                    && (!gait_walks || newest_gait >= t_k || terminal_in);
                 if !ready {
                     let since = *waiting_since.get_or_insert_with(std::time::Instant::now);
                     if since.elapsed() < input_wait {
@@ -303,8 +307,8 @@ async fn transition() -> Result<(), RosError> {
                 if let Some(s) = step_in.take() {
                     feed(&mut machine, t_k, t_k, s);
                 }
-                // Events up to t_k; gait status and energy up to the previous period.
-                let cutoff = |rank: u8| if rank == RANK_EVENT { t_k } else { prev_odom.unwrap_or(f64::NEG_INFINITY) };
+                // Events and gait status up to t_k; energy up to the previous period.
+                let cutoff = |rank: u8| if rank == RANK_ENERGY { prev_odom.unwrap_or(f64::NEG_INFINITY) } else { t_k };
                 let mut due: Vec<(f64, u8, Input, bool)> = vec![];
                 let mut rest = vec![];
                 for p in pending.drain(..) {
@@ -314,19 +318,18 @@ async fn transition() -> Result<(), RosError> {
                 due.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
                 for (t, _, input, terminal) in due {
                     if terminal {
-                        // The gait answered the period of this status; the next ones are ours.
-                        gait_answers = false;
+                        // The gait's last answer: it does not answer the next periods.
+                        gait_walks = false;
                     }
                     if feed(&mut machine, t, t_k, input).1 {
-                        gait_answers = true;
+                        gait_walks = true;
                     }
                 }
                 if feed(&mut machine, t_k, t_k, Input::Odometry { x_m: x_k }).1 {
-                    gait_answers = true;
+                    gait_walks = true;
                 }
-                if !gait_answers {
-                    send_speed(machine.track_speed_m_per_s().unwrap_or(0.0));
-                }
+                // Close the period: the track speed, 0 while walking.
+                send_speed(machine.track_speed_m_per_s().unwrap_or(0.0));
                 prev_odom = Some(t_k);
             }
         }

@@ -397,6 +397,10 @@ impl Observed {
             Some(t0) => self.event_time(NegotiationEvent::FINISHED).unwrap_or(self.sim_time_s) - t0,
         }
     }
+    /// The last mode is preparing or walking: the transition's one gait cycle is not over.
+    fn gait_under_way(&self) -> bool {
+        self.timeline.last().is_some_and(|e| e.mode == "preparing" || e.mode == "walking")
+    }
     /// An energy state stamped at or after the end of the negotiation has been received.
     fn has_end_state(&self) -> bool {
         self.end_s.is_some_and(|te| self.energy.iter().any(|p| p.t_s >= te))
@@ -469,8 +473,12 @@ fn setup(step_height: &str, thresholds: &Option<PathBuf>) -> Result<Setup, CliEr
     Ok(Setup { height_m, thresholds: th, table_path, params: NegotiateParams::load()? })
 }
 
-fn node_args(extra: &[String], more: &[String]) -> Vec<String> {
-    let mut v = vec!["--ros-args".to_string(), "-p".into(), "use_sim_time:=true".into()];
+/// `--ros-args` of a node. In real time every node follows /clock (`use_sim_time`); in
+/// lockstep none does: each acts on the stamps of the messages it gets (see the nodes'
+/// docs), so the sim's /clock, still published every period for rclpy tools and this
+/// command, is not delivered to four more readers per period.
+fn node_args(extra: &[String], more: &[String], lockstep: bool) -> Vec<String> {
+    let mut v = vec!["--ros-args".to_string(), "-p".into(), format!("use_sim_time:={}", !lockstep)];
     v.extend(extra.iter().filter(|s| !s.is_empty()).cloned());
     v.extend(more.iter().cloned());
     v
@@ -488,11 +496,11 @@ fn node_dir() -> Result<(PathBuf, PathBuf), CliError> {
 
 /// The matches the lockstep sim waits for before its first period (`lockstep_peers`), so
 /// no node of this graph misses a message of the sim: the subscribers of each of its
-/// topics (and the recorder, if any), the publishers of its inputs. `/clock` counts the
-/// clock followers of the three other nodes (`use_sim_time`) and this command.
+/// topics (and the recorder, if any), the publishers of its inputs. `/clock`: this
+/// command (the nodes do not follow it in lockstep).
 fn lockstep_peers(recorded: &dyn Fn(&str) -> bool) -> String {
     let peers = [
-        ("/clock", 4),
+        ("/clock", 1),
         ("odom", 2),               // gait, transition
         ("joint_states", 1),       // gait
         ("motor_states", 1),       // energy monitor
@@ -520,7 +528,7 @@ fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String],
     if is_lockstep(sim_extra) {
         more.extend(["-p".into(), lockstep_peers(recorded)]);
     }
-    sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &more), &env)
+    sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &more, is_lockstep(sim_extra)), &env)
 }
 
 /// Start the recorder (if any), energy monitor, gait and transition nodes.
@@ -548,15 +556,15 @@ fn start_graph(
     let p = &s.params;
     // In lockstep the three controllers are the sim's handshake partners (see their docs).
     let ls: Vec<String> = if lockstep { vec!["-p".into(), "lockstep:=true".into()] } else { vec![] };
-    sup.spawn("cricket_energy_monitor", &dir.join("cricket_energy_monitor"), &node_args(&p.energy_monitor_args, &ls), &env)?;
-    sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &ls), &env)?;
+    sup.spawn("cricket_energy_monitor", &dir.join("cricket_energy_monitor"), &node_args(&p.energy_monitor_args, &ls, lockstep), &env)?;
+    sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &ls, lockstep), &env)?;
     let mut tr = ls.clone();
     tr.extend(["-p".to_string(), format!("thresholds_file:={}", s.table_path.display())]);
     if no_transition {
         tr.extend(["-p".to_string(), "transition.enabled:=false".to_string()]);
     }
     tr.extend(transition_extra.iter().cloned());
-    sup.spawn("cricket_transition", &dir.join("cricket_transition"), &node_args(&p.transition_args, &tr), &env)?;
+    sup.spawn("cricket_transition", &dir.join("cricket_transition"), &node_args(&p.transition_args, &tr, lockstep), &env)?;
     Ok(())
 }
 
@@ -584,23 +592,10 @@ async fn watch(
     // A STOPPED mode ends the run once the energy state of its stamp is in.
     let mut stopped: Option<(Outcome, Instant)> = None;
     let mut first_mode = false;
-    let mut tick = tokio::time::interval(Duration::from_millis(100));
+    let mut tick = tokio::time::interval(Duration::from_millis(50));
     let outcome = loop {
         tokio::select! {
             _ = node.shutdown_requested() => break Outcome::Interrupted,
-            c = clock.recv() => {
-                seen.sim_time_s = c.clock.as_secs();
-                if run_to_end && seen.sim_time_s > p.sim_time_limit_s {
-                    seen.end_s.get_or_insert(seen.sim_time_s);
-                }
-                let now = start.elapsed().as_secs_f64();
-                if seen.clock_wall_s.is_none() {
-                    seen.clock_wall_s = Some((now, seen.sim_time_s, now, seen.sim_time_s));
-                }
-                if let Some(w) = &mut seen.clock_wall_s {
-                    (w.2, w.3) = (now, seen.sim_time_s);
-                }
-            }
             m = modes.recv() => {
                 if !first_mode {
                     first_mode = true;
@@ -623,15 +618,7 @@ async fn watch(
                 if let Some((o, _)) = &stopped && seen.has_end_state() {
                     break o.clone();
                 }
-            }
-            e = energy.recv() => {
-                let t = e.header.stamp.as_secs();
-                seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
-                // The run is over once the state at the end of the negotiation is in.
-                if let Some((o, _)) = &stopped && seen.has_end_state() {
-                    break o.clone();
-                }
-                if finished_at.is_some() && seen.has_end_state() {
+                if finished_at.is_some() && seen.has_end_state() && !seen.gait_under_way() {
                     break Outcome::Succeeded;
                 }
             }
@@ -640,12 +627,42 @@ async fn watch(
                 if e.event == NegotiationEvent::FINISHED && run_to_end && finished_at.is_none() {
                     finished_at = Some(Instant::now());
                     seen.end_s.get_or_insert(e.header.stamp.as_secs());
-                    if seen.has_end_state() {
+                    if seen.has_end_state() && !seen.gait_under_way() {
                         break Outcome::Succeeded;
                     }
                 }
             }
             _ = tick.tick() => {
+                // /clock and the energy states are taken here, not as each arrives (one
+                // wake-up per control period of the sim, on the cores the graph runs on).
+                let mut last_clock = None;
+                while let Some(c) = clock.try_recv() {
+                    last_clock = Some(c);
+                }
+                if let Some(c) = last_clock {
+                    seen.sim_time_s = c.clock.as_secs();
+                    if run_to_end && seen.sim_time_s > p.sim_time_limit_s {
+                        seen.end_s.get_or_insert(seen.sim_time_s);
+                    }
+                    let now = start.elapsed().as_secs_f64();
+                    if seen.clock_wall_s.is_none() {
+                        seen.clock_wall_s = Some((now, seen.sim_time_s, now, seen.sim_time_s));
+                    }
+                    if let Some(w) = &mut seen.clock_wall_s {
+                        (w.2, w.3) = (now, seen.sim_time_s);
+                    }
+                }
+                while let Some(e) = energy.try_recv() {
+                    let t = e.header.stamp.as_secs();
+                    seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
+                }
+                // The run is over once the state at the end of the negotiation is in.
+                if let Some((o, _)) = &stopped && seen.has_end_state() {
+                    break o.clone();
+                }
+                if finished_at.is_some() && seen.has_end_state() && !seen.gait_under_way() {
+                    break Outcome::Succeeded;
+                }
                 if let Some((name, status)) = sup.poll_exited() {
                     let last = sup.last_log_line(&name).map(|l| format!(" (its last words: {l})")).unwrap_or_default();
                     let msg = format!("{name} exited with {status} during the run{last}");
@@ -655,8 +672,10 @@ async fn watch(
                     break Outcome::NodeDied(msg);
                 }
                 // Fallbacks when the state at the end never came (the monitor lagged or died).
+                // A gait under way at the finish is walked to its end (then rolling again).
                 if let Some(f) = finished_at
                     && f.elapsed().as_secs_f64() >= p.settle_s
+                    && !seen.gait_under_way()
                 {
                     break Outcome::Succeeded;
                 }
@@ -721,7 +740,8 @@ pub fn summary_text(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
         s.push_str(&format!("  {:>9.3} s  {:<9}{g}  {}\n", e.t_s, e.mode, e.reason));
     }
     let t_rb = th.t_rb_j().map_or("n/a (rear-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
-    s.push_str(&format!("E_Rw {:.1} J   T_wb {:.1} J\n", seen.e_rw_j, th.t_wb_j()));
+    let t_wb = th.t_wb_j().map_or("n/a (whole-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
+    s.push_str(&format!("E_Rw {:.1} J   T_wb {t_wb}\n", seen.e_rw_j));
     s.push_str(&format!("E_Rr {:.1} J   T_rb {t_rb}\n", seen.e_rr_j));
     let trig = if seen.transitioned() { seen.trigger.unwrap_or("?") } else { "none (stayed rolling)" };
     s.push_str(&format!("trigger: {trig}\n"));
@@ -823,8 +843,10 @@ fn write_plot(path: &Path, height_m: f64, th: &Thresholds, seen: &Observed) -> R
         "energy [J]",
     )
     .with(Series::line("E_Rw, whole negotiation", pts(|p| p.e_rw_j)).color(0))
-    .with(Series::line("E_Rr, rear body", pts(|p| p.e_rr_j)).color(1))
-    .with(Series::line(format!("T_wb = {:.1} J", th.t_wb_j()), vec![(t0, th.t_wb_j()), (t1, th.t_wb_j())]).mark(Mark::Dashed).color(0));
+    .with(Series::line("E_Rr, rear body", pts(|p| p.e_rr_j)).color(1));
+    if let Some(t) = th.t_wb_j() {
+        plot = plot.with(Series::line(format!("T_wb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(0));
+    }
     if let Some(t) = th.t_rb_j() {
         plot = plot.with(Series::line(format!("T_rb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(1));
     }
@@ -916,7 +938,7 @@ mod tests {
     fn summary_and_plot_of_a_synthetic_run() {
         use locomotion::thresholds::GaitEntry;
         let g = |e| GaitEntry { energy_j: e, duration_s: 30.0, min_margin_m: 0.02 };
-        let th = Thresholds { height_m: 0.196, whole_body: g(900.0), rear_body: Some(g(400.0)) };
+        let th = Thresholds { height_m: 0.196, whole_body: Some(g(900.0)), rear_body: Some(g(400.0)) };
         let mut seen = Observed::default();
         for k in 0..100 {
             let t = k as f64 * 0.1;
