@@ -8,6 +8,12 @@
 //! proposes. A height outside the table is an error ([`ThresholdError::OutOfTable`]): the
 //! walking energy beyond the measured range is unknown and is never extrapolated.
 //!
+//! A height inside the table where a gait was refused (the planner found no statically safe
+//! sequence, or the sim run failed) is a row of its own with that gait marked as not
+//! applying and the reason in `notes`: the explicit policy there is "that gait is not
+//! available", never an energy borrowed from a neighbour. Where neither gait applies the
+//! transition rule cannot switch and rolling is the only mode left.
+//!
 //! # File format (`params/thresholds.yaml`)
 //!
 //! A ROS 2 parameter file (see [`crate::params`]); the table lives under the prefix
@@ -35,6 +41,10 @@
 //!       # e.g. a step the front of the robot cannot reach the top of by rolling; the
 //!       # rear-body numbers of that height are then ignored (write 0.0).
 //!       rear_body_applies: [true, true, true, false]
+//!       # Optional (default: all true), the same for the whole-body gait.
+//!       whole_body_applies: [true, true, true, true]
+//!       # Optional (default: all empty): why a gait does not apply at that height.
+//!       notes: ["", "", "", "rear-body: phase 3 refused: ..."]
 //! ```
 //!
 //! `method`, the durations and the margins are documentation of the calibration and are
@@ -46,8 +56,8 @@
 //! # Interpolation
 //!
 //! For h_i <= h <= h_{i+1}: T(h) = T_i + (T_{i+1} - T_i) (h - h_i) / (h_{i+1} - h_i).
-//! T_rb(h) is `None` (the rear-body gait does not apply) unless both bracketing heights have
-//! it (or h is exactly a height that has it).
+//! T_wb(h) and T_rb(h) are `None` (that gait does not apply) unless both bracketing heights
+//! have it (or h is exactly a height that has it).
 
 use std::path::{Path, PathBuf};
 
@@ -90,16 +100,20 @@ pub struct GaitEntry {
 pub struct Thresholds {
     /// Step height looked up [m].
     pub height_m: f64,
-    /// Whole-body climbing gait: `energy_j` is T_wb [J].
-    pub whole_body: GaitEntry,
+    /// Whole-body climbing gait: `energy_j` is T_wb [J]; `None` where that gait does not apply.
+    pub whole_body: Option<GaitEntry>,
     /// Rear-body climbing gait: `energy_j` is T_rb [J]; `None` where that gait does not apply.
     pub rear_body: Option<GaitEntry>,
 }
 
 impl Thresholds {
-    /// T_wb [J].
-    pub fn t_wb_j(&self) -> f64 {
-        self.whole_body.energy_j
+    /// T_wb [J], or `None` where the whole-body gait does not apply.
+    pub fn t_wb_j(&self) -> Option<f64> {
+        self.whole_body.map(|g| g.energy_j)
+    }
+    /// Whether any climbing gait applies (else the transition rule cannot switch).
+    pub fn walking_available(&self) -> bool {
+        self.whole_body.is_some() || self.rear_body.is_some()
     }
     /// T_rb [J], or `None` where the rear-body gait does not apply.
     pub fn t_rb_j(&self) -> Option<f64> {
@@ -113,18 +127,22 @@ pub struct ThresholdTable {
     /// How the table was obtained (free text from the file).
     pub method: String,
     heights_m: Vec<f64>,
-    whole: Vec<GaitEntry>,
+    whole: Vec<Option<GaitEntry>>,
     rear: Vec<Option<GaitEntry>>,
+    /// Per height: why a gait does not apply there (empty where both do).
+    notes: Vec<String>,
 }
 
 impl ThresholdTable {
     /// Build and validate a table from its columns (as `cricket calibrate` measures them).
-    /// `rear[i]` is `None` where the rear-body gait does not apply at `heights_m[i]`.
+    /// `whole[i]` / `rear[i]` is `None` where that gait does not apply at `heights_m[i]`;
+    /// `notes[i]` says why (empty when both apply).
     pub fn new(
         method: String,
         heights_m: Vec<f64>,
-        whole: Vec<GaitEntry>,
+        whole: Vec<Option<GaitEntry>>,
         rear: Vec<Option<GaitEntry>>,
+        notes: Vec<String>,
         source_name: &str,
     ) -> Result<Self, ThresholdError> {
         let bad = |field: &str, message: String| ThresholdError::Invalid {
@@ -153,6 +171,9 @@ impl ThresholdTable {
         if rear.len() != n {
             return Err(bad("rear_body", format!("has {} entries, heights_m has {n}", rear.len())));
         }
+        if notes.len() != n {
+            return Err(bad("notes", format!("has {} entries, heights_m has {n}", notes.len())));
+        }
         let check = |name: &str, i: usize, g: &GaitEntry| -> Result<(), ThresholdError> {
             for (field, v, nonneg) in [
                 ("energy_j", g.energy_j, true),
@@ -167,12 +188,14 @@ impl ThresholdTable {
             Ok(())
         };
         for i in 0..n {
-            check("whole_body", i, &whole[i])?;
+            if let Some(g) = &whole[i] {
+                check("whole_body", i, g)?;
+            }
             if let Some(g) = &rear[i] {
                 check("rear_body", i, g)?;
             }
         }
-        Ok(Self { method, heights_m, whole, rear })
+        Ok(Self { method, heights_m, whole, rear, notes })
     }
 
     /// Read the table from a ROS 2 parameter file (format in the module doc). `node_fqn` picks
@@ -237,20 +260,24 @@ impl ThresholdTable {
             let m = column(&format!("{prefix}_min_margin_m"))?;
             Ok((0..n).map(|i| GaitEntry { energy_j: e[i], duration_s: d[i], min_margin_m: m[i] }).collect())
         };
-        let whole = gait("whole_body")?;
-        let rear_all = gait("rear_body")?;
-        let applies = match set.get(&format!("{PREFIX}.rear_body_applies")) {
-            None => vec![true; n],
-            Some(ParamValue::BoolArray(v)) if v.len() == n => v.clone(),
-            Some(ParamValue::BoolArray(v)) => {
-                return Err(bad("rear_body_applies", format!("has {} entries, heights_m has {n}", v.len())));
-            }
-            Some(other) => {
-                return Err(bad("rear_body_applies", format!("must be an array of bools, got {}", other.type_name())));
+        let applies = |field: &str| -> Result<Vec<bool>, ThresholdError> {
+            match set.get(&format!("{PREFIX}.{field}")) {
+                None => Ok(vec![true; n]),
+                Some(ParamValue::BoolArray(v)) if v.len() == n => Ok(v.clone()),
+                Some(ParamValue::BoolArray(v)) => Err(bad(field, format!("has {} entries, heights_m has {n}", v.len()))),
+                Some(other) => Err(bad(field, format!("must be an array of bools, got {}", other.type_name()))),
             }
         };
-        let rear = rear_all.into_iter().zip(applies).map(|(g, a)| a.then_some(g)).collect();
-        Self::new(method, heights, whole, rear, source_name)
+        let only = |g: Vec<GaitEntry>, a: Vec<bool>| g.into_iter().zip(a).map(|(g, a)| a.then_some(g)).collect();
+        let whole = only(gait("whole_body")?, applies("whole_body_applies")?);
+        let rear = only(gait("rear_body")?, applies("rear_body_applies")?);
+        let notes = match set.get(&format!("{PREFIX}.notes")) {
+            None => vec![String::new(); n],
+            Some(ParamValue::StringArray(v)) if v.len() == n => v.clone(),
+            Some(ParamValue::StringArray(v)) => return Err(bad("notes", format!("has {} entries, heights_m has {n}", v.len()))),
+            Some(other) => return Err(bad("notes", format!("must be an array of strings, got {}", other.type_name()))),
+        };
+        Self::new(method, heights, whole, rear, notes, source_name)
     }
 
     /// `params/thresholds.yaml` of this repository (or `$CRICKET_PARAMS_DIR`).
@@ -284,11 +311,7 @@ impl ThresholdTable {
         if n == 1 {
             return Ok(Thresholds { height_m, whole_body: self.whole[0], rear_body: self.rear[0] });
         }
-        let i = match self.heights_m.iter().position(|&x| x > h) {
-            Some(0) => 0,
-            Some(k) => k - 1,
-            None => n - 2,
-        };
+        let i = self.segment(h);
         let (h0, h1) = (self.heights_m[i], self.heights_m[i + 1]);
         let s = (h - h0) / (h1 - h0);
         let lerp = |a: &GaitEntry, b: &GaitEntry| GaitEntry {
@@ -296,13 +319,47 @@ impl ThresholdTable {
             duration_s: a.duration_s + (b.duration_s - a.duration_s) * s,
             min_margin_m: a.min_margin_m + (b.min_margin_m - a.min_margin_m) * s,
         };
-        let rear_body = match (&self.rear[i], &self.rear[i + 1]) {
+        let between = |a: &Option<GaitEntry>, b: &Option<GaitEntry>| match (a, b) {
             (Some(a), Some(b)) => Some(lerp(a, b)),
             (Some(a), None) if s == 0.0 => Some(*a),
             (None, Some(b)) if s == 1.0 => Some(*b),
             _ => None,
         };
-        Ok(Thresholds { height_m, whole_body: lerp(&self.whole[i], &self.whole[i + 1]), rear_body })
+        Ok(Thresholds {
+            height_m,
+            whole_body: between(&self.whole[i], &self.whole[i + 1]),
+            rear_body: between(&self.rear[i], &self.rear[i + 1]),
+        })
+    }
+
+    /// Index of the segment [h_i, h_{i+1}] holding `h` (the last segment for the top).
+    fn segment(&self, h: f64) -> usize {
+        let n = self.heights_m.len();
+        match self.heights_m.iter().position(|&x| x > h) {
+            Some(0) => 0,
+            Some(k) => k - 1,
+            None => n - 2,
+        }
+    }
+
+    /// Why a gait does not apply near `height_m`: the notes of the calibrated heights that
+    /// bracket it (or of the height itself), joined; empty where every gait applies.
+    pub fn notes_near(&self, height_m: f64) -> String {
+        let n = self.heights_m.len();
+        let idx: Vec<usize> = if let Some(k) = self.heights_m.iter().position(|&x| (x - height_m).abs() <= EDGE_ROUNDING_M) {
+            vec![k]
+        } else if n == 1 {
+            vec![0]
+        } else {
+            let i = self.segment(height_m.clamp(self.heights_m[0], self.heights_m[n - 1]));
+            vec![i, i + 1]
+        };
+        let parts: Vec<String> = idx
+            .into_iter()
+            .filter(|&k| !self.notes[k].is_empty())
+            .map(|k| format!("at {} m: {}", self.heights_m[k], self.notes[k]))
+            .collect();
+        parts.join("; ")
     }
 
     /// The table as the text of a ROS 2 parameter file in the format of the module doc, with
@@ -322,14 +379,18 @@ impl ThresholdTable {
         out.push_str("/**:\n  ros__parameters:\n    thresholds:\n");
         out.push_str(&format!("      method: {}\n", serde_json::to_string(&self.method).expect("string")));
         out.push_str(&format!("      heights_m: {}\n", list(self.heights_m.iter().copied())));
-        out.push_str(&format!("      whole_body_energy_j: {}\n", list(self.whole.iter().map(|g| g.energy_j))));
-        out.push_str(&format!("      whole_body_duration_s: {}\n", list(self.whole.iter().map(|g| g.duration_s))));
-        out.push_str(&format!("      whole_body_min_margin_m: {}\n", list(self.whole.iter().map(|g| g.min_margin_m))));
+        let whole = |f: fn(&GaitEntry) -> f64| list(self.whole.iter().map(|g| g.as_ref().map_or(0.0, f)));
+        out.push_str(&format!("      whole_body_energy_j: {}\n", whole(|g| g.energy_j)));
+        out.push_str(&format!("      whole_body_duration_s: {}\n", whole(|g| g.duration_s)));
+        out.push_str(&format!("      whole_body_min_margin_m: {}\n", whole(|g| g.min_margin_m)));
         out.push_str(&format!("      rear_body_energy_j: {}\n", rear(|g| g.energy_j)));
         out.push_str(&format!("      rear_body_duration_s: {}\n", rear(|g| g.duration_s)));
         out.push_str(&format!("      rear_body_min_margin_m: {}\n", rear(|g| g.min_margin_m)));
-        let applies: Vec<&str> = self.rear.iter().map(|g| if g.is_some() { "true" } else { "false" }).collect();
-        out.push_str(&format!("      rear_body_applies: [{}]\n", applies.join(", ")));
+        let applies = |c: &[Option<GaitEntry>]| c.iter().map(|g| if g.is_some() { "true" } else { "false" }).collect::<Vec<_>>().join(", ");
+        out.push_str(&format!("      rear_body_applies: [{}]\n", applies(&self.rear)));
+        out.push_str(&format!("      whole_body_applies: [{}]\n", applies(&self.whole)));
+        let notes: Vec<String> = self.notes.iter().map(|t| serde_json::to_string(t).expect("string")).collect();
+        out.push_str(&format!("      notes: [{}]\n", notes.join(", ")));
         out
     }
 }
@@ -375,7 +436,7 @@ mod tests {
         for k in 0..=300 {
             let h = 0.1 + 0.3 * k as f64 / 300.0;
             let th = t.lookup(h).unwrap();
-            assert!((th.t_wb_j() - (a + b * h)).abs() < 1e-9, "h={h}");
+            assert!((th.t_wb_j().unwrap() - (a + b * h)).abs() < 1e-9, "h={h}");
             assert!((th.t_rb_j().unwrap() - (c + d * h)).abs() < 1e-9, "h={h}");
         }
     }
@@ -386,10 +447,10 @@ mod tests {
         // and never leaves their interval.
         let t = table("[0.1, 0.2, 0.3]", "[800, 850, 1000]", "[300, 310, 400]", None).unwrap();
         let mid = t.lookup(0.25).unwrap();
-        assert!((mid.t_wb_j() - 925.0).abs() < 1e-9);
+        assert!((mid.t_wb_j().unwrap() - 925.0).abs() < 1e-9);
         assert!((mid.t_rb_j().unwrap() - 355.0).abs() < 1e-9);
-        assert_eq!(t.lookup(0.2).unwrap().t_wb_j(), 850.0);
-        assert_eq!(t.lookup(0.3).unwrap().t_wb_j(), 1000.0);
+        assert_eq!(t.lookup(0.2).unwrap().t_wb_j(), Some(850.0));
+        assert_eq!(t.lookup(0.3).unwrap().t_wb_j(), Some(1000.0));
         assert_eq!(t.lookup(0.1).unwrap().t_rb_j(), Some(300.0));
     }
 
@@ -403,7 +464,7 @@ mod tests {
             }
         }
         // 2 * 0.1 in binary is within rounding of the top and is accepted.
-        assert_eq!(t.lookup(0.1 + 0.1).unwrap().t_wb_j(), 850.0);
+        assert_eq!(t.lookup(0.1 + 0.1).unwrap().t_wb_j(), Some(850.0));
         assert!(matches!(t.lookup(f64::NAN), Err(ThresholdError::BadHeight(_))));
         let msg = t.lookup(0.5).unwrap_err().to_string();
         assert!(msg.contains("outside the thresholds table") && msg.contains("0.5"), "{msg}");
@@ -416,7 +477,30 @@ mod tests {
         assert_eq!(t.lookup(0.15).unwrap().t_rb_j(), Some(305.0));
         assert_eq!(t.lookup(0.25).unwrap().t_rb_j(), None);
         assert_eq!(t.lookup(0.3).unwrap().t_rb_j(), None);
-        assert_eq!(t.lookup(0.25).unwrap().t_wb_j(), 875.0);
+        assert_eq!(t.lookup(0.25).unwrap().t_wb_j(), Some(875.0));
+    }
+
+    #[test]
+    fn a_refused_height_makes_its_gait_unavailable_around_it_with_the_reason() {
+        let mut t = text("[0.1, 0.2, 0.3]", "[800, 0, 900]", "[300, 0, 320]", Some("[true, false, true]"));
+        t.push_str("      whole_body_applies: [true, false, true]\n");
+        t.push_str("      notes: [\"\", \"phase 2a refused\", \"\"]\n");
+        let t = ThresholdTable::from_yaml_str(&t, "t.yaml", "/n").unwrap();
+        let at = |h: f64| t.lookup(h).unwrap();
+        assert_eq!(at(0.1).t_wb_j(), Some(800.0));
+        assert_eq!(at(0.3).t_rb_j(), Some(320.0));
+        // Never an energy borrowed across the refused row, on either side of it.
+        for h in [0.1001, 0.15, 0.2, 0.25, 0.2999] {
+            assert_eq!((at(h).t_wb_j(), at(h).t_rb_j()), (None, None), "h={h}");
+            assert!(!at(h).walking_available());
+            assert!(t.notes_near(h).contains("phase 2a refused"), "h={h}: {}", t.notes_near(h));
+        }
+        assert!(at(0.1).walking_available());
+        assert_eq!(t.notes_near(0.1), "");
+        // Without the optional columns every gait applies (older files).
+        let plain = table("[0.1, 0.2]", "[800, 850]", "[300, 310]", None).unwrap();
+        assert!(plain.lookup(0.15).unwrap().walking_available());
+        assert_eq!(plain.notes_near(0.15), "");
     }
 
     #[test]
@@ -449,8 +533,9 @@ mod tests {
         let t = ThresholdTable::new(
             "calibrate \"quoted\" run".into(),
             vec![0.1, 0.125, 0.3],
-            vec![g(801.123456789), g(0.1 + 0.2), g(900.0)],
-            vec![Some(g(300.5)), Some(g(310.0)), None],
+            vec![Some(g(801.123456789)), None, Some(g(900.0))],
+            vec![Some(g(300.5)), None, None],
+            vec![String::new(), "refused: \"phase 2a\", no pose".into(), "rear-body: n/a".into()],
             "mem",
         )
         .unwrap();

@@ -478,7 +478,7 @@ impl TransitionMachine {
             reason,
             e_rw_j: self.energy.e_rw_j,
             e_rr_j: self.energy.e_rr_j,
-            t_wb_j: self.thresholds.map(|t| t.t_wb_j()),
+            t_wb_j: self.thresholds.and_then(|t| t.t_wb_j()),
             t_rb_j: self.thresholds.and_then(|t| t.t_rb_j()),
             step_height_m: self.step_height_m,
         }
@@ -617,12 +617,14 @@ impl TransitionMachine {
                 self.maybe_start_gait(t_s, out);
             }
             // A stall is a failure only when the energy rule can no longer act (switching
-            // off, its one transition made, or no thresholds): otherwise the energy a stalled
+            // off, its one transition made, or no gait applies): otherwise the energy a stalled
             // robot keeps drawing is exactly what makes the rule switch (thesis 9.3: rolling
             // fails above 3 h_t "due to the track traction forces limitation").
             Mode::Rolling
                 if matches!(self.phase, Phase::FrontOn | Phase::RearOn)
-                    && !(self.params.enabled && !self.transitioned && self.thresholds.is_some()) =>
+                    && !(self.params.enabled
+                        && !self.transitioned
+                        && self.thresholds.is_some_and(|t| t.walking_available())) =>
             {
                 self.check_stall(t_s, x_m, out)
             }
@@ -644,7 +646,17 @@ impl TransitionMachine {
                         self.energy.e_rw_j,
                         self.energy.e_rr_j
                     );
-                    self.stop(t_s, StopReason::Stalled(why), out);
+                    let no_gait = self.params.enabled && self.thresholds.is_some_and(|t| !t.walking_available());
+                    let reason = if no_gait {
+                        StopReason::CannotNegotiate(format!(
+                            "{why}, and no climbing gait applies to a {} m step ({})",
+                            self.step_height_m,
+                            self.table.notes_near(self.step_height_m)
+                        ))
+                    } else {
+                        StopReason::Stalled(why)
+                    };
+                    self.stop(t_s, reason, out);
                 }
             }
         }
@@ -735,7 +747,7 @@ impl TransitionMachine {
         let Some(th) = self.thresholds else { return };
         let e = self.energy;
         let rear_fires = e.rear_open && th.t_rb_j().is_some_and(|t| fires(e.e_rr_j, t));
-        let whole_fires = e.whole_open && fires(e.e_rw_j, th.t_wb_j());
+        let whole_fires = e.whole_open && th.t_wb_j().is_some_and(|t| fires(e.e_rw_j, t));
         let rear_reached = self.phase == Phase::RearOn || e.rear_open;
         let candidate = if rear_fires {
             Some((Trigger::RearBody, Gait::RearBody))
@@ -788,7 +800,7 @@ impl TransitionMachine {
             Trigger::WholeBody => format!(
                 "E_Rw {:.1} J > T_wb {:.1} J{}: prepare for the {} gait",
                 e.e_rw_j,
-                th.t_wb_j(),
+                th.t_wb_j().unwrap_or(f64::NAN),
                 if rear_reached {
                     " after the rear legs reached the step"
                 } else {
@@ -833,8 +845,9 @@ mod tests {
         ThresholdTable::new(
             "test".into(),
             hs.clone(),
-            hs.iter().map(|h| g(800.0 + 1000.0 * h)).collect(),
+            hs.iter().map(|h| Some(g(800.0 + 1000.0 * h))).collect(),
             vec![Some(g(350.0)), Some(g(400.0)), Some(g(450.0)), None],
+            vec![String::new(); 4],
             "test",
         )
         .unwrap()
@@ -896,7 +909,7 @@ mod tests {
         // Fig. 9-6: both energies stay below their thresholds.
         let mut r = Run::new(params(), 0.1);
         let th = *r.m.thresholds().unwrap();
-        assert_eq!((th.t_wb_j(), th.t_rb_j()), (900.0, Some(350.0)));
+        assert_eq!((th.t_wb_j(), th.t_rb_j()), (Some(900.0), Some(350.0)));
         r.at(0.1, Input::Event(NegotiationEvent::FrontReached));
         for k in 0..50 {
             r.go(0.1, 0.02);
@@ -1299,6 +1312,44 @@ mod tests {
             "{:?}",
             r.m.history().last()
         );
+    }
+
+    #[test]
+    fn where_no_gait_applies_a_stall_is_cannot_negotiate_with_the_calibration_reason() {
+        let g = |e: f64| GaitEntry { energy_j: e, duration_s: 30.0, min_margin_m: 0.02 };
+        let table = ThresholdTable::new(
+            "test".into(),
+            vec![0.1, 0.2],
+            vec![Some(g(900.0)), None],
+            vec![Some(g(350.0)), None],
+            vec![String::new(), "whole-body: phase 2a refused".into()],
+            "test",
+        )
+        .unwrap();
+        let mut m = TransitionMachine::new(params(), table, 0.0);
+        m.handle(0.0, Input::Step { height_m: 0.2, riser_x_m: 1.0 });
+        let (mut t, x) = (0.0, 0.0);
+        m.handle(t, Input::Odometry { x_m: x });
+        m.handle(t, Input::Event(NegotiationEvent::FrontReached));
+        let mut rep = None;
+        while rep.is_none() && t < 10.0 {
+            t += 0.1;
+            // Energies far above any threshold: with no gait there is nothing to switch to.
+            let e = EnergySample { whole_open: true, e_rw_j: 1e6, rear_open: false, e_rr_j: 0.0 };
+            assert!(m.handle(t, Input::Energy(e)).start_gait.is_none());
+            rep = m.handle(t, Input::Odometry { x_m: x }).report;
+        }
+        let rep = rep.expect("a stall stop");
+        assert!(t >= params().stall_time_s && t < params().stall_time_s + 0.2, "t {t}");
+        match &rep.mode {
+            Mode::Stopped(StopReason::CannotNegotiate(why)) => {
+                assert!(why.contains("no climbing gait applies") && why.contains("phase 2a refused"), "{why}")
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!((rep.t_wb_j, rep.t_rb_j), (None, None));
+        assert!(!m.transitioned());
+        assert_eq!(m.track_speed_m_per_s(), Some(0.0));
     }
 
     #[test]

@@ -33,9 +33,10 @@ use crate::sim::scenario::world_with_step;
 
 #[derive(Debug, Parser)]
 pub struct Args {
-    /// Step heights [m], comma separated (default: h_t to 4 h_t in quarter steps).
+    /// Step heights, comma separated, in metres (0.196) or multiples of the track height
+    /// (2ht, 2.5h_t) as for `negotiate` (default: h_t to 4 h_t in quarter steps).
     #[arg(long, value_delimiter = ',')]
-    pub heights: Option<Vec<f64>>,
+    pub heights: Option<Vec<String>>,
     /// Output threshold table.
     #[arg(long, default_value = "params/thresholds.yaml")]
     pub output: PathBuf,
@@ -218,10 +219,16 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
 pub fn run(a: Args) -> CliResult {
     let robot = GaitRobot::load_default()?;
     let params = GaitParams::load_default()?;
-    let ht = 2.0 * robot.roller_radius_m; // track height h_t (the track is a stadium of height 2 r)
-    let heights = a.heights.clone().unwrap_or_else(|| (4..=16).map(|k| ht * k as f64 / 4.0).collect());
-    if heights.is_empty() || heights.iter().any(|h| !(h.is_finite() && *h > 0.0)) {
-        return Err(CliError("--heights must be positive finite step heights in metres".into()));
+    let ht = super::negotiate::track_height_m()?;
+    let heights: Vec<f64> = match &a.heights {
+        Some(list) => list
+            .iter()
+            .map(|t| super::negotiate::parse_height(t, ht).map_err(|e| CliError(format!("--heights: {e}"))))
+            .collect::<Result<_, _>>()?,
+        None => (4..=16).map(|k| ht * k as f64 / 4.0).collect(),
+    };
+    if heights.is_empty() || heights.iter().any(|h| *h <= 0.0) {
+        return Err(CliError("--heights must be step heights above zero".into()));
     }
     let mut sorted = heights.clone();
     sorted.sort_by(f64::total_cmp);
@@ -261,14 +268,20 @@ pub fn run(a: Args) -> CliResult {
         .collect::<Result<_, _>>()
         .map_err(CliError)?;
     println!("{}", serde_json::to_string_pretty(&results)?);
-    if let Some(bad) = results.iter().find(|r| !r.ok) {
-        let n = results.iter().filter(|r| !r.ok).count();
+    // A refused height is a measurement too ("no gait climbs this"): it is written as a row
+    // whose gaits do not apply, with the reason. Only a run where every height failed (more
+    // likely a broken setup than a finding) writes nothing.
+    let failed: Vec<&HeightResult> = results.iter().filter(|r| !r.ok).collect();
+    if failed.len() == results.len() {
         return Err(CliError(format!(
-            "{n} of {} heights failed, nothing written; first: {:.3} m: {}",
+            "all {} heights failed, nothing written; first: {:.3} m: {}",
             results.len(),
-            bad.height_m,
-            bad.message
+            failed[0].height_m,
+            failed[0].message
         )));
+    }
+    for r in &failed {
+        eprintln!("warning: {:.4} m: no gait measured, written as not applying: {}", r.height_m, r.message);
     }
     let method = format!(
         "cricket calibrate --heights {} (rapier sim, lockstep, whole-body gait of params/gait.yaml; rear-body = its phase 3 onwards; energy eq. 6.3)",
@@ -276,18 +289,21 @@ pub fn run(a: Args) -> CliResult {
     );
     let whole = results
         .iter()
-        .map(|r| GaitEntry { energy_j: r.whole_energy_j, duration_s: r.whole_duration_s, min_margin_m: r.min_margin_m })
+        .map(|r| r.ok.then_some(GaitEntry { energy_j: r.whole_energy_j, duration_s: r.whole_duration_s, min_margin_m: r.min_margin_m }))
         .collect();
+    // The rear-body gait is measured as the whole-body gait's phase 3 onwards, so it exists
+    // exactly where the whole-body run succeeded.
     let rear = results
         .iter()
-        .map(|r| Some(GaitEntry { energy_j: r.rear_energy_j, duration_s: r.rear_duration_s, min_margin_m: r.min_margin_m }))
+        .map(|r| r.ok.then_some(GaitEntry { energy_j: r.rear_energy_j, duration_s: r.rear_duration_s, min_margin_m: r.min_margin_m }))
         .collect();
-    let table = ThresholdTable::new(method, sorted.clone(), whole, rear, "cricket calibrate")?;
+    let notes = results.iter().map(|r| if r.ok { String::new() } else { format!("both gaits: {}", r.message) }).collect();
+    let table = ThresholdTable::new(method, sorted.clone(), whole, rear, notes, "cricket calibrate")?;
     std::fs::write(&a.output, table.to_yaml("Written by `cricket calibrate` (issue 6). Do not edit by hand: re-run it."))?;
     if let Some(p) = &a.plot {
         let plot = LinePlot::new("Walking energy of the climbing gaits (thesis Fig. 9-4, 9-5)", "step height [m]", "energy [J]")
-            .with(Series::line("whole-body", results.iter().map(|r| (r.height_m, r.whole_energy_j)).collect()).mark(Mark::LineAndPoints))
-            .with(Series::line("rear-body", results.iter().map(|r| (r.height_m, r.rear_energy_j)).collect()).mark(Mark::LineAndPoints));
+            .with(Series::line("whole-body", results.iter().filter(|r| r.ok).map(|r| (r.height_m, r.whole_energy_j)).collect()).mark(Mark::LineAndPoints))
+            .with(Series::line("rear-body", results.iter().filter(|r| r.ok).map(|r| (r.height_m, r.rear_energy_j)).collect()).mark(Mark::LineAndPoints));
         line_plot(p, &plot)?;
     }
     Ok(())
