@@ -237,7 +237,23 @@ async fn sim_node() -> Result<(), RosError> {
     }
 
     let wall0 = Instant::now();
+    // Where the wall time of the run goes (logged at the end): publishing a period's state,
+    // waiting for its answer, stepping the world [s]; periods.
+    let (mut t_pub, mut t_wait, mut t_step, mut periods) = (0.0f64, 0.0f64, 0.0f64, 0u64);
+    let report = |t_pub: f64, t_wait: f64, t_step: f64, periods: u64| {
+        if periods > 0 {
+            let per = |x: f64| 1e3 * x / periods as f64;
+            log.info(&format!(
+                "{periods} periods in {:.2} s wall: publishing {:.3} ms, waiting for the answer {:.3} ms, stepping {:.3} ms per period",
+                wall0.elapsed().as_secs_f64(),
+                per(t_pub),
+                per(t_wait),
+                per(t_step)
+            ));
+        }
+    };
     loop {
+        let p0 = Instant::now();
         // Publish the state of this period boundary: events first (the energy monitor
         // applies them before the motor state of the same period), /clock last.
         let t = world.time_s();
@@ -302,6 +318,8 @@ async fn sim_node() -> Result<(), RosError> {
         });
         clock_pub.publish(Clock { clock: stamp(t) });
 
+        let p1 = Instant::now();
+        t_pub += (p1 - p0).as_secs_f64();
         // Wait for the controllers (lockstep) or for the wall clock (real time).
         let mut answered = false;
         let deadline = if lockstep {
@@ -320,7 +338,10 @@ async fn sim_node() -> Result<(), RosError> {
             }
             tokio::select! {
                 biased;
-                _ = node.shutdown_requested() => return Ok(()),
+                _ = node.shutdown_requested() => {
+                    report(t_pub, t_wait, t_step, periods);
+                    return Ok(());
+                }
                 // Joint targets first: a period's targets are sent before its cmd_vel.
                 m = tgt_sub.recv() => {
                     // In lockstep only a cmd_vel closes the period.
@@ -352,8 +373,12 @@ async fn sim_node() -> Result<(), RosError> {
                 }
             }
         }
+        let p2 = Instant::now();
+        t_wait += (p2 - p1).as_secs_f64();
         for _ in 0..per_period {
             world.step();
         }
+        t_step += p2.elapsed().as_secs_f64();
+        periods += 1;
     }
 }
