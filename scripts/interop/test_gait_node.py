@@ -438,7 +438,7 @@ def test_whole_body_gait_runs_with_the_safety_margin(whole_body_run):
 @pytest.mark.xfail(raises=AssertionError, reason="real-time mode: cricket_gait takes the gait's time zero when the START "
                           "arrives, before planning (`t_c = now` ahead of plan_whole_body), so the "
                           "planning time (1-2 s, debug or release build, with two cores busy) is skipped: the first targets "
-                          "are already that far into phase 1a (FR leg 0.5-1.1 rad off the home pose) "
+                          "are already that far into phase 1a (FR leg 0.3-1.1 rad off the home pose, measured) "
                           "and the first progress is ~0.01; the joint states queued while it "
                           "planned are then all answered at that same instant")
 def test_whole_body_gait_starts_from_the_measured_pose(whole_body_run):
