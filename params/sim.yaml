@@ -22,6 +22,21 @@ cricket_sim:
       # Gap between the robot's lowest point and the floor at spawn [m]: it settles in the
       # first ~0.1 s (chosen: small enough not to bounce).
       spawn_clearance_m: 0.002
+      # 0 = the robot is one multibody (6 + 16 dofs). > 0: each leg is a multibody of its own
+      # (4 x 10 dofs; rapier's multibody cost is dense in the dofs), rooted at a mount body glued
+      # to base_link by a fixed joint, each mount taking this share of base_link's mass and
+      # inertia (body + mounts = the URDF body). Measured with 0.1: 2x the steps/s, torque
+      # read-back and energy balance as good, but the 60 s standstill's holding currents creep
+      # 16 mA in 10 s (2 % of the largest, the check allows 1 %), so it stays off.
+      leg_mount_mass_fraction: 0.0
+      # > 0: each track (URDF: a box between two end cylinders, r 0.049 m) becomes one convex
+      # collider, the hull of those shapes, the end cylinders as polygons of this many sides
+      # (chord error r (1 - cos(pi/n)); 32: 0.24 mm): one contact manifold per track and ground
+      # instead of three. Measured with 32 on the one multibody: 19.0x real time flat (14.3x
+      # without), no gain on the step, but the energy balance of nodes/tests/sim_physics.rs
+      # missed by 4.2 % (the check allows 2 %; the tracks' Joule heat rose from 53 to 73 J),
+      # so 0 keeps the URDF shapes.
+      track_hull_segments: 0
       # Which motor (section motor.<kind> of params/motors.yaml) drives each joint kind.
       motor_of_joint_kind:
         shoulder_abduction: leg

@@ -79,6 +79,12 @@ pub struct SimParams {
     pub rotor_inertia_kg_m2: f64,
     /// Gap between the robot's lowest point and the ground at spawn [m].
     pub spawn_clearance_m: f64,
+    /// Share of the root link's mass properties given to each leg's mount body (the root
+    /// of that leg's multibody, glued to the root link) [-].
+    pub leg_mount_mass_fraction: f64,
+    /// Sides of the polygon a track's end cylinders become in its one convex collider;
+    /// 0 keeps the URDF's shapes as separate colliders [-].
+    pub track_hull_segments: usize,
     /// Motor kind (a section `motor.<kind>` of `params/motors.yaml`) of each joint kind:
     /// the joint-name suffix after `<leg>_` (e.g. `knee`, `track`).
     pub motor_of_joint_kind: BTreeMap<String, String>,

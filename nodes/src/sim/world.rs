@@ -9,7 +9,7 @@ use std::collections::{BTreeMap, HashMap};
 use locomotion::motor::{MotorParams, OperatingPoint};
 use rapier3d::prelude::*;
 use rapier3d_urdf::urdf_rs::{JointType, Robot};
-use rapier3d_urdf::{UrdfLoaderOptions, UrdfMultibodyOptions, UrdfRobot};
+use rapier3d_urdf::{UrdfColliderHandle, UrdfJointHandle, UrdfLinkHandle, UrdfLoaderOptions, UrdfRobot, UrdfRobotHandles};
 
 use super::belt::{BeltHooks, BeltSurface};
 use super::config::SimParams;
@@ -139,7 +139,8 @@ pub struct World {
     owners: HashMap<ColliderHandle, Owner>,
     robot_bodies: Vec<RigidBodyHandle>,
     root: RigidBodyHandle,
-    mb_handle: MultibodyJointHandle,
+    /// One joint handle of each leg multibody.
+    mb_handles: Vec<MultibodyJointHandle>,
     joints: Vec<LegJoint>,
     tracks: Vec<Track>,
     sprocket_radius: f64,
@@ -155,6 +156,8 @@ pub struct World {
     last_contacts: StepContacts,
     /// Last step's belt drive force along the belt, per track [N] (from contact impulses).
     belt_force: [f64; 4],
+    /// Robot bodies' velocities and centres of mass at the start of the step (reused buffer).
+    before: Vec<(RigidBodyHandle, (Vector, Vector, Vector))>,
 }
 
 fn v3(v: Vector) -> [f64; 3] {
@@ -267,15 +270,14 @@ impl World {
         let link_index: Vec<usize> = urdf_robot.links.iter().map(|l| l.urdf_link_index).collect();
         let joint_index: Vec<usize> = urdf_robot.joints.iter().map(|j| j.urdf_joint_index).collect();
 
+        // The links that carry a track (their colliders are the belt).
+        let hull_links: Vec<String> = track_axis_in_parent.iter().map(|t| t.1.clone()).collect();
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();
         let mut multibodies = MultibodyJointSet::new();
-        let handles = urdf_robot.insert_using_multibody_joints(
-            &mut bodies,
-            &mut colliders,
-            &mut multibodies,
-            UrdfMultibodyOptions::DISABLE_SELF_CONTACTS,
-        );
+        let mut impulse_joints = ImpulseJointSet::new();
+        let (handles, mounts) =
+            insert_legs_as_multibodies(urdf_robot, &robot, p.leg_mount_mass_fraction, &hull_links, p.track_hull_segments, &mut bodies, &mut colliders, &mut multibodies, &mut impulse_joints)?;
         let rb_of_link: HashMap<String, RigidBodyHandle> = link_index
             .iter()
             .zip(&handles.links)
@@ -295,21 +297,16 @@ impl World {
         let root = *rb_of_link
             .get(&root_name)
             .ok_or_else(|| SimError::Urdf(format!("{}: root link `{root_name}` has no body", spec.urdf_source)))?;
-        let robot_bodies: Vec<RigidBodyHandle> = handles.links.iter().map(|l| l.body).collect();
-        for h in &robot_bodies {
-            bodies[*h].recompute_mass_properties_from_colliders(&colliders);
-        }
+        let robot_bodies: Vec<RigidBodyHandle> = handles.links.iter().map(|l| l.body).chain(mounts.iter().copied()).collect();
 
         // Joint table.
         let mut joints = vec![];
-        let mut mb_handle = None;
         for (h, ji) in handles.joints.iter().zip(&joint_index) {
             let uj = &robot.joints[*ji];
             let Some(kind) = LEG_JOINT_KINDS.iter().find(|k| LEGS.iter().any(|l| uj.name == format!("{l}_{k}"))) else {
                 continue;
             };
             let handle = h.joint.ok_or_else(|| SimError::Urdf(format!("joint `{}` could not be built", uj.name)))?;
-            mb_handle = Some(handle);
             let motor = motor_of(kind)?;
             let (mb, link_id) = multibodies.get(handle).expect("just inserted");
             let link = mb.link(link_id).expect("link");
@@ -342,21 +339,30 @@ impl World {
                 .unwrap_or(usize::MAX)
         };
         joints.sort_by_key(|j| order(&j.name));
-        let mb_handle = mb_handle.ok_or_else(|| SimError::Urdf("no leg joint was built".into()))?;
+        let mb_handles = one_handle_per_multibody(&multibodies, joints.iter().map(|j| j.mb_handle));
+        if mb_handles.is_empty() {
+            return Err(SimError::Urdf("no leg joint was built".into()));
+        }
 
         // Multibody setup: no default joint damping (it would dissipate unaccounted energy),
         // the reflected rotor inertia as armature, joints at their start positions.
-        {
-            let (mb, _) = multibodies.get_mut(mb_handle).expect("multibody");
+        for h in &mb_handles {
+            let (mb, _) = multibodies.get_mut(*h).expect("multibody");
+            let mb_root = mb.root().rigid_body_handle();
             mb.damping_mut().fill(0.0);
             let n = mb.ndofs();
             let mut disp = vec![0.0 as Real; n];
             for j in &joints {
+                if multibody_root(&multibodies, j.mb_handle) != mb_root {
+                    continue;
+                }
+                let (mb, _) = multibodies.get_mut(*h).expect("multibody");
                 mb.armature_mut()[j.dof] = j.armature as Real;
                 let link = mb.links().find(|l| l.assembly_id() == j.dof && l.joint().ndofs() == 1).expect("dof link");
                 let q_now = link.joint().coords()[3] as f64;
                 disp[j.dof] = (home[&j.name].0 - q_now) as Real;
             }
+            let (mb, _) = multibodies.get_mut(*h).expect("multibody");
             mb.apply_displacements(&disp);
             mb.forward_kinematics(&bodies, true);
             mb.update_rigid_bodies(&mut bodies, false);
@@ -416,9 +422,14 @@ impl World {
             let mut pose = *rb.position();
             pose.translation += shift;
             rb.set_position(pose, true);
-            let (mb, _) = multibodies.get_mut(mb_handle).expect("multibody");
-            mb.forward_kinematics(&bodies, true);
-            mb.update_rigid_bodies(&mut bodies, false);
+            for m in &mounts {
+                bodies[*m].set_position(pose, true);
+            }
+            for h in &mb_handles {
+                let (mb, _) = multibodies.get_mut(*h).expect("multibody");
+                mb.forward_kinematics(&bodies, true);
+                mb.update_rigid_bodies(&mut bodies, false);
+            }
         }
         for h in &robot_bodies {
             let rb = &mut bodies[*h];
@@ -464,7 +475,7 @@ impl World {
             narrow_phase: NarrowPhase::new(),
             bodies,
             colliders,
-            impulse_joints: ImpulseJointSet::new(),
+            impulse_joints,
             multibodies,
             soft_bodies: SoftBodySet::new(),
             ccd: CCDSolver::new(),
@@ -473,7 +484,7 @@ impl World {
             owners,
             robot_bodies,
             root,
-            mb_handle,
+            mb_handles,
             joints,
             tracks,
             sprocket_radius: spec.sprocket_radius_m,
@@ -487,21 +498,28 @@ impl World {
             step_height,
             last_contacts: StepContacts::default(),
             belt_force: [0.0; 4],
+            before: vec![],
         };
         w.read_joint_state();
         Ok(w)
     }
 
     fn read_joint_state(&mut self) {
-        let (mb, _) = self.multibodies.get(self.mb_handle).expect("multibody");
-        let v = mb.generalized_velocity();
         for j in &mut self.joints {
-            let (_, link_id) = self.multibodies.get(j.mb_handle).expect("joint");
+            let (mb, link_id) = self.multibodies.get(j.mb_handle).expect("joint");
             let link = mb.link(link_id).expect("link");
             j.dof = link.assembly_id();
             j.q = link.joint().coords()[3] as f64;
-            j.qd = v[j.dof] as f64;
+            j.qd = mb.generalized_velocity()[j.dof] as f64;
         }
+    }
+
+    /// Joint axis in the world (unit).
+    fn joint_axis(&self, j: &LegJoint) -> Vector {
+        let child = &self.bodies[j.child];
+        let (mb, link_id) = self.multibodies.get(j.mb_handle).expect("joint");
+        let frame2 = mb.link(link_id).expect("link").joint().data.local_frame2;
+        (child.position().rotation * frame2.rotation * Vector::X).normalize()
     }
 
     /// Diagonal of the joint-space mass matrix for joint `j`: composite inertia of its
@@ -546,7 +564,12 @@ impl World {
         // Leg motors.
         let (kp, kd) = (self.params.joint_control.kp_nm_per_rad, self.params.joint_control.kd_nm_s_per_rad);
         for i in 0..self.joints.len() {
-            let (inertia, axis) = self.joint_inertia(&self.joints[i]);
+            // M_jj only multiplies the acceleration feed-forward: computed when there is one.
+            let (inertia, axis) = if self.joints[i].target.acceleration != 0.0 {
+                self.joint_inertia(&self.joints[i])
+            } else {
+                (0.0, self.joint_axis(&self.joints[i]))
+            };
             let j = &mut self.joints[i];
             j.op = joint_drive(&j.motor, kp, kd, &j.target, j.q, j.qd, inertia);
             let tau = axis * j.op.torque as Real;
@@ -558,21 +581,17 @@ impl World {
         for (i, t) in self.tracks.iter_mut().enumerate() {
             let axis_world = self.bodies[t.carrier].position().rotation * t.axis_local;
             for c in &t.colliders {
-                self.hooks.belts.insert(
-                    *c,
-                    BeltSurface { track: i, axis_world, speed: (t.omega * self.sprocket_radius) as Real },
-                );
+                if let Some(b) = self.hooks.belts.get_mut(c) {
+                    *b = BeltSurface { track: i, axis_world, speed: (t.omega * self.sprocket_radius) as Real };
+                }
             }
         }
 
-        let before: HashMap<RigidBodyHandle, (Vector, Vector, Vector)> = self
-            .robot_bodies
-            .iter()
-            .map(|h| {
-                let rb = &self.bodies[*h];
-                (*h, (rb.linvel(), rb.angvel(), rb.center_of_mass()))
-            })
-            .collect();
+        self.before.clear();
+        for h in &self.robot_bodies {
+            let rb = &self.bodies[*h];
+            self.before.push((*h, (rb.linvel(), rb.angvel(), rb.center_of_mass())));
+        }
         let ip = self.integration;
         self.run_pipeline(&ip);
 
@@ -615,7 +634,7 @@ impl World {
                     }
                     // The work of an impulse that takes a velocity from v⁻ to v⁺ is
                     // P·(v⁻ + v⁺)/2; v⁻ is taken at the start of the step.
-                    let (lv, av, c) = before[&rb_h];
+                    let (lv, av, c) = self.before.iter().find(|b| b.0 == rb_h).expect("robot body").1;
                     let mut v0 = lv + av.cross(x - c);
                     if belt.is_some() {
                         let b = self.hooks.belts[&robot_c];
@@ -971,9 +990,12 @@ impl World {
         ip.dt = 0.0;
         self.run_pipeline(&ip);
         self.read_joint_state();
-        let (mb, _) = self.multibodies.get_mut(self.mb_handle).expect("multibody");
-        mb.damping_mut().fill(0.0);
+        for h in &self.mb_handles {
+            let (mb, _) = self.multibodies.get_mut(*h).expect("multibody");
+            mb.damping_mut().fill(0.0);
+        }
         for j in &self.joints {
+            let (mb, _) = self.multibodies.get_mut(j.mb_handle).expect("multibody");
             mb.armature_mut()[j.dof] = j.armature as Real;
         }
     }
@@ -1056,4 +1078,175 @@ fn robot_aabb(bodies: &RigidBodySet, colliders: &ColliderSet, robot: &[RigidBody
         }
     }
     (min, max)
+}
+
+/// Insert the robot: bodies and colliders from the URDF loader and the joints as multibody
+/// joints. With `mount_fraction` 0 the whole robot is one multibody (as
+/// `insert_using_multibody_joints` builds it). With `mount_fraction` > 0 every leg is a
+/// multibody of its own, rooted at a *mount* body glued to the root link by a fixed impulse
+/// joint.
+///
+/// Why the split exists: one multibody for the whole robot has 6 + 16 dofs and rapier's multibody cost is
+/// dense in the dofs (mass matrix O(links · n²) per step, an O(n²) LU solve per contact
+/// row); four legs of 6 + 4 dofs cost about a quarter of that (measured, `cricket sim
+/// bench`). Every leg joint stays a reduced-coordinate multibody joint with its armature
+/// (the reflected rotor inertia), so the leg torques are still exact generalized forces.
+/// The mount takes `mount_fraction` of the root link's mass properties (same centre of
+/// mass, the inertia scaled alike) and the root keeps the rest, so root + mounts, glued,
+/// are exactly the URDF root link. Robot colliders only collide with the environment (the
+/// one multibody had its self-contacts disabled: same contact set).
+///
+/// The split ran at 2x the speed of one multibody but failed the standstill check (slow
+/// creep of the holding currents, see `params/sim.yaml`), so it is off by default.
+///
+/// Returns the handles in the loader's layout (a root joint's `link1` is its mount, if
+/// any) and the mount bodies.
+#[allow(clippy::too_many_arguments)]
+fn insert_legs_as_multibodies(
+    urdf_robot: UrdfRobot,
+    robot: &Robot,
+    mount_fraction: f64,
+    hull_links: &[String],
+    hull_segments: usize,
+    bodies: &mut RigidBodySet,
+    colliders: &mut ColliderSet,
+    multibodies: &mut MultibodyJointSet,
+    impulse_joints: &mut ImpulseJointSet,
+) -> Result<(UrdfRobotHandles<Option<MultibodyJointHandle>>, Vec<RigidBodyHandle>), SimError> {
+    let robot_groups = InteractionGroups::new(Group::GROUP_1, Group::GROUP_2, InteractionTestMode::And);
+    let links: Vec<UrdfLinkHandle> = urdf_robot
+        .links
+        .into_iter()
+        .map(|mut link| {
+            if hull_segments > 0 && hull_links.contains(&robot.links[link.urdf_link_index].name) && link.colliders.len() > 1 {
+                link.colliders = vec![convex_hull_of(link.colliders, hull_segments)?];
+            }
+            let body = bodies.insert(link.body);
+            let colliders = link
+                .colliders
+                .into_iter()
+                .map(|co| {
+                    let mut c = co.collider;
+                    c.set_collision_groups(robot_groups);
+                    UrdfColliderHandle { handle: colliders.insert_with_parent(c, body, bodies), visual: co.visual }
+                })
+                .collect();
+            Ok(UrdfLinkHandle { body, colliders })
+        })
+        .collect::<Result<_, SimError>>()?;
+    for l in &links {
+        bodies[l.body].recompute_mass_properties_from_colliders(colliders);
+    }
+    let children: Vec<usize> = urdf_robot.joints.iter().map(|j| j.link2).collect();
+    let root = (0..links.len())
+        .find(|i| !children.contains(i))
+        .ok_or_else(|| SimError::Urdf("no root link".into()))?;
+    let root_h = links[root].body;
+    let n_mounts = urdf_robot.joints.iter().filter(|j| j.link1 == root).count();
+    let f = mount_fraction as Real;
+    if !(f >= 0.0 && f * n_mounts as Real <= 0.5) {
+        return Err(SimError::Param(format!(
+            "`sim.leg_mount_mass_fraction` = {mount_fraction}: need >= 0 and at most 0.5 / {n_mounts} (the root keeps half)"
+        )));
+    }
+    let root_mp = bodies[root_h].mass_properties().local_mprops;
+    let scaled = |s: Real| {
+        MassProperties::with_principal_inertia_frame(
+            root_mp.local_com,
+            root_mp.mass() * s,
+            root_mp.principal_inertia() * s,
+            root_mp.principal_inertia_local_frame,
+        )
+    };
+    let root_pose = *bodies[root_h].position();
+    if f > 0.0 {
+        let rb = &mut bodies[root_h];
+        rb.set_additional_mass_properties(scaled(1.0 - f * n_mounts as Real), false);
+        rb.recompute_mass_properties_from_colliders(colliders);
+    }
+    let mut mounts = vec![];
+    let mut joints = vec![];
+    for uj in urdf_robot.joints {
+        let link2 = links[uj.link2].body;
+        let link1 = if uj.link1 == root && f > 0.0 {
+            let mount = bodies.insert(
+                RigidBodyBuilder::dynamic().pose(root_pose).can_sleep(false).additional_mass_properties(scaled(f)),
+            );
+            impulse_joints.insert(root_h, mount, FixedJointBuilder::new().contacts_enabled(false), false);
+            mounts.push(mount);
+            mount
+        } else {
+            links[uj.link1].body
+        };
+        // `None` (a joint closing a loop): the joint table reports it for a leg joint.
+        let joint = multibodies.insert(link1, link2, uj.joint, false);
+        if let Some(h) = joint {
+            let (mb, _) = multibodies.get_mut(h).expect("just inserted");
+            mb.set_self_contacts_enabled(false);
+        }
+        joints.push(UrdfJointHandle { joint, link1, link2 });
+    }
+    Ok((UrdfRobotHandles { links, joints }, mounts))
+}
+
+/// The root body of the multibody a joint belongs to.
+fn multibody_root(multibodies: &MultibodyJointSet, h: MultibodyJointHandle) -> RigidBodyHandle {
+    multibodies.get(h).expect("joint").0.root().rigid_body_handle()
+}
+
+/// One joint handle per distinct multibody among `handles`, in first-seen order.
+fn one_handle_per_multibody(
+    multibodies: &MultibodyJointSet,
+    handles: impl Iterator<Item = MultibodyJointHandle>,
+) -> Vec<MultibodyJointHandle> {
+    let mut roots = vec![];
+    let mut out = vec![];
+    for h in handles {
+        let r = multibody_root(multibodies, h);
+        if !roots.contains(&r) {
+            roots.push(r);
+            out.push(h);
+        }
+    }
+    out
+}
+
+/// One collider for a track link: the convex hull of its URDF shapes (boxes and cylinders;
+/// each cylinder rim as a polygon of `segments` sides), in the link frame, with the first
+/// shape's material. For Cricket's track (a box between two end cylinders of the box's
+/// height, a stadium) the union is convex, so the hull is the same solid up to the polygon
+/// (chord error r (1 − cos(π / segments))). Why: three colliders touching the ground make
+/// three contact manifolds, each with its own friction rows in the solver; one convex
+/// shape makes one (measured, `cricket sim bench`).
+fn convex_hull_of(
+    parts: Vec<rapier3d_urdf::UrdfCollider>,
+    segments: usize,
+) -> Result<rapier3d_urdf::UrdfCollider, SimError> {
+    let mut pts = vec![];
+    for c in &parts {
+        let pose = *c.collider.position();
+        let shape = c.collider.shape();
+        if let Some(b) = shape.as_cuboid() {
+            let h = b.half_extents;
+            for k in 0..8 {
+                let s = |bit: usize| if k & bit == 0 { -1.0 } else { 1.0 };
+                pts.push(pose.transform_point(Vector::new(s(1) * h.x, s(2) * h.y, s(4) * h.z)));
+            }
+        } else if let Some(cy) = shape.as_cylinder() {
+            for k in 0..segments {
+                let a = std::f64::consts::TAU * k as f64 / segments as f64;
+                let (x, z) = ((cy.radius as f64 * a.cos()) as Real, (cy.radius as f64 * a.sin()) as Real);
+                for y in [-cy.half_height, cy.half_height] {
+                    pts.push(pose.transform_point(Vector::new(x, y, z)));
+                }
+            }
+        } else {
+            return Err(SimError::Urdf("a track link's collision shapes must be boxes and cylinders".into()));
+        }
+    }
+    let shape = SharedShape::convex_hull(&pts).ok_or_else(|| SimError::Urdf("a track's collision shapes have no convex hull".into()))?;
+    let mut out = parts.into_iter().next().expect("at least two parts");
+    out.collider.set_shape(shape);
+    out.collider.set_position(Pose::IDENTITY);
+    Ok(out)
 }
