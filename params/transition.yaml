@@ -96,7 +96,13 @@
       # the sim the peers to wait for (`lockstep_peers`). lockstep_wait_s: the sim waits this
       # long [s, wall] for a period's answer; the gait node plans a whole gait before its
       # first answer (seconds), so 120 s, as lockstep_input_wait_s above.
-      sim_args: ["-p", "lockstep:=true", "-p", "lockstep_wait_s:=120.0"]
+      # lockstep_pipelined: the sim steps a period while the controllers answer the state
+      # before it (a one-control-period actuation delay; the gait node gets
+      # lockstep_lookahead_s = sim.control_period_s and commands the plan at the time its
+      # targets act). Measured: h_t with transition 228 s of sim in 33.3 s wall (6.9 x)
+      # against 43.4 s (5.3 x) without, same modes within 10 ms, energy within 0.2 %; the
+      # rolling-only h_t run gave the same numbers to the last digit.
+      sim_args: ["-p", "lockstep:=true", "-p", "lockstep_wait_s:=120.0", "-p", "lockstep_pipelined:=true"]
       energy_monitor_args: []
       gait_args: []
       transition_args: []

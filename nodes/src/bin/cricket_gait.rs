@@ -29,8 +29,12 @@
 //! The transition node closes each period of the sim after that status (with a `cmd_vel`
 //! of 0 while walking), so the gait sends no `cmd_vel` in lockstep.
 //!
+//! With `lockstep_lookahead_s` L > 0 (a pipelined lockstep sim, whose answer to the state
+//! of t acts from t + L), the targets answering the state of t are the plan at t + L, so
+//! the joints follow the plan on time; the margin check stays at the measured time.
+//!
 //! Parameters: `gait_params_file` (empty: `params/gait.yaml`), `urdf_path` (empty:
-//! `urdf/cricket.urdf`), `lockstep` (default false).
+//! `urdf/cricket.urdf`), `lockstep` (default false), `lockstep_lookahead_s` (default 0).
 use std::collections::{HashMap, VecDeque};
 use std::path::Path;
 
@@ -93,9 +97,13 @@ async fn gait_node() -> Result<(), RosError> {
                 .default(ParamValue::String(String::new())),
             ParamDecl::string("urdf_path", "robot URDF (empty: urdf/cricket.urdf)").default(ParamValue::String(String::new())),
             ParamDecl::bool("lockstep", "answer by stamps as the sim's lockstep partner").default(ParamValue::Bool(false)),
+            ParamDecl::double("lockstep_lookahead_s", "lockstep: targets answering a state act this much later [s]")
+                .range(0.0, 1.0)
+                .default(ParamValue::Double(0.0)),
         ],
     })?;
     let lockstep = node.params().bool("lockstep")?;
+    let lookahead = if lockstep { node.params().double("lockstep_lookahead_s")? } else { 0.0 };
     let file = node.params().string("gait_params_file")?;
     let params = if file.is_empty() {
         GaitParams::load_default()
@@ -153,7 +161,9 @@ async fn gait_node() -> Result<(), RosError> {
             _ = node.shutdown_requested() => break,
             s = step_sub.recv() => step_msg = Some(s),
             c = commands.recv() => {
-                if lockstep && c.command != GaitCommand::ABORT {
+                if c.command != GaitCommand::START && c.command != GaitCommand::ABORT {
+                    log.warn(&format!("ignored a gait command with unknown command code {} (START {}, ABORT {})", c.command, GaitCommand::START, GaitCommand::ABORT));
+                } else if lockstep && c.command == GaitCommand::START {
                     pending_start = Some(c);
                 } else {
                     now_cmd = Some(c);
@@ -214,7 +224,9 @@ async fn gait_node() -> Result<(), RosError> {
                 LocomotionMode::GAIT_WHOLE_BODY => GaitKind::WholeBody,
                 LocomotionMode::GAIT_REAR_BODY => GaitKind::RearBody,
                 other => {
-                    refuse(other, format!("unknown gait code {other}"));
+                    let why = format!("unknown gait code {other}");
+                    log.warn(&format!("gait command refused: {why}"));
+                    refuse(other, why);
                     continue;
                 }
             };
@@ -249,7 +261,10 @@ async fn gait_node() -> Result<(), RosError> {
                         stop_tracks();
                     }
                     // Lockstep: the START's own period is closed already; answer the next.
-                    running = Some((Running { plan, t0: t_c, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
+                    // Real time: the gait's time starts now that it is planned (planning
+                    // takes seconds; starting at the command would skip into the plan).
+                    let t0 = if lockstep { t_c } else { node.clock().now().as_secs() };
+                    running = Some((Running { plan, t0, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
                 }
                 Err(e) => {
                     log.warn(&format!("{} gait refused: {e}", kind.name()));
@@ -279,7 +294,9 @@ async fn gait_node() -> Result<(), RosError> {
             let t_js = stamp_js.as_secs();
             r.answer_from_s = t_js + 1e-9;
             let (stamp, t) = if lockstep { (stamp_js, t_js - r.t0) } else { (node.clock().now(), node.clock().now().as_secs() - r.t0) };
-            let sample = match control::sample(&r.plan, &robot, t) {
+            // The targets are the plan at the time they act (a pipelined sim applies them
+            // one period later); the margin is checked for the stance of the measured time.
+            let sample = match control::sample(&r.plan, &robot, t + lookahead) {
                 Ok(s) => s,
                 Err(e) => {
                     status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
@@ -300,15 +317,16 @@ async fn gait_node() -> Result<(), RosError> {
                 }],
             });
             let js_joints = joints_of(&js);
+            let stance = if lookahead > 0.0 { control::sample(&r.plan, &robot, t).map_or(sample.stance, |s| s.stance) } else { sample.stance };
             let margin = match b {
-                Some(b) => control::measured_margin(&robot, &Measured { joints: &js_joints, body: b }, &sample.stance, &r.plan.step)
+                Some(b) => control::measured_margin(&robot, &Measured { joints: &js_joints, body: b }, &stance, &r.plan.step)
                     .unwrap_or(f64::NEG_INFINITY),
                 None => f64::NEG_INFINITY,
             };
             r.min_margin = r.min_margin.min(margin);
             let (state, message) = if margin < 0.0 {
                 (GaitStatus::STATE_FAILED, format!("measured stability margin {margin:.3} m < 0 in phase {}: stopped", sample.phase))
-            } else if t >= r.plan.duration_s {
+            } else if t + lookahead >= r.plan.duration_s {
                 (GaitStatus::STATE_DONE, String::new())
             } else {
                 (GaitStatus::STATE_RUNNING, String::new())

@@ -32,10 +32,18 @@
 //!    within `lockstep_wait_s` of wall time it warns and advances (the watchdog, on sim
 //!    time, then stops the tracks): a run where that happened is not reproducible.
 //!
+//! With `lockstep_pipelined:=true` the answer to the state of t_k drives the period
+//! [t_{k+1}, t_{k+2}] instead of [t_k, t_{k+1}]: the sim steps [t_k, t_{k+1}] (on the
+//! answer to t_{k-1}) while the controllers compute, so stepping and the DDS round trip
+//! overlap instead of adding up. It is a one-control-period (10 ms) actuation delay, the
+//! usual computation delay of a discrete controller, still deterministic; the gait node
+//! compensates it exactly (`lockstep_lookahead_s`: its targets are the plan at the time
+//! they act). The first period runs on the initial commands (tracks still, joints home).
+//!
 //! Parameters: every `sim.*` of `params/sim.yaml`, `motor.*` of `params/motors.yaml` and
 //! `robot.track_height_m` of `params/robot.yaml`, overridable with `-p`, plus `lockstep`,
 //! `real_time_rate`, `lockstep_wait_s`, `lockstep_peers`, `lockstep_peers_timeout_s`,
-//! `lockstep_settle_s`, `urdf_path` (empty: `urdf/cricket.urdf`).
+//! `lockstep_settle_s`, `lockstep_pipelined`, `urdf_path` (empty: `urdf/cricket.urdf`).
 use std::time::{Duration, Instant};
 
 use cricket_msgs::builtin_interfaces::Time;
@@ -74,6 +82,8 @@ fn declarations() -> Result<Vec<ParamDecl>, RosError> {
         ParamDecl::double("lockstep_peers_timeout_s", "lockstep: wall time to wait for the peers [s]")
             .range(0.0, 3600.0)
             .default(ParamValue::Double(30.0)),
+        ParamDecl::bool("lockstep_pipelined", "lockstep: a period runs on the answer to the state before it")
+            .default(ParamValue::Bool(false)),
         ParamDecl::double("lockstep_settle_s", "lockstep: wall time after the peers matched, before the first state [s]")
             .range(0.0, 60.0)
             .default(ParamValue::Double(0.3)),
@@ -147,6 +157,7 @@ async fn sim_node() -> Result<(), RosError> {
     let lockstep = p.bool("lockstep")?;
     let rate = p.double("real_time_rate")?;
     let wait = Duration::from_secs_f64(p.double("lockstep_wait_s")?);
+    let pipelined = lockstep && p.bool("lockstep_pipelined")?;
     let urdf = p.string("urdf_path")?;
     let urdf = if urdf.is_empty() { default_urdf_path() } else { urdf.into() };
     let given: ParamSet = p.set().clone();
@@ -318,8 +329,18 @@ async fn sim_node() -> Result<(), RosError> {
         });
         clock_pub.publish(Clock { clock: stamp(t) });
 
-        let p1 = Instant::now();
+        let mut p1 = Instant::now();
         t_pub += (p1 - p0).as_secs_f64();
+        if pipelined {
+            // The period [t, t + T] runs on the answer to the state of t - T, while the
+            // controllers answer the state just published.
+            for _ in 0..per_period {
+                world.step();
+            }
+            let p = Instant::now();
+            t_step += (p - p1).as_secs_f64();
+            p1 = p;
+        }
         // Wait for the controllers (lockstep) or for the wall clock (real time).
         let mut answered = false;
         let deadline = if lockstep {
@@ -375,10 +396,12 @@ async fn sim_node() -> Result<(), RosError> {
         }
         let p2 = Instant::now();
         t_wait += (p2 - p1).as_secs_f64();
-        for _ in 0..per_period {
-            world.step();
+        if !pipelined {
+            for _ in 0..per_period {
+                world.step();
+            }
+            t_step += p2.elapsed().as_secs_f64();
         }
-        t_step += p2.elapsed().as_secs_f64();
         periods += 1;
     }
 }

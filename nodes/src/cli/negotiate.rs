@@ -557,7 +557,14 @@ fn start_graph(
     // In lockstep the three controllers are the sim's handshake partners (see their docs).
     let ls: Vec<String> = if lockstep { vec!["-p".into(), "lockstep:=true".into()] } else { vec![] };
     sup.spawn("cricket_energy_monitor", &dir.join("cricket_energy_monitor"), &node_args(&p.energy_monitor_args, &ls, lockstep), &env)?;
-    sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &ls, lockstep), &env)?;
+    let mut gait = ls.clone();
+    if lockstep && p.sim_args.iter().any(|a| a.replace(' ', "") == "lockstep_pipelined:=true") {
+        // A pipelined sim applies an answer one control period later; the gait's targets
+        // are the plan at the time they act.
+        let period = load_default("sim.yaml", "/cricket_sim")?.double("sim.control_period_s")?;
+        gait.extend(["-p".into(), format!("lockstep_lookahead_s:={period:?}")]);
+    }
+    sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &gait, lockstep), &env)?;
     let mut tr = ls.clone();
     tr.extend(["-p".to_string(), format!("thresholds_file:={}", s.table_path.display())]);
     if no_transition {

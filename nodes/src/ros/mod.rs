@@ -88,6 +88,10 @@ where
     F: FnOnce() -> Fut,
     Fut: Future<Output = Result<(), RosError>>,
 {
+    // Measured in the lockstep graph (`cricket negotiate`, 3 h_t rolling only, three runs
+    // each): a current-thread runtime, one worker or two gave the same speed within the
+    // run-to-run spread (6.0-8.1 x real time); two workers keep a long computation (the
+    // gait planner) from holding up the node's DDS spinner.
     let rt = match tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build() {
         Ok(rt) => rt,
         Err(e) => {
