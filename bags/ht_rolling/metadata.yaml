@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 12280000000
+    nanoseconds: 12180000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 127
+  message_count: 128
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -213,7 +213,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 16
+    message_count: 17
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -311,7 +311,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 12280000000
-    message_count: 127
+      nanoseconds: 12180000000
+    message_count: 128
   custom_data: null
   ros_distro: jazzy
