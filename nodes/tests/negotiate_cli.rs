@@ -160,3 +160,46 @@ fn ctrl_c_stops_every_node() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// The real graph (sim, energy monitor, gait, transition as processes) in lockstep, twice
+/// on the same input: every number of the summary and the mode timeline must be identical
+/// (issue 5: "two runs with the same inputs give identical outputs"). Before the lockstep
+/// handshake covered every node, this h_t rolling-only run differed between two runs in
+/// E_Rw (917.3 J vs 916.5 J) and in the stall reason (0.003 m vs 0.001 m advanced): the
+/// transition node acted on its /clock at message arrival, and the summary took whichever
+/// energy state had arrived last. Rolling only, so the run is short (the robot stalls
+/// against the h_t riser: 10 s without progress after the first touch, ~11.5 s of sim).
+#[test]
+fn two_lockstep_runs_give_identical_summaries() {
+    let dir = scratch("repeat");
+    let t = table(&dir);
+    let run = |k: usize| -> serde_json::Value {
+        let out = cricket()
+            .args(["negotiate", "--step-height", "1ht", "--no-transition", "--json", "--thresholds"])
+            .arg(&t)
+            .arg("--plot")
+            .arg(dir.join(format!("p{k}.png")))
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let err = String::from_utf8_lossy(&out.stderr);
+        // Exit 1: the rolling-only negotiation of h_t fails (stalls), as the thesis's rolling
+        // at low steps with the rear tracks against the riser; what matters is that it repeats.
+        assert!(out.status.code().is_some_and(|c| c == 0 || c == 1), "run {k}: {err}\n{stdout}");
+        serde_json::from_str(stdout.trim()).unwrap_or_else(|e| panic!("run {k}: not one JSON object ({e}): {stdout}"))
+    };
+    let (a, b) = (run(0), run(1));
+    // The wall-clock figures differ by nature; everything else is the sim's.
+    let strip = |v: &serde_json::Value| {
+        let mut v = v.clone();
+        let o = v.as_object_mut().unwrap();
+        for k in ["wall_time_s", "real_time_factor"] {
+            assert!(o.remove(k).is_some(), "{k} in the summary");
+        }
+        v
+    };
+    assert!(a["total_energy_j"].as_f64().unwrap() > 100.0, "the robot rolled and drew energy: {a}");
+    assert!(a["timeline"].as_array().unwrap().len() >= 2, "a mode change was seen: {a}");
+    assert_eq!(strip(&a), strip(&b), "two lockstep runs with the same inputs differ");
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -34,7 +34,9 @@ fn table(dir: &std::path::Path) -> std::path::PathBuf {
 
 #[test]
 fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
-    let domain = 100 + (std::process::id() % 120) as u16 + 7;
+    // A domain no other private graph on this machine uses (held for the test).
+    let claim = cricket_nodes::ros::claim_private_domain(100, 229).expect("a free DDS domain");
+    let domain = claim.domain;
     // SAFETY: set before any thread of this test binary reads the environment (one test).
     unsafe { std::env::set_var("ROS_DOMAIN_ID", domain.to_string()) };
     let dir = std::env::temp_dir().join(format!("cricket-transition-node-{}", std::process::id()));

@@ -187,10 +187,11 @@ pub fn parse_height(text: &str, track_height_m: f64) -> Result<f64, String> {
     Ok(h)
 }
 
-/// Pick a DDS domain for a private run: 100..=229 from the process id, away from the
-/// default 0 and the low ids people set by hand.
-pub fn private_domain() -> u16 {
-    100 + (std::process::id() % 130) as u16
+/// Claim a DDS domain for a private run: 100..=229, away from the default 0 and the low ids
+/// people set by hand, and from every other private run on this machine (a lock file per
+/// domain, held until this process exits).
+pub fn private_domain() -> Result<crate::ros::DomainClaim, CliError> {
+    crate::ros::claim_private_domain(100, 229).map_err(|e| CliError(e.to_string()))
 }
 
 /// Child processes, named, stopped on drop (SIGTERM, then SIGKILL after the grace time).
@@ -788,7 +789,8 @@ pub fn run(a: Args) -> CliResult {
     {
         return Err(CliError(format!("bag directory {} already exists", dir.display())));
     }
-    let domain = private_domain();
+    let claim = private_domain()?;
+    let domain = claim.domain;
     set_domain(domain);
     let log_dir = std::env::temp_dir().join(format!("cricket-negotiate-{}", std::process::id()));
     let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;

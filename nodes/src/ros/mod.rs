@@ -61,7 +61,7 @@ pub mod shutdown;
 
 pub use clock::{NodeClock, Timer};
 pub use log::Logger;
-pub use node::{NodeSpec, Pub, RosNode, Sub, domain_id_from_env};
+pub use node::{DomainClaim, NodeSpec, Pub, RosNode, Sub, claim_private_domain, domain_id_from_env};
 pub use params::{ParamDecl, ParamType, Params};
 
 /// Why a node cannot start or run: printed as one line `error: ...`, exit status 2.

@@ -44,6 +44,34 @@ pub fn parse_domain_id(value: Option<&str>) -> Result<u16, RosError> {
 }
 
 
+/// A DDS domain held for a private graph (see [`claim_private_domain`]); released on drop.
+pub struct DomainClaim {
+    pub domain: u16,
+    _lock: std::fs::File,
+}
+
+/// Claim a DDS domain in `lo..=hi` that no other private graph on this machine uses: the
+/// first, counting from one derived from the process id, whose lock file
+/// `<tmp>/cricket-dds-domain-<d>.lock` this process can lock exclusively (`flock`, released
+/// when the claim is dropped or the process dies). Two graphs on one domain hear each
+/// other's topics (a lockstep run is then neither right nor reproducible); a bare
+/// `pid % n` collided when several runs shared the machine.
+pub fn claim_private_domain(lo: u16, hi: u16) -> Result<DomainClaim, RosError> {
+    use std::os::fd::AsRawFd;
+    let n = u32::from(hi.saturating_sub(lo)) + 1;
+    let first = std::process::id() % n;
+    for i in 0..n {
+        let domain = lo + ((first + i) % n) as u16;
+        let path = std::env::temp_dir().join(format!("cricket-dds-domain-{domain}.lock"));
+        let Ok(f) = std::fs::OpenOptions::new().create(true).truncate(false).write(true).open(&path) else { continue };
+        // SAFETY: flock(2) on a descriptor this function owns.
+        if unsafe { libc::flock(f.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } == 0 {
+            return Ok(DomainClaim { domain, _lock: f });
+        }
+    }
+    Err(RosError::Dds(format!("every DDS domain in {lo}..={hi} is in use by another private graph on this machine")))
+}
+
 pub struct RosNode {
     // Field order is drop order: entities before the node, the node before the context.
     tasks: Vec<tokio::task::JoinHandle<()>>,
