@@ -10,6 +10,11 @@ cricket_sim:
       # read back, and the belt drive force and contact dissipation would be wrong
       # (platform-facts.md, "Track as a conveyor").
       solver_substeps: 1
+      # Stabilization passes per substep (rapier's default is 1). With the legs as separate
+      # multibodies (leg_mount_mass_fraction) one pass let the 60 s standstill's holding
+      # currents wander 16 mA (2 % of the largest; nodes/tests/sim_physics.rs allows 1 %); two
+      # keep them within 3.3 mA (0.4 %) for 7 % more time per step. Measured, not derived.
+      solver_stabilization_iterations: 2
       # Standard gravity [m/s^2].
       gravity_m_s2: 9.81
       # Thesis 7.4: track-terrain friction tuned to 0.87 (a track stays still on a slope of
@@ -25,10 +30,12 @@ cricket_sim:
       # 0 = the robot is one multibody (6 + 16 dofs). > 0: each leg is a multibody of its own
       # (4 x 10 dofs; rapier's multibody cost is dense in the dofs), rooted at a mount body glued
       # to base_link by a fixed joint, each mount taking this share of base_link's mass and
-      # inertia (body + mounts = the URDF body). Measured with 0.1: 2x the steps/s, torque
-      # read-back and energy balance as good, but the 60 s standstill's holding currents creep
-      # 16 mA in 10 s (2 % of the largest, the check allows 1 %), so it stays off.
-      leg_mount_mass_fraction: 0.0
+      # inertia (same centre of mass; body + mounts = the URDF body). Chosen 0.1 (1 kg per
+      # mount, the body keeps 6 kg). Measured (cricket sim bench, CPU time): 1.7x the steps/s of
+      # one multibody; torque read-back, energy balance and standstill still pass with
+      # solver_stabilization_iterations 2 (the glue joint is the only approximation: a stiff
+      # constraint solved by the solver instead of reduced coordinates).
+      leg_mount_mass_fraction: 0.1
       # > 0: each track (URDF: a box between two end cylinders, r 0.049 m) becomes one convex
       # collider, the hull of those shapes, the end cylinders as polygons of this many sides
       # (chord error r (1 - cos(pi/n)); 32: 0.24 mm): one contact manifold per track and ground

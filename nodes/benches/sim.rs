@@ -1,5 +1,5 @@
-//! Speed of the sim world: one 2 ms physics step of the full robot (one multibody, 16 leg
-//! joints, four conveyor tracks), rolling at the study speed on flat ground and pushing
+//! Speed of the sim world: one 2 ms physics step of the full robot (four leg multibodies,
+//! 16 leg joints, four conveyor tracks), rolling at the study speed on flat ground and pushing
 //! against a step of h_t. Criterion reports steps/s; the real-time factor is that times
 //! `sim.time_step_s`. `cricket sim bench` gives the same figures with peak memory.
 use std::hint::black_box;

@@ -71,6 +71,8 @@ pub struct SimParams {
     pub time_step_s: f64,
     /// Solver substeps per step [-].
     pub solver_substeps: usize,
+    /// Stabilization (position-correction) passes per solver substep [-].
+    pub solver_stabilization_iterations: usize,
     /// Gravity magnitude, along −z [m/s²].
     pub gravity_m_s2: f64,
     /// Coulomb friction coefficient of every contact [-].

@@ -1,6 +1,6 @@
 //! The ROS-free simulated world of Cricket (issue 5), in rapier3d.
 //!
-//! - [`world`]: the robot from `urdf/cricket.urdf` as one multibody on a floor with an
+//! - [`world`]: the robot from `urdf/cricket.urdf` as multibodies (one per leg) on a floor with an
 //!   optional step, 2 ms steps, friction 0.87 (thesis 7.4), home pose of thesis 7.2.
 //! - [`control`]: PD + feed-forward joint drivers and track speed loops, ending in the
 //!   library's DC motor (`MotorParams::operating_point`, eq. 4.3-4.7).

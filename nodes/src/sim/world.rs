@@ -1,5 +1,7 @@
 //! The simulated world: Cricket from its URDF on a floor with an optional step, leg joints
-//! as one rapier multibody (reduced coordinates: no joint drift, joints do not sag), leg
+//! as rapier multibody joints (reduced coordinates: no joint drift, joints do not sag; one
+//! multibody per leg on a mount glued to the body, or one for the whole robot, see
+//! `insert_legs_as_multibodies`), leg
 //! motors applying their operating-point torque as a pair of equal and opposite torques on
 //! the two links of each joint (exactly the generalized force τ on that joint), tracks as
 //! conveyor belts ([`super::belt`]), and the energy ledger.
@@ -463,6 +465,7 @@ impl World {
         integration.dt = p.time_step_s as Real;
         integration.num_solver_iterations = p.solver_substeps;
         integration.contact_clustering = false;
+        integration.num_internal_stabilization_iterations = p.solver_stabilization_iterations;
         let gravity = Vector::new(0.0, 0.0, -(p.gravity_m_s2 as Real));
         let watchdog = Watchdog::new(p.watchdog_timeout_s, 0.0);
         let mut w = World {
@@ -1096,8 +1099,8 @@ fn robot_aabb(bodies: &RigidBodySet, colliders: &ColliderSet, robot: &[RigidBody
 /// are exactly the URDF root link. Robot colliders only collide with the environment (the
 /// one multibody had its self-contacts disabled: same contact set).
 ///
-/// The split ran at 2x the speed of one multibody but failed the standstill check (slow
-/// creep of the holding currents, see `params/sim.yaml`), so it is off by default.
+/// With one stabilization pass the split let the standstill holding currents wander 2 %
+/// (the check allows 1 %); with two they stay within 0.4 % (see `params/sim.yaml`).
 ///
 /// Returns the handles in the loader's layout (a root joint's `link1` is its mount, if
 /// any) and the mount bodies.
