@@ -49,7 +49,10 @@ async fn energy_monitor() -> Result<(), RosError> {
             ParamDecl::double("motor.track.resistance_ohm", "track motor armature resistance [ohm]").range(1e-6, 1e3),
             ParamDecl::bool("lockstep", "answer every motor state with an energy state stamped with it")
                 .default(locomotion::params::ParamValue::Bool(false)),
-            ParamDecl::integer("energy_state_depth", "history depth of the energy_state publisher").range(1.0, 100_000.0),
+            // Default: rclpy's keep-last 10, for a node that is not given params/energy_monitor.yaml.
+            ParamDecl::integer("energy_state_depth", "history depth of the energy_state publisher")
+                .range(1.0, 100_000.0)
+                .default(locomotion::params::ParamValue::Integer(10)),
         ],
     })?;
     let p = node.params();
