@@ -37,10 +37,13 @@ pub fn latched() -> QosProfile {
     }
 }
 
-/// /clock as a publisher: reliable keep last 1 (rclpy's time source subscribes best effort
-/// depth 1, which a reliable writer serves).
+/// /clock as a publisher: reliable keep last 100 (rclpy's time source subscribes best effort
+/// depth 1, which a reliable writer serves). Not 1: RustDDS holds a reliable writer's
+/// `write` until its reliable readers acknowledged enough of the history depth, so with
+/// depth 1 every /clock of a lockstep sim waited for a reliable reader's (a bag
+/// recorder's) acknowledgement of the one before.
 pub fn clock_publisher() -> QosProfile {
-    QosProfile { history: History::KeepLast { depth: 1 }, ..reliable() }
+    QosProfile { history: History::KeepLast { depth: 100 }, ..reliable() }
 }
 
 /// /clock as a subscriber: best effort keep last 1, like rclpy's time source, so it hears
