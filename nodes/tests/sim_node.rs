@@ -85,7 +85,10 @@ fn run(domain: u16, rt: &tokio::runtime::Runtime) -> Option<(Vec<[f64; 3]>, Vec<
 
 /// A pair of runs on one domain; a pair in which either run never matched is tried again
 /// on another domain (at most three pairs), so a lost discovery fails loudly, never hangs.
-fn two_runs(rt: &tokio::runtime::Runtime) -> ((Vec<[f64; 3]>, Vec<MotorStates>), Vec<[f64; 3]>) {
+/// One run's odometry samples (x, z, stamp) and motor states.
+type Run = (Vec<[f64; 3]>, Vec<MotorStates>);
+
+fn two_runs(rt: &tokio::runtime::Runtime) -> (Run, Vec<[f64; 3]>) {
     // Claims held to the end, so each attempt gets a domain of its own, which no other
     // private graph on this machine uses.
     let mut held = vec![];
@@ -93,10 +96,10 @@ fn two_runs(rt: &tokio::runtime::Runtime) -> ((Vec<[f64; 3]>, Vec<MotorStates>),
         let claim = cricket_nodes::ros::claim_private_domain(100, 229).expect("a free DDS domain");
         let domain = claim.domain;
         held.push(claim);
-        if let Some(a) = run(domain, rt) {
-            if let Some((b, _)) = run(domain, rt) {
-                return (a, b);
-            }
+        if let Some(a) = run(domain, rt)
+            && let Some((b, _)) = run(domain, rt)
+        {
+            return (a, b);
         }
     }
     panic!("the sim never answered on three domains: DDS discovery failed");
