@@ -309,9 +309,6 @@ def test_malformed_start_warns_and_the_node_stays_idle(gait):
 
 
 @pytest.mark.parametrize("code", [7, LocomotionMode.GAIT_NONE])
-@pytest.mark.xfail(raises=AssertionError, reason="cricket_gait answers an unknown gait code with a FAILED status "
-                          "('unknown gait code N') but logs no warning: its `refuse` closure only "
-                          "publishes the status; only planner errors go through log.warn")
 def test_unknown_gait_code_warns_and_the_node_stays_idle(gait, code):
     gait.feeding = True
     gait.ros.spin_for(0.3)
@@ -324,10 +321,6 @@ def test_unknown_gait_code_warns_and_the_node_stays_idle(gait, code):
     still_idle_and_answering(gait)
 
 
-@pytest.mark.xfail(raises=AssertionError, reason="cricket_gait handles every command code other than ABORT as START "
-                          "(real time: `if c.command == ABORT {..}` then the START path; lockstep: "
-                          "`c.command != ABORT` becomes the pending start): command 7 is planned as a "
-                          "START, with no warning")
 def test_unknown_command_code_is_not_a_start(gait):
     gait.feeding = True
     gait.ros.spin_for(0.3)
@@ -435,12 +428,6 @@ def test_whole_body_gait_runs_with_the_safety_margin(whole_body_run):
     assert r["after_abort"] == [], f"{len(r['after_abort'])} joint targets after the abort"
 
 
-@pytest.mark.xfail(raises=AssertionError, reason="real-time mode: cricket_gait takes the gait's time zero when the START "
-                          "arrives, before planning (`t_c = now` ahead of plan_whole_body), so the "
-                          "planning time (1-2 s, debug or release build, with two cores busy) is skipped: the first targets "
-                          "are already that far into phase 1a (FR leg 0.3-1.1 rad off the home pose, measured) "
-                          "and the first progress is ~0.01; the joint states queued while it "
-                          "planned are then all answered at that same instant")
 def test_whole_body_gait_starts_from_the_measured_pose(whole_body_run):
     first = whole_body_run["targets"][0].points[0]
     dev = max(abs(a - b) for a, b in zip(first.positions, HOME * 4))
