@@ -27,21 +27,40 @@
       # that up, so the phase-1 strides are nominal (5 mm): larger ones left no body pose for
       # the phase 2a rear lifts (searched: 0.04 and 0.02 m failed at h_t). Phase-2 strides:
       # 0.05 m front, 0.1 m rear; 0.12 / 0.2 m left no safe pose for the rear lifts of 2a.
+      # A rear pair whose stride leaves no safe pose for one of its two lifts is planned
+      # again at half the stride (climbing.rs): the second rear lift must keep the centre of
+      # gravity ahead of the diagonal from the first rear track to the opposite front one,
+      # and the first track's full stride moves that diagonal forward (2 h_t: the RR lift of
+      # 2a, best margin 0.0096 m at 0.1 m; h_t never needs the half stride).
       front_stride_phase1_m: 0.005
       front_stride_m: 0.05
       rear_stride_m: 0.1
       # Phase 2 moves a front pair only while the front tips stay within the home pose's
-      # front-to-rear tip spread (1.03 m) plus this [m]. 0: a longer spread moves the
-      # diagonal the centre of gravity must stay ahead of in phase 3 forward (0.15 m tried:
-      # the rear right lift's best margin fell from -0.02 to -0.05 m).
+      # front-to-rear tip spread (1.03 m) plus this [m] (signed: < 0 keeps the front tracks
+      # closer). 0: a longer spread moves the diagonal the centre of gravity must stay ahead
+      # of in phase 3 forward (0.15 m tried: the rear right lift's best margin fell from
+      # -0.02 to -0.05 m); -0.1 to -0.3 m did not make the 2 h_t phase 3 plan either and
+      # lower the h_t margin (-0.3: 0.0101 m).
       extra_spread_m: 0.0
       # Where a track first rests on the step top, past the riser [m]: front, the tip roller
       # axis; rear, the front (ankle) roller axis (a rear track points backward from its
       # ankle, so its back end may overhang the edge). The roller radius (h_t/2 = 0.049)
       # plus 6 / 11 mm so the roller is wholly on the top; the front value is as small as
       # that allows, since every millimetre of the first touchdown stretches the rear legs.
+      # Rear 0.16 / 0.22 / 0.28 m (the whole track on the top at 0.28) were tried at 2 h_t:
+      # phase 3 fails there too (RR lift, or RL at 0.28 with the sideways excursion).
       front_landing_past_riser_m: 0.055
       rear_landing_past_riser_m: 0.06
+      # Sideways excursion of the phase 3 rear swings [m]: the tip rises and is carried
+      # this much outward of its landing line, then comes back in over the target. Rolling
+      # the leg outward about its abduction axis lifts the foot by about w sin(theta1)
+      # (w = b2 + b3 + b4 = 0.149 m, the track plane's offset from that axis), so a foot
+      # that would come closer to its shoulder than the folded knee allows (0.131 m at the
+      # 135 deg knee limit) can pass beside it; the track still lands level and unrolled on
+      # its line. 0 (off): at h_t it is not needed, and 0.03 / 0.06 m did not make the 2 h_t
+      # phase 3 plan (its RR lift: no body pose with the margin lets the ankle roller rise
+      # beside the riser and carry over the edge); kept as the documented lever.
+      rear_swing_outward_m: 0.0
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
       # under its start and end before it moves across (the tip roller must clear the step
       # edge with room for the PD lag).
@@ -54,7 +73,7 @@
       # tests", so higher steps (longer moves) take longer. A rest-to-rest quintic over
       # distance D in time T peaks at 10 sqrt(3)/3 D / T^2. Chosen as fast as the sim's PD
       # joints follow with the margin kept (h_t: planned 0.0148 m, measured 0.014 m); the
-      # gait has 77 moves at h_t (the thesis's has about 22), so it still takes 196 s, not
+      # gait has 77 moves at h_t (the thesis's has about 22), so it still takes 201 s, not
       # the authors' 36 s. 0.5 rad/s^2 and 0.02 m/s^2 (first try) gave 502 s.
       joint_acceleration_rad_per_s2: 3.0
       body_acceleration_m_per_s2: 0.2

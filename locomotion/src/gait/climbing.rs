@@ -107,6 +107,16 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
     check_height(robot, &step)?;
     check_start(robot, &start, &step, false)?;
     let mut pl = Planner::new(robot, params, step, start);
+    phases_one_two(&mut pl)?;
+    let rear_start_s = pl.t;
+    let rear_state = pl.state;
+    phase_three(&mut pl)?;
+    Ok(finish(pl, GaitKind::WholeBody, rear_start_s, rear_state))
+}
+
+/// Phases 1 (front legs up) and 2 (moving forward) of 8.2.
+fn phases_one_two(pl: &mut Planner) -> Result<(), GaitError> {
+    let (robot, params, step) = (pl.robot, pl.params, pl.step);
     let r = robot.roller_radius_m;
     let (sf, sr) = (params.front_stride_m, params.rear_stride_m);
     let up_front = |pl: &Planner, leg: usize| {
@@ -115,7 +125,7 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
     };
     // Phase 1: front legs up.
     for leg in [FR, FL] {
-        let t = up_front(&pl, leg);
+        let t = up_front(pl, leg);
         pl.body_then_swing("1a", leg, t, false)?;
     }
     for (phase, strides) in [("1b", 1.0), ("1c", 2.0)] {
@@ -153,9 +163,26 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
             if dx < 0.1 * sr {
                 break;
             }
-            for leg in [RL, RR] {
-                let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
-                pl.body_then_swing(phase, leg, t, false)?;
+            // A pair stride that leaves no safe body pose for one of the two lifts is
+            // planned again at half the length (once): a rear lift must keep the centre of
+            // gravity ahead of the support diagonal from the other rear track to the
+            // opposite front one, and a shorter stride of the first rear leg leaves that
+            // diagonal further back for the second (2 h_t: the RR lift of 2a).
+            let saved = (pl.state, pl.t, pl.segments.len());
+            let pair = |pl: &mut Planner, dx: f64| -> Result<(), GaitError> {
+                for leg in [RL, RR] {
+                    let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
+                    pl.body_then_swing(phase, leg, t, false)?;
+                }
+                Ok(())
+            };
+            if let Err(e) = pair(pl, dx) {
+                if 0.5 * dx < 0.1 * sr {
+                    return Err(e);
+                }
+                (pl.state, pl.t) = (saved.0, saved.1);
+                pl.segments.truncate(saved.2);
+                pair(pl, 0.5 * dx)?;
             }
         } else {
             for leg in [FR, FL] {
@@ -173,10 +200,7 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
             return Err(GaitError::NoSafeMove { phase, what: "phase 2 does not bring the rear tips to the riser".into() });
         }
     }
-    let rear_start_s = pl.t;
-    let rear_state = pl.state;
-    phase_three(&mut pl)?;
-    Ok(finish(pl, GaitKind::WholeBody, rear_start_s, rear_state))
+    Ok(())
 }
 
 /// Phase 3 of 8.2: rear legs up, sideways body shift allowed for high steps.
@@ -195,7 +219,10 @@ fn phase_three(pl: &mut Planner) -> Result<(), GaitError> {
         let p = robot.tips_world(&pl.state)[leg];
         let x = step.riser_x_m + params.rear_landing_past_riser_m - track_len;
         let t = Point3::new(x, p.y, step.height_m + r);
-        pl.body_then_swing("3", leg, t, sideways)?;
+        pl.swing_outward_m = params.rear_swing_outward_m;
+        let done = pl.body_then_swing("3", leg, t, sideways);
+        pl.swing_outward_m = 0.0;
+        done?;
     }
     pl.settle("end")
 }
@@ -384,6 +411,34 @@ mod tests {
         assert_eq!(plan, plan_whole_body(&robot, &params, start, step).unwrap());
     }
 
+    #[test]
+    fn at_twice_track_height_phases_one_and_two_bring_the_rear_tracks_to_the_riser() {
+        // 2 h_t: the full rear stride leaves no safe pose for the RR lift of 2a (the support
+        // diagonal RL-FR is too far forward); the halved stride does. Phase 3 does not plan
+        // yet at 2 h_t (see params/gait.yaml), so this checks what does.
+        let (robot, params) = setup();
+        let step = Step::new(0.196, 1.0).unwrap();
+        let start = whole_body_start(&robot, &params, 1.0);
+        let mut pl = Planner::new(&robot, &params, step, start);
+        phases_one_two(&mut pl).unwrap();
+        let r = robot.roller_radius_m;
+        let tips = robot.tips_world(&pl.state);
+        for i in [FL, FR] {
+            assert!((tips[i].z - (step.height_m + r)).abs() < 1e-6 && tips[i].x > step.riser_x_m + r);
+        }
+        // Rear tracks (ankle roller ahead of the tip) on the ground, within a tenth of a
+        // rear stride of the stop short of the riser.
+        let limit = step.riser_x_m - r - params.terrain_clearance_m;
+        for i in [RL, RR] {
+            let a = pl.state.body.isometry() * robot.legs[i].frames(&pl.state.q[i]).ankle();
+            assert!((tips[i].z - r).abs() < 1e-6);
+            assert!(a.x <= limit + 1e-9 && a.x > limit - 0.1 * params.rear_stride_m, "leg {i} ankle at {}", a.x);
+        }
+        let plan = pl.into_plan(GaitKind::WholeBody, 0.0);
+        assert!(plan.min_margin_m >= params.safety_margin_m);
+        assert!(plan.segments.iter().any(|s| s.phase == "2a"));
+    }
+
     /// The state the gait node measured in the sim (`cricket negotiate --step-height 1ht`,
     /// calibrated T_wb) after the robot had pushed on the h_t riser for 33 s, backed up
     /// 0.011 m and settled 0.5 s: all four tracks on the ground, joints a few mrad off the
@@ -433,17 +488,143 @@ mod tests {
         }
     }
 
+    /// params/gait.yaml with CRICKET_EXPLORE_SET="name=value,..." applied (exploration only).
+    fn explore_params() -> GaitParams {
+        let mut set = crate::params::load_default("gait.yaml", "/cricket_gait").unwrap();
+        if let Ok(v) = std::env::var("CRICKET_EXPLORE_SET") {
+            for kv in v.split(',').filter(|s| !s.is_empty()) {
+                let (k, x) = kv.split_once('=').unwrap();
+                set.set(&format!("gait.{k}"), crate::params::ParamValue::Double(x.parse().unwrap()));
+            }
+        }
+        set.section("gait").unwrap()
+    }
+
+    /// Static feasibility of the phase 3 lifts (no swing path): from the phase 3 start state
+    /// of CRICKET_EXPLORE_K (one height), for rear landings at several distances past the
+    /// riser and sideways offsets, how many body poses let the three standing legs reach
+    /// their feet, the lifted leg reach both its lift-off and landing points with a level
+    /// track, with the margin of the three standing feet >= the safety margin (~1-2 min).
+    #[test]
+    #[ignore]
+    fn scan_phase_three() {
+        use super::super::leg::Closure;
+        use super::super::robot::BodyPose;
+        let robot = GaitRobot::load_default().unwrap();
+        let params = explore_params();
+        let k: f64 = std::env::var("CRICKET_EXPLORE_K").map(|v| v.parse().unwrap()).unwrap_or(2.0);
+        let step = Step::new(0.098 * k, 1.0).unwrap();
+        let start = whole_body_start(&robot, &params, 1.0);
+        let mut pl = Planner::new(&robot, &params, step, start);
+        phases_one_two(&mut pl).unwrap();
+        let s0 = pl.state;
+        let tips0 = robot.tips_world(&s0);
+        println!("phase 3 start body {:?}", s0.body);
+        for (i, t) in tips0.iter().enumerate() {
+            println!("  tip {i} ({:.3}, {:.3}, {:.3})", t.x, t.y, t.z);
+        }
+        let r = robot.roller_radius_m;
+        let a4 = 0.2196;
+        let guard = params.joint_limit_guard_rad;
+        let land = |leg: usize, past: f64, out: f64| {
+            let p = tips0[leg];
+            Point3::new(step.riser_x_m + past - a4, p.y + p.y.signum() * out, step.height_m + r)
+        };
+        let pasts = [0.06, 0.16, 0.28];
+        let outs = [0.0, 0.06];
+        // feet: world tips of the 4 legs; lifted leg; its landing. Returns (count, best margin).
+        let scan = |feet: [Point3<f64>; 4], lifted: usize, landing: Point3<f64>| -> (usize, f64, Option<BodyPose>) {
+            let c = s0.body;
+            let (mut n, mut best, mut bp) = (0, f64::NEG_INFINITY, None);
+            let mut stance = [true; 4];
+            stance[lifted] = false;
+            for ip in -3i64..=3 {
+                for iy in -5i64..=5 {
+                    for ix in -10i64..=15 {
+                        for iz in -8i64..=8 {
+                            let pose = BodyPose { x: c.x + 0.02 * ix as f64, y: 0.02 * iy as f64, z: c.z + 0.02 * iz as f64, pitch: 0.1 * ip as f64 };
+                            let inv = pose.isometry().inverse();
+                            let mut q = s0.q;
+                            let mut ok = true;
+                            for i in 0..4 {
+                                match robot.legs[i].solve(&(inv * feet[i]), &s0.q[i], Closure::Level { body_pitch: pose.pitch }, guard) {
+                                    Ok(v) => q[i] = v,
+                                    Err(_) => {
+                                        ok = false;
+                                        break;
+                                    }
+                                }
+                            }
+                            if !ok {
+                                continue;
+                            }
+                            let frames = robot.frames(&q);
+                            let m = robot.margin_with(&pose, &frames, &stance, &step);
+                            if m < params.safety_margin_m {
+                                continue;
+                            }
+                            let mut ql = s0.q;
+                            ql[lifted] = match robot.legs[lifted].solve(&(inv * landing), &q[lifted], Closure::Level { body_pitch: pose.pitch }, guard) {
+                                Ok(v) => v,
+                                Err(_) => continue,
+                            };
+                            let _ = ql;
+                            n += 1;
+                            if m > best {
+                                best = m;
+                                bp = Some(pose);
+                            }
+                        }
+                    }
+                }
+            }
+            (n, best, bp)
+        };
+        for &past in &pasts {
+            for &out in &outs {
+                let l = land(RL, past, out);
+                let (n, best, bp) = scan(tips0, RL, l);
+                println!("RL landing ankle {past:.2} past the riser, {out:.2} out: {n} poses, best margin {best:.4} at {bp:?}");
+                if n == 0 {
+                    continue;
+                }
+                for &past2 in &pasts {
+                    for &out2 in &outs {
+                        let mut feet = tips0;
+                        feet[RL] = l;
+                        let (n2, best2, bp2) = scan(feet, RR, land(RR, past2, out2));
+                        if n2 > 0 {
+                            println!("    then RR {past2:.2} past, {out2:.2} out: {n2} poses, best margin {best2:.4} at {bp2:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     #[ignore]
     fn explore_heights() {
-        let (robot, params) = setup();
-        for k in [1.0, 2.0, 3.0, 4.0] {
+        let robot = GaitRobot::load_default().unwrap();
+        let params = explore_params();
+        let ks: Vec<f64> = match std::env::var("CRICKET_EXPLORE_K") {
+            Ok(v) => v.split(',').map(|x| x.parse().unwrap()).collect(),
+            Err(_) => vec![1.0, 2.0, 3.0, 4.0],
+        };
+        for k in ks {
             let h = 0.098 * k;
             let step = Step::new(h, 1.0).unwrap();
             let start = whole_body_start(&robot, &params, 1.0);
             let t0 = std::time::Instant::now();
             match plan_whole_body(&robot, &params, start, step) {
-                Ok(p) => println!("h {h:.3}: {:.1} s, min margin {:.4}, {} segments, phases {:?} ({:?})", p.duration_s, p.min_margin_m, p.segments.len(), p.phase_durations(), t0.elapsed()),
+                Ok(p) => {
+                    println!("h {h:.3}: {:.1} s, min margin {:.4}, {} segments, phases {:?} ({:?})", p.duration_s, p.min_margin_m, p.segments.len(), p.phase_durations(), t0.elapsed());
+                    let t1 = std::time::Instant::now();
+                    match plan_rear_body(&robot, &params, rear_body_start(&p).unwrap(), step) {
+                        Ok(r) => println!("  rear-body: {:.1} s, min margin {:.4}, {} segments ({:?})", r.duration_s, r.min_margin_m, r.segments.len(), t1.elapsed()),
+                        Err(e) => println!("  rear-body: {e}"),
+                    }
+                }
                 Err(e) => println!("h {h:.3}: {e} ({:?})", t0.elapsed()),
             }
         }

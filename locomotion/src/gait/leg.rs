@@ -59,6 +59,8 @@ pub struct LegFrames {
     pub links: [Isometry3<f64>; 4],
     /// Tip (sprocket axis) [m].
     pub tip: Point3<f64>,
+    /// Ankle-end roller axis point in the sprocket plane [m] (see [`LegFrames::ankle`]).
+    ankle_roller: Point3<f64>,
 }
 
 impl LegFrames {
@@ -66,9 +68,13 @@ impl LegFrames {
     pub fn knee(&self) -> Point3<f64> {
         self.links[2] * Point3::origin()
     }
-    /// Ankle point (origin of the distal frame): the ankle-end roller's axis [m].
+    /// The ankle-end roller's axis point [m]: on the ankle axis, in the sprocket plane
+    /// (distal frame (0, 0, b4), where the URDF puts the roller's collision cylinder), so
+    /// the two end rollers are at the same height whenever the track is level, whatever the
+    /// abduction. (The distal frame's origin, b4 = 0.0285 m inboard on the same axis, drops
+    /// b4 sin θ1 below the roller when the leg is abducted by θ1.)
     pub fn ankle(&self) -> Point3<f64> {
-        self.links[3] * Point3::origin()
+        self.ankle_roller
     }
 }
 
@@ -113,7 +119,8 @@ impl WalkingLeg {
             links[i] = t;
         }
         let tip = links[3] * Point3::from(self.tip_in_distal);
-        LegFrames { links, tip }
+        let ankle_roller = links[3] * Point3::new(0.0, 0.0, self.tip_in_distal.z);
+        LegFrames { links, tip, ankle_roller }
     }
 
     /// Tip position in the body frame [m].
@@ -246,6 +253,48 @@ mod tests {
             assert!((p.x - x).abs() < 1e-9, "{leg} x {}", p.x);
             assert!((p.z + (0.3281 - 0.049)).abs() < 2e-4, "{leg} z {}", p.z);
             assert!((p.y - leg.lateral_sign() * (0.1 + 0.102 + 0.0185 + 0.0285)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn a_level_track_has_both_end_rollers_at_one_height_whatever_the_abduction() {
+        // Second method: the URDF's collision cylinders of the distal link (ankle end at
+        // (0, 0, b4), tip end at (a4, 0, b4)) placed by the whole-tree link poses.
+        let m = model();
+        let robot = urdf_rs::read_file(default_urdf_path()).unwrap();
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg).unwrap();
+            let distal = leg.link_name("distal");
+            let cyl: Vec<Vector3<f64>> = robot
+                .links
+                .iter()
+                .find(|l| l.name == distal)
+                .unwrap()
+                .collision
+                .iter()
+                .filter(|c| matches!(c.geometry, urdf_rs::Geometry::Cylinder { .. }))
+                .map(|c| Vector3::new(c.origin.xyz.0[0], c.origin.xyz.0[1], c.origin.xyz.0[2]))
+                .collect();
+            let ankle_cyl = cyl.iter().find(|v| v.x.abs() < 1e-9).unwrap();
+            // An abducted leg (0.3 rad) with its track level at a pitched body.
+            let pitch = 0.1;
+            let mut g = w.home;
+            g[0] = 0.3;
+            let p = w.tip(&g) + Vector3::new(0.02, 0.0, 0.03);
+            let q = w.solve(&p, &g, Closure::Level { body_pitch: pitch }, 0.0).unwrap();
+            assert!(q[0].abs() > 0.1, "{leg}: abduction {}", q[0]);
+            let f = w.frames(&q);
+            assert!((f.ankle() - f.links[3] * Point3::from(*ankle_cyl)).norm() < 1e-12);
+            let world = Isometry3::from_parts(
+                nalgebra::Translation3::identity(),
+                nalgebra::UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -pitch),
+            );
+            let (a, t) = (world * f.ankle(), world * f.tip);
+            assert!((a.z - t.z).abs() < 1e-7, "{leg}: ankle roller z {} vs tip z {}", a.z, t.z);
+            assert!(((t - a).norm() - 0.2196).abs() < 1e-9);
+            // The distal frame origin (the old "ankle") is b4 sin(abduction) off level.
+            let o = world * (f.links[3] * Point3::origin());
+            assert!((o.z - t.z).abs() > 0.0285 * q[0].abs().sin() * 0.5);
         }
     }
 

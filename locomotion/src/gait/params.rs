@@ -18,6 +18,7 @@ pub struct GaitParams {
     pub extra_spread_m: f64,
     pub front_landing_past_riser_m: f64,
     pub rear_landing_past_riser_m: f64,
+    pub rear_swing_outward_m: f64,
     pub swing_clearance_m: f64,
     pub terrain_clearance_m: f64,
     pub joint_acceleration_rad_per_s2: f64,
@@ -51,6 +52,12 @@ impl GaitParams {
 
     /// Every value finite; lengths, times and steps positive where zero makes no sense.
     pub fn validate(&self) -> Result<(), GaitError> {
+        if !self.extra_spread_m.is_finite() {
+            return Err(GaitError::Param(ParamError::Invalid {
+                name: "gait.extra_spread_m".into(),
+                message: format!("must be a finite number, got {}", self.extra_spread_m),
+            }));
+        }
         let positive = [
             ("safety_margin_m", self.safety_margin_m),
             ("front_stride_phase1_m", self.front_stride_phase1_m),
@@ -79,7 +86,7 @@ impl GaitParams {
         }
         let non_negative = [
             ("target_margin_m", self.target_margin_m),
-            ("extra_spread_m", self.extra_spread_m),
+            ("rear_swing_outward_m", self.rear_swing_outward_m),
             ("terrain_clearance_m", self.terrain_clearance_m),
             ("max_body_pitch_rad", self.max_body_pitch_rad),
             ("max_body_shift_x_m", self.max_body_shift_x_m),

@@ -46,11 +46,13 @@ pub struct Planner<'a> {
     pub state: GaitState,
     pub segments: Vec<Segment>,
     pub t: f64,
+    /// Sideways excursion of the swings [m] (see [`Planner::swing_via`]): 0 but in phase 3.
+    pub swing_outward_m: f64,
 }
 
 impl<'a> Planner<'a> {
     pub fn new(robot: &'a GaitRobot, params: &'a GaitParams, step: Step, start: GaitState) -> Self {
-        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0 }
+        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0, swing_outward_m: 0.0 }
     }
 
     fn world_tips(&self) -> [Point3<f64>; 4] {
@@ -192,24 +194,52 @@ impl<'a> Planner<'a> {
     }
 
     /// Swing knots in the world for leg `leg` from its tip now to `target`: lift off
-    /// straight up by the swing clearance (track attitude kept); back off from the riser
-    /// if the tip is in front of it and must pass over it, rising to the clearance height
-    /// above the highest ground under the swing; carry level to above the target; place.
+    /// straight up by the swing clearance (track attitude kept); if the track's forward end
+    /// must pass over the riser (the tip on a front track, the ankle roller on a rear one,
+    /// which points backward from its ankle), back off until that end is a roller radius
+    /// plus the clearance short of the riser and rise to the clearance above the step top,
+    /// carry level until that end is the clearance past the edge (or above the target, if
+    /// that comes first), then go straight to the target (the track is over the top all
+    /// the way down); otherwise rise to the clearance above the ground under the swing,
+    /// carry level to above the target and place. The rise and carry go
+    /// `swing_outward_m` outward of the target's line (phase 3), the leg abducting.
     fn swing_via(&self, leg: usize, target: &Point3<f64>) -> Vec<Point3<f64>> {
         let start = self.world_tips()[leg];
         let r = self.robot.roller_radius_m;
         let c = self.params.swing_clearance_m;
-        let crosses = (start.x < self.step.riser_x_m) != (target.x < self.step.riser_x_m);
+        let f = self.robot.legs[leg].frames(&self.state.q[leg]);
+        let iso = self.state.body.isometry();
+        let fwd = ((iso * f.ankle()).x - (iso * f.tip).x).max(0.0);
+        let riser = self.step.riser_x_m;
+        let crosses = (start.x + fwd < riser) != (target.x + fwd < riser);
         let top = self.step.ground_z(start.x).max(self.step.ground_z(target.x)).max(if crosses { self.step.height_m } else { 0.0 });
         let z = (top + r + c).max(start.z).max(target.z);
+        let y_out = target.y + target.y.signum() * self.swing_outward_m;
         let mut via = vec![Point3::new(start.x, start.y, start.z + c)];
         if crosses {
-            let x = start.x.min(self.step.riser_x_m - r - c);
-            via.push(Point3::new(x, start.y, z));
-        } else if z > start.z + c {
-            via.push(Point3::new(start.x, start.y, z));
+            let x = start.x.min(riser - r - c - fwd);
+            via.push(Point3::new(x, y_out, z));
+            let x_carry = target.x.min(riser + r + c - fwd);
+            via.push(Point3::new(x_carry, y_out, z.max(target.z + c)));
+            if x_carry < target.x {
+                // Straight down to the target from here, but through the target's line.
+                if y_out != target.y {
+                    let mid = Point3::new(0.5 * (x_carry + target.x), target.y, 0.5 * (z.max(target.z + c) + target.z));
+                    via.push(mid);
+                }
+                via.push(*target);
+                return via;
+            }
+        } else {
+            if z > start.z + c {
+                via.push(Point3::new(start.x, y_out, z));
+            }
+            via.push(Point3::new(target.x, y_out, z.max(target.z + c)));
         }
-        via.push(Point3::new(target.x, target.y, z.max(target.z + c)));
+        let above = z.max(target.z + c);
+        if y_out != target.y {
+            via.push(Point3::new(target.x, target.y, above));
+        }
         via.push(*target);
         via
     }
@@ -336,6 +366,7 @@ impl<'a> Planner<'a> {
         let mut out = Vec::new();
         let debug = std::env::var_os("CRICKET_GAIT_DEBUG").is_some();
         let mut why = [0usize; 4];
+        let mut via_fail = vec![0usize; via.len()];
         let mut best_margin = f64::NEG_INFINITY;
         for ip in -np..=np {
             let pitch = if pitch_free { ip as f64 * p.pitch_step_rad } else { c.pitch };
@@ -362,6 +393,7 @@ impl<'a> Planner<'a> {
                             match self.solve_knot(leg, &(inv * v), &prev, &pose, k + 1 == via.len()) {
                                 Ok(s) => prev = s,
                                 Err(_) => {
+                                    via_fail[k] += 1;
                                     ok = false;
                                     break;
                                 }
@@ -393,7 +425,7 @@ impl<'a> Planner<'a> {
             }
         }
         if debug {
-            eprintln!("  search (sideways {sideways}, pitch free {pitch_free}): {} ok; rejected: stance IK {}, swing IK {}, margin {}, terrain {}; best margin {best_margin:.4}", out.len(), why[0], why[1], why[2], why[3]);
+            eprintln!("  search (sideways {sideways}, pitch free {pitch_free}): {} ok; rejected: stance IK {}, swing IK {}, margin {} (by via point {via_fail:?}), terrain {}; best margin {best_margin:.4}", out.len(), why[0], why[1], why[2], why[3]);
         }
         out
     }
