@@ -39,8 +39,11 @@
       # front-to-rear tip spread (1.03 m) plus this [m] (signed: < 0 keeps the front tracks
       # closer). 0: a longer spread moves the diagonal the centre of gravity must stay ahead
       # of in phase 3 forward (0.15 m tried: the rear right lift's best margin fell from
-      # -0.02 to -0.05 m); -0.1 to -0.3 m did not make the 2 h_t phase 3 plan either and
-      # lower the h_t margin (-0.3: 0.0101 m).
+      # -0.02 to -0.05 m); -0.1 to -0.4 m did not make the 2 h_t phase 3 plan either (the
+      # rear swing paths fail) and lower the h_t margin (-0.3: 0.0101 m). The static scan of
+      # the phase 3 lifts (climbing.rs `scan_phase_three`, no swing path) finds body poses
+      # for both 2 h_t rear lifts with level, unrolled landings only with the front tracks
+      # closer (-0.35: RR margin up to 0.06 m); at 0 only with ~0.7 rad abducted landings.
       extra_spread_m: 0.0
       # Where a track first rests on the step top, past the riser [m]: front, the tip roller
       # axis; rear, the front (ankle) roller axis (a rear track points backward from its

@@ -533,7 +533,7 @@ mod tests {
         let pasts = [0.06, 0.16, 0.28];
         let outs = [0.0, 0.06];
         // feet: world tips of the 4 legs; lifted leg; its landing. Returns (count, best margin).
-        let scan = |feet: [Point3<f64>; 4], lifted: usize, landing: Point3<f64>| -> (usize, f64, Option<BodyPose>) {
+        let scan = |feet: [Point3<f64>; 4], lifted: usize, landing: Point3<f64>| -> (usize, f64, Option<(BodyPose, [[f64; 4]; 4])>) {
             let c = s0.body;
             let (mut n, mut best, mut bp) = (0, f64::NEG_INFINITY, None);
             let mut stance = [true; 4];
@@ -568,11 +568,12 @@ mod tests {
                                 Ok(v) => v,
                                 Err(_) => continue,
                             };
-                            let _ = ql;
                             n += 1;
                             if m > best {
                                 best = m;
-                                bp = Some(pose);
+                                let mut qq = q;
+                                qq[lifted] = ql[lifted];
+                                bp = Some((pose, qq));
                             }
                         }
                     }
