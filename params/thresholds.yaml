@@ -2,12 +2,14 @@
 /**:
   ros__parameters:
     thresholds:
-      method: "cricket calibrate --heights 0.098 (rapier sim, lockstep, whole-body gait of params/gait.yaml; rear-body = its phase 3 onwards; energy eq. 6.3)"
-      heights_m: [0.098]
-      whole_body_energy_j: [2919.531582703377]
-      whole_body_duration_s: [196.27883477455464]
-      whole_body_min_margin_m: [0.014009061371034349]
-      rear_body_energy_j: [272.61082149845697]
-      rear_body_duration_s: [19.094575175717438]
-      rear_body_min_margin_m: [0.014009061371034349]
-      rear_body_applies: [true]
+      method: "cricket calibrate --heights 0.098,0.1225,0.14700000000000002,0.1715,0.196,0.2205,0.245,0.2695,0.29400000000000004,0.3185,0.343,0.3675,0.392 (rapier sim, lockstep, whole-body gait of params/gait.yaml; rear-body = its phase 3 onwards; energy eq. 6.3)"
+      heights_m: [0.098, 0.1225, 0.14700000000000002, 0.1715, 0.196, 0.2205, 0.245, 0.2695, 0.29400000000000004, 0.3185, 0.343, 0.3675, 0.392]
+      whole_body_energy_j: [3119.525506985901, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      whole_body_duration_s: [200.2610846909859, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      whole_body_min_margin_m: [0.013570072639924269, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rear_body_energy_j: [307.0073076127178, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rear_body_duration_s: [21.194309993576212, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rear_body_min_margin_m: [0.013570072639924269, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rear_body_applies: [true, false, false, false, false, false, false, false, false, false, false, false, false]
+      whole_body_applies: [true, false, false, false, false, false, false, false, false, false, false, false, false]
+      notes: ["", "both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.171): RR flexion would be at -2.538 rad, outside [-2.356, 0.785] rad less the guard", "both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.196): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m", "both gaits: plan refused: phase 3: no safe move for RL to (0.140, 0.249, 0.221): RL tip target (-0.379, 0.249, 0.099) m is out of reach", "both gaits: plan refused: phase 3: no safe move for RL to (0.140, 0.249, 0.245): RL knee would be at 2.818 rad, outside [-0.785, 2.356] rad less the guard", "both gaits: plan refused: phase 3: no safe move for RL to (0.140, 0.249, 0.270): RL knee would be at 2.779 rad, outside [-0.785, 2.356] rad less the guard", "both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m", "both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.715, 0.249, -0.000) m is out of reach", "both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.339 rad, outside [-2.356, 0.785] rad less the guard", "both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m", "both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m", "both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m", "both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m"]

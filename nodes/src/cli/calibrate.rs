@@ -303,7 +303,8 @@ pub fn run(a: Args) -> CliResult {
     if let Some(p) = &a.plot {
         let plot = LinePlot::new("Walking energy of the climbing gaits (thesis Fig. 9-4, 9-5)", "step height [m]", "energy [J]")
             .with(Series::line("whole-body", results.iter().filter(|r| r.ok).map(|r| (r.height_m, r.whole_energy_j)).collect()).mark(Mark::LineAndPoints))
-            .with(Series::line("rear-body", results.iter().filter(|r| r.ok).map(|r| (r.height_m, r.rear_energy_j)).collect()).mark(Mark::LineAndPoints));
+            .with(Series::line("rear-body", results.iter().filter(|r| r.ok).map(|r| (r.height_m, r.rear_energy_j)).collect()).mark(Mark::LineAndPoints))
+            .with(Series::points("refused: no gait (at 0 J)", results.iter().filter(|r| !r.ok).map(|r| (r.height_m, 0.0)).collect()).color(3));
         line_plot(p, &plot)?;
     }
     Ok(())
