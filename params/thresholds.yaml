@@ -2,8 +2,8 @@
 /**:
   ros__parameters:
     thresholds:
-      method: "cricket calibrate --heights 0.098,0.1225,0.14700000000000002,0.1715,0.196,0.2205,0.245,0.2695,0.29400000000000004,0.3185,0.343,0.3675,0.392 (rapier sim, lockstep, whole-body gait of params/gait.yaml; rear-body = its phase 3 onwards; energy eq. 6.3)"
-      heights_m: [0.098, 0.1225, 0.14700000000000002, 0.1715, 0.196, 0.2205, 0.245, 0.2695, 0.29400000000000004, 0.3185, 0.343, 0.3675, 0.392]
+      method: "cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 (rapier sim, lockstep, whole-body gait of params/gait.yaml; rear-body = its phase 3 onwards; energy eq. 6.3)"
+      heights_m: [0.098, 0.1225, 0.147, 0.1715, 0.196, 0.2205, 0.245, 0.2695, 0.294, 0.3185, 0.343, 0.3675, 0.392]
       whole_body_energy_j: [3119.525506985901, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       whole_body_duration_s: [200.2610846909859, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       whole_body_min_margin_m: [0.013570072639924269, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]

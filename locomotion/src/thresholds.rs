@@ -357,7 +357,7 @@ impl ThresholdTable {
         let parts: Vec<String> = idx
             .into_iter()
             .filter(|&k| !self.notes[k].is_empty())
-            .map(|k| format!("at {} m: {}", self.heights_m[k], self.notes[k]))
+            .map(|k| format!("at {:.4} m: {}", self.heights_m[k], self.notes[k]))
             .collect();
         parts.join("; ")
     }

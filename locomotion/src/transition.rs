@@ -649,7 +649,7 @@ impl TransitionMachine {
                     let no_gait = self.params.enabled && self.thresholds.is_some_and(|t| !t.walking_available());
                     let reason = if no_gait {
                         StopReason::CannotNegotiate(format!(
-                            "{why}, and no climbing gait applies to a {} m step ({})",
+                            "{why}, and no climbing gait applies to a {:.4} m step ({})",
                             self.step_height_m,
                             self.table.notes_near(self.step_height_m)
                         ))

@@ -225,7 +225,8 @@ pub fn run(a: Args) -> CliResult {
             .iter()
             .map(|t| super::negotiate::parse_height(t, ht).map_err(|e| CliError(format!("--heights: {e}"))))
             .collect::<Result<_, _>>()?,
-        None => (4..=16).map(|k| ht * k as f64 / 4.0).collect(),
+        // Rounded to 0.1 mm so the table reads 0.147, not 0.14700000000000002.
+        None => (4..=16).map(|k| (ht * k as f64 / 4.0 * 1e4).round() / 1e4).collect(),
     };
     if heights.is_empty() || heights.iter().any(|h| *h <= 0.0) {
         return Err(CliError("--heights must be step heights above zero".into()));
