@@ -11,8 +11,6 @@
 //! The grid runs on several threads (points are handed out one at a time, since a climb costs
 //! ten times a roll over a low step); a callback reports each finished point.
 
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::decision::{self, Decision, Threshold};
 use crate::rolling::{self, RollingParams};
@@ -132,25 +130,8 @@ pub fn compute(
     progress: &(dyn Fn() + Sync),
 ) -> EnergyMap {
     let n = heights.len() * speeds.len();
-    let next = AtomicUsize::new(0);
-    let slots: Mutex<Vec<Option<MapPoint>>> = Mutex::new(vec![None; n]);
-    std::thread::scope(|s| {
-        for _ in 0..threads.max(1) {
-            s.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= n {
-                        break;
-                    }
-                    let (ih, iv) = (k / speeds.len(), k % speeds.len());
-                    let p = evaluate(rolling_params, walking, heights[ih], speeds[iv]);
-                    slots.lock().unwrap_or_else(|e| e.into_inner())[k] = Some(p);
-                    progress();
-                }
-            });
-        }
-    });
-    let points = slots.into_inner().unwrap_or_else(|e| e.into_inner()).into_iter().map(|p| p.expect("every point computed")).collect();
+    let point = |k: usize| evaluate(rolling_params, walking, heights[k / speeds.len()], speeds[k % speeds.len()]);
+    let points = crate::parallel::map_indexed(n, threads, &point, progress);
     EnergyMap { heights: heights.to_vec(), speeds: speeds.to_vec(), points }
 }
 
@@ -169,6 +150,7 @@ pub fn walking_time_sweep(walking: &WalkingModel, heights: &[f64], times: &[f64]
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
 
     #[test]
     fn grid_runs_in_parallel_and_matches_serial_points() {

@@ -18,6 +18,7 @@ pub mod kinematics;
 pub mod model;
 pub mod motor;
 pub mod ode;
+pub mod parallel;
 pub mod params;
 pub mod rolling;
 pub mod stability;

@@ -56,7 +56,7 @@ use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::JointTrajectory;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, ParamType, RosError, RosNode, qos};
 use cricket_nodes::sim::events::NegotiationEvent;
-use cricket_nodes::sim::load::{NODE, default_param_sets, default_urdf_path, spec_from};
+use cricket_nodes::sim::load::{default_param_sets, default_urdf_path, spec_from};
 use cricket_nodes::sim::watchdog::WatchdogChange;
 use cricket_nodes::sim::{JointTarget, SimNotice, World};
 use locomotion::params::{ParamSet, ParamValue};
@@ -163,7 +163,6 @@ async fn sim_node() -> Result<(), RosError> {
     let given: ParamSet = p.set().clone();
     let spec = spec_from(&urdf, &given, &given, &given).map_err(|e| RosError::Param(e.to_string()))?;
     let mut world = World::new(&spec).map_err(|e| RosError::Param(e.to_string()))?;
-    let _ = NODE;
 
     let clock_pub = node.publisher::<Clock>("/clock", qos::clock_publisher())?;
     let js_pub = node.publisher::<JointState>("joint_states", qos::reliable())?;

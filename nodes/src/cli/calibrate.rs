@@ -15,8 +15,6 @@
 //! = both cores); a progress bar counts them. With `--plot` a PNG of the two energy curves.
 use std::collections::HashMap;
 use std::path::PathBuf;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -243,31 +241,10 @@ pub fn run(a: Args) -> CliResult {
             .map_err(|e| CliError(e.to_string()))?
             .progress_chars("=> "),
     );
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<HeightResult, String>>>> = Mutex::new(vec![None; sorted.len()]);
-    std::thread::scope(|sc| {
-        for _ in 0..a.jobs.min(sorted.len()) {
-            sc.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::SeqCst);
-                    if i >= sorted.len() {
-                        break;
-                    }
-                    let r = run_height(&robot, &params, sorted[i]).map_err(|e| e.0);
-                    results.lock().expect("results lock")[i] = Some(r);
-                    bar.inc(1);
-                }
-            });
-        }
-    });
+    let run = |i: usize| run_height(&robot, &params, sorted[i]).map_err(|e| e.0);
+    let results = locomotion::parallel::map_indexed(sorted.len(), a.jobs, &run, &|| bar.inc(1));
     bar.finish_and_clear();
-    let results: Vec<HeightResult> = results
-        .into_inner()
-        .expect("results lock")
-        .into_iter()
-        .map(|r| r.expect("every height ran"))
-        .collect::<Result<_, _>>()
-        .map_err(CliError)?;
+    let results: Vec<HeightResult> = results.into_iter().collect::<Result<_, _>>().map_err(CliError)?;
     println!("{}", serde_json::to_string_pretty(&results)?);
     // A refused height is a measurement too ("no gait climbs this"): it is written as a row
     // whose gaits do not apply, with the reason. Only a run where every height failed (more

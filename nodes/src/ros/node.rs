@@ -315,16 +315,19 @@ impl<T: RosMessage> Sub<T> {
                     let stamp = info.source_timestamp().map(|t| Time::from_nanos(t.to_nanos()));
                     return (m, stamp);
                 }
-                Err(e) => {
-                    let n = self.undecodable.fetch_add(1, Ordering::Relaxed) + 1;
-                    self.log.warn_throttled(
-                        &format!("sub {}", self.topic),
-                        Duration::from_secs(2),
-                        &format!("dropped a message on {} that is not a valid {} ({n} so far): {e:?}", self.topic, T::TYPE_NAME),
-                    );
-                }
+                Err(e) => self.dropped(&e),
             }
         }
+    }
+
+    /// Count and warn about (throttled) a message that did not decode as `T`.
+    fn dropped(&self, e: &dyn std::fmt::Debug) {
+        let n = self.undecodable.fetch_add(1, Ordering::Relaxed) + 1;
+        self.log.warn_throttled(
+            &format!("sub {}", self.topic),
+            Duration::from_secs(2),
+            &format!("dropped a message on {} that is not a valid {} ({n} so far): {e:?}", self.topic, T::TYPE_NAME),
+        );
     }
 
     /// The next message already received, if any (never waits). Undecodable ones are
@@ -334,14 +337,7 @@ impl<T: RosMessage> Sub<T> {
             match self.inner.take() {
                 Ok(Some((m, _))) => return Some(m),
                 Ok(None) => return None,
-                Err(e) => {
-                    let n = self.undecodable.fetch_add(1, Ordering::Relaxed) + 1;
-                    self.log.warn_throttled(
-                        &format!("sub {}", self.topic),
-                        Duration::from_secs(2),
-                        &format!("dropped a message on {} that is not a valid {} ({n} so far): {e:?}", self.topic, T::TYPE_NAME),
-                    );
-                }
+                Err(e) => self.dropped(&e),
             }
         }
     }
