@@ -263,6 +263,12 @@ async fn sim_node() -> Result<(), RosError> {
         }
     };
     loop {
+        // Checked every period too: a real-time sim running behind its rate never waits
+        // below, so it would not see SIGINT/SIGTERM there.
+        if node.is_shutting_down() {
+            report(t_pub, t_wait, t_step, periods);
+            return Ok(());
+        }
         let p0 = Instant::now();
         // Publish the state of this period boundary: events first (the energy monitor
         // applies them before the motor state of the same period), /clock last.
@@ -347,6 +353,13 @@ async fn sim_node() -> Result<(), RosError> {
         } else {
             wall0 + Duration::from_secs_f64((t + spec.sim.control_period_s) / rate)
         };
+        if !lockstep && Instant::now() > deadline + Duration::from_secs_f64(spec.sim.control_period_s / rate) {
+            log.warn_throttled(
+                "behind",
+                Duration::from_secs(5),
+                &format!("more than a control period behind real_time_rate {rate}: running as fast as the machine allows"),
+            );
+        }
         loop {
             let remaining = deadline.saturating_duration_since(Instant::now());
             if (lockstep && answered) || (!lockstep && remaining.is_zero()) {
