@@ -102,7 +102,13 @@
       # targets act). Measured: h_t with transition 228 s of sim in 33.3 s wall (6.9 x)
       # against 43.4 s (5.3 x) without, same modes within 10 ms, energy within 0.2 %; the
       # rolling-only h_t run gave the same numbers to the last digit.
-      sim_args: ["-p", "lockstep:=true", "-p", "lockstep_wait_s:=120.0", "-p", "lockstep_pipelined:=true"]
+      # lockstep_settle_s 0: the sim's first state goes out once every reader of it has
+      # matched on the sim's side; a reader that matches the writer a moment later still gets
+      # it (reliable: the writer resends what the reader acknowledges missing), and every node
+      # of this graph waits for a period's inputs by stamp, so late is not lost or reordered.
+      # Measured on the 3 h_t case: the same numbers as with the sim's default 0.3 s, 0.3 s
+      # less wall time.
+      sim_args: ["-p", "lockstep:=true", "-p", "lockstep_wait_s:=120.0", "-p", "lockstep_pipelined:=true", "-p", "lockstep_settle_s:=0.0"]
       energy_monitor_args: []
       gait_args: []
       transition_args: []

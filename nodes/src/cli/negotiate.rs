@@ -45,7 +45,6 @@ use std::time::{Duration, Instant};
 
 use cricket_msgs::cricket::{EnergyState, LocomotionMode, NegotiationEvent};
 use cricket_msgs::geometry_msgs::Twist;
-use cricket_msgs::rosgraph_msgs::Clock;
 use locomotion::params::{ParamSet, load_default};
 use locomotion::thresholds::{ThresholdTable, Thresholds};
 use serde::Deserialize;
@@ -268,49 +267,33 @@ impl Supervisor {
         text.lines().rev().find(|l| !l.trim().is_empty()).map(|l| l.trim().to_string())
     }
 
-    /// Stop one child now (SIGTERM, grace, SIGKILL).
-    pub fn stop(&mut self, name: &str) {
-        if let Some(i) = self.children.iter().position(|(n, _)| n == name) {
-            let (_, mut c) = self.children.remove(i);
-            terminate(&mut c, self.grace);
-        }
-    }
-
-    /// Stop every child: SIGTERM to all, wait up to the grace time, SIGKILL the rest.
-    pub fn stop_all(&mut self) {
-        for (_, c) in &self.children {
+    /// Stop every child whose name `which` accepts, together: SIGTERM to each, wait up to
+    /// the grace time for all of them, SIGKILL the rest.
+    pub fn stop_where(&mut self, which: impl Fn(&str) -> bool) {
+        let (mut stopping, keep): (Vec<_>, Vec<_>) = std::mem::take(&mut self.children).into_iter().partition(|(n, _)| which(n));
+        self.children = keep;
+        for (_, c) in &stopping {
             // SAFETY: kill(2) on our own child's pid.
             unsafe {
                 libc::kill(c.id() as libc::pid_t, libc::SIGTERM);
             }
         }
         let deadline = Instant::now() + self.grace;
-        while Instant::now() < deadline && self.children.iter_mut().any(|(_, c)| matches!(c.try_wait(), Ok(None))) {
-            std::thread::sleep(Duration::from_millis(20));
+        while Instant::now() < deadline && stopping.iter_mut().any(|(_, c)| matches!(c.try_wait(), Ok(None))) {
+            std::thread::sleep(Duration::from_millis(5));
         }
-        for (_, c) in &mut self.children {
+        for (_, c) in &mut stopping {
             if matches!(c.try_wait(), Ok(None)) {
                 let _ = c.kill();
             }
             let _ = c.wait();
         }
-        self.children.clear();
     }
-}
 
-fn terminate(c: &mut Child, grace: Duration) {
-    // SAFETY: kill(2) on our own child's pid.
-    unsafe {
-        libc::kill(c.id() as libc::pid_t, libc::SIGTERM);
+    /// Stop every child.
+    pub fn stop_all(&mut self) {
+        self.stop_where(|_| true);
     }
-    let deadline = Instant::now() + grace;
-    while Instant::now() < deadline && matches!(c.try_wait(), Ok(None)) {
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    if matches!(c.try_wait(), Ok(None)) {
-        let _ = c.kill();
-    }
-    let _ = c.wait();
 }
 
 impl Drop for Supervisor {
@@ -382,7 +365,7 @@ pub struct Observed {
     pub sim_time_s: f64,
     /// End of the negotiation on the sim's time line [s]: FINISHED, or the STOPPED mode.
     pub end_s: Option<f64>,
-    /// Wall time [s since start] and sim time [s] of the first and last /clock heard.
+    /// Wall time [s since start] and sim time [s] of the first and last energy state heard.
     pub clock_wall_s: Option<(f64, f64, f64, f64)>,
 }
 
@@ -497,18 +480,24 @@ fn node_dir() -> Result<(PathBuf, PathBuf), CliError> {
 
 /// The matches the lockstep sim waits for before its first period (`lockstep_peers`), so
 /// no node of this graph misses a message of the sim: the subscribers of each of its
-/// topics (and the recorder, if any), the publishers of its inputs. `/clock`: this
-/// command (the nodes do not follow it in lockstep).
+/// topics (and the recorder, if any), the publishers of its inputs. No node of the lockstep
+/// graph follows `/clock` (they act on stamps; this command reads the sim time off the
+/// energy states), so it counts only when recorded.
 fn lockstep_peers(recorded: &dyn Fn(&str) -> bool) -> String {
     let peers = [
-        ("/clock", 1),
+        ("/clock", 0),
         ("odom", 2),               // gait, transition
         ("joint_states", 1),       // gait
         ("motor_states", 1),       // energy monitor
         ("negotiation_events", 3), // energy monitor, transition, this command
         ("step_description", 2),   // gait, transition
     ];
-    let mut v: Vec<String> = peers.iter().map(|(t, n)| format!("{t}={}", n + usize::from(recorded(t)))).collect();
+    let mut v: Vec<String> = peers
+        .iter()
+        .map(|(t, n)| (t, n + usize::from(recorded(t))))
+        .filter(|(_, n)| *n > 0)
+        .map(|(t, n)| format!("{t}={n}"))
+        .collect();
     v.push("cmd_vel=3".into()); // publishers: transition, gait, this command
     v.push("joint_targets=1".into()); // gait
     format!("lockstep_peers:=[{}]", v.join(","))
@@ -519,8 +508,9 @@ fn is_lockstep(sim_args: &[String]) -> bool {
     sim_args.iter().any(|a| a.replace(' ', "") == "lockstep:=true")
 }
 
-/// Start the sim (last: the controllers and this command's listener are up by then, so
-/// its first lockstep period is answered and no early event is missed).
+/// Start the sim: in lockstep it waits for its peers' matches (`lockstep_peers`) before the
+/// first period, so no early event is missed and the first period is answered; in real
+/// time it is started last, once the transition node is heard.
 fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String], recorded: &dyn Fn(&str) -> bool) -> Result<(), CliError> {
     let (_, dir) = node_dir()?;
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
@@ -531,6 +521,9 @@ fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String],
     }
     sup.spawn("cricket_sim", &dir.join("cricket_sim"), &node_args(sim_extra, &more, is_lockstep(sim_extra)), &env)
 }
+
+/// The child name of the bag recorder (stopped after the nodes, so it gets everything).
+const RECORDER: &str = "bag_recorder";
 
 /// Start the recorder (if any), energy monitor, gait and transition nodes.
 fn start_graph(
@@ -552,7 +545,7 @@ fn start_graph(
         } else {
             args.extend(topics.iter().cloned());
         }
-        sup.spawn("bag_recorder", &exe, &args, &env)?;
+        sup.spawn(RECORDER, &exe, &args, &env)?;
     }
     let p = &s.params;
     // In lockstep the three controllers are the sim's handshake partners (see their docs).
@@ -583,7 +576,9 @@ async fn watch(
     run_to_end: bool,
     mut sim_start: impl FnMut(&mut Supervisor) -> Result<(), CliError>,
 ) -> Result<(Outcome, Observed), CliError> {
-    let argv: Vec<String> = ["cricket_negotiate", "--ros-args", "-p", "use_sim_time:=true"].iter().map(|s| s.to_string()).collect();
+    // Wall-clock logging: the sim time comes from the energy states' stamps (one per control
+    // period in lockstep), so this command adds no /clock reader to the graph's traffic.
+    let argv: Vec<String> = ["cricket_negotiate", "--ros-args"].iter().map(|s| s.to_string()).collect();
     let spec = NodeSpec { name: "cricket_negotiate", default_param_files: &[], params: vec![] };
     let mut node = RosNode::start_with_args(spec, &argv)?;
     let modes = node.subscription::<LocomotionMode>("locomotion_mode", qos::latched())?;
@@ -592,7 +587,6 @@ async fn watch(
     let energy_qos = ros2_client::QosProfile { history: ros2_client::qos::History::KeepLast { depth: p.energy_depth }, ..qos::reliable() };
     let energy = node.subscription::<EnergyState>("energy_state", energy_qos)?;
     let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
-    let clock = node.subscription::<Clock>("/clock", qos::clock_subscription())?;
     let cmd = node.publisher::<Twist>("cmd_vel", qos::reliable())?;
     let mut seen = Observed::default();
     let start = Instant::now();
@@ -600,7 +594,9 @@ async fn watch(
     // A STOPPED mode ends the run once the energy state of its stamp is in.
     let mut stopped: Option<(Outcome, Instant)> = None;
     let mut first_mode = false;
-    let mut tick = tokio::time::interval(Duration::from_millis(50));
+    // 10 ms of wall time: about one wake-up per 10 control periods of the lockstep sim, and
+    // the end of a run is seen within 10 ms (50 ms cost 4 % of a 1.2 s run).
+    let mut tick = tokio::time::interval(Duration::from_millis(10));
     let outcome = loop {
         tokio::select! {
             _ = node.shutdown_requested() => break Outcome::Interrupted,
@@ -641,14 +637,17 @@ async fn watch(
                 }
             }
             _ = tick.tick() => {
-                // /clock and the energy states are taken here, not as each arrives (one
-                // wake-up per control period of the sim, on the cores the graph runs on).
-                let mut last_clock = None;
-                while let Some(c) = clock.try_recv() {
-                    last_clock = Some(c);
+                // The energy states are taken here, not as each arrives (one wake-up per
+                // ten control periods of the sim, on the cores the graph runs on); the newest
+                // stamp is the sim time.
+                let mut newest = None;
+                while let Some(e) = energy.try_recv() {
+                    let t = e.header.stamp.as_secs();
+                    seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
+                    newest = Some(t);
                 }
-                if let Some(c) = last_clock {
-                    seen.sim_time_s = c.clock.as_secs();
+                if let Some(t) = newest {
+                    seen.sim_time_s = t;
                     if run_to_end && seen.sim_time_s > p.sim_time_limit_s {
                         seen.end_s.get_or_insert(seen.sim_time_s);
                     }
@@ -659,10 +658,6 @@ async fn watch(
                     if let Some(w) = &mut seen.clock_wall_s {
                         (w.2, w.3) = (now, seen.sim_time_s);
                     }
-                }
-                while let Some(e) = energy.try_recv() {
-                    let t = e.header.stamp.as_secs();
-                    seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
                 }
                 // The run is over once the state at the end of the negotiation is in.
                 if let Some((o, _)) = &stopped && seen.has_end_state() {
@@ -708,7 +703,10 @@ async fn watch(
             }
         }
     };
-    if outcome != Outcome::Succeeded {
+    // Safe state after a failure: stop the tracks (and give the command time to arrive).
+    // A success ends rolling on top, and "cannot negotiate" is the transition node's own
+    // STOPPED decision, with its zero belt speed already sent.
+    if !matches!(outcome, Outcome::Succeeded | Outcome::CannotNegotiate(_)) {
         cmd.publish(Twist::default());
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
@@ -803,11 +801,17 @@ pub fn run(a: Args) -> CliResult {
         a.record.is_some()
             && (a.record_topics.is_empty() || a.record_topics.iter().any(|t| t.trim_start_matches('/') == topic.trim_start_matches('/')))
     };
-    let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| start_sim(sup, &s, domain, &s.params.sim_args, &recorded)));
-    // Stop the nodes first (the recorder last, so it gets everything), then report.
-    for n in ["cricket_transition", "cricket_gait", "cricket_sim", "cricket_energy_monitor"] {
-        sup.stop(n);
+    // In lockstep the sim starts with the others: it waits for every peer's match before
+    // its first period anyway, and building its world overlaps their discovery. In real
+    // time it would run ahead, so it starts once the transition node is heard.
+    if lockstep {
+        start_sim(&mut sup, &s, domain, &s.params.sim_args, &recorded)?;
     }
+    let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| {
+        if lockstep { Ok(()) } else { start_sim(sup, &s, domain, &s.params.sim_args, &recorded) }
+    }));
+    // Stop the nodes first (the recorder last, so it gets everything), then report.
+    sup.stop_where(|n| n != RECORDER);
     sup.stop_all();
     rt.shutdown_timeout(Duration::from_millis(200));
     let (outcome, seen) = result?;
