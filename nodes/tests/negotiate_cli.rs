@@ -77,7 +77,7 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
     };
     script("cricket_sim", "exec sleep 60");
     script("cricket_energy_monitor", "exec sleep 60");
-    // Dies once the sim runs (negotiate starts the sim last, after the first mode).
+    // Dies once the sim runs.
     let sim_pid = dir.join("cricket_sim.pid");
     script(
         "cricket_gait",
@@ -98,6 +98,11 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(4), "stderr: {err}\nstdout: {stdout}");
     assert!(err.contains("cricket_gait exited") && err.contains("joint limit table corrupt"), "{err}");
+    // The nodes' logs are kept after a failure, and named.
+    let logs = err.lines().find_map(|l| l.strip_prefix("node logs: ")).unwrap_or_else(|| panic!("no log directory named: {err}"));
+    let gait_log = std::fs::read_to_string(Path::new(logs).join("cricket_gait.log")).unwrap();
+    assert!(gait_log.contains("joint limit table corrupt"), "{gait_log}");
+    let _ = std::fs::remove_dir_all(logs);
     let v: serde_json::Value = serde_json::from_str(stdout.trim()).expect("one JSON object");
     assert_eq!(v["succeeded"], false);
     assert_eq!(v["transitioned"], false);

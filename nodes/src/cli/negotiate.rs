@@ -207,6 +207,10 @@ impl Supervisor {
         Ok(Self { children: vec![], log_dir, grace })
     }
 
+    pub fn log_dir(&self) -> &Path {
+        &self.log_dir
+    }
+
     pub fn log_path(&self, name: &str) -> PathBuf {
         self.log_dir.join(format!("{name}.log"))
     }
@@ -816,6 +820,13 @@ pub fn run(a: Args) -> CliResult {
     rt.shutdown_timeout(Duration::from_millis(200));
     let (outcome, seen) = result?;
     let wall_s = wall.elapsed().as_secs_f64();
+    // The nodes' logs are for finding out what went wrong: kept (and named) after a
+    // failure, removed after a run that ended as the graph decided.
+    if matches!(outcome, Outcome::Succeeded | Outcome::CannotNegotiate(_)) {
+        let _ = std::fs::remove_dir_all(sup.log_dir());
+    } else {
+        eprintln!("node logs: {}", sup.log_dir().display());
+    }
     let mode = if a.no_transition { "rolling_only" } else { "transition" };
     let plot = a.plot.clone().unwrap_or_else(|| PathBuf::from(format!("out/negotiate_{:.3}m_{mode}.png", s.height_m)));
     let made_dir = match plot.parent() {
