@@ -342,6 +342,32 @@ def test_start_before_any_joint_state_is_refused(gait):
     assert gait.targets == [] and gait.gait_node.alive()
 
 
+# A step the planner searches long for before refusing it (every body pose of phase 1a: about
+# 8 s in a debug build, 1 s in a release one), under the legs' reach so the height check
+# passes it on to the search.
+LONG_SEARCH_M = 0.6
+
+
+def test_abort_while_planning_is_heard_and_the_plan_dropped(gait):
+    assert LONG_SEARCH_M < vertical_reach()
+    gait.feeding = True
+    gait.ros.spin_for(0.3)
+    gait.start(height=LONG_SEARCH_M)
+    gait.ros.spin_for(0.3)
+    aborted_at = time.monotonic()
+    gait.start(command=GaitCommand.ABORT)
+    s = gait.wait_status(failed, timeout=10, what="a FAILED status after the ABORT")
+    took = time.monotonic() - aborted_at
+    # The first answer is the abort, heard while the planner searched (a node that plans in
+    # its loop answers the refusal first, seconds later, and then has nothing to abort).
+    assert s.message == "aborted", f"first FAILED: {s.message!r} after {took:.2f} s"
+    assert took < 1.0, f"the abort took {took:.2f} s"
+    # The search's result, when it comes, is dropped: no refusal, no target, still answering.
+    gait.ros.spin_for(3.0)
+    assert [x.message for x in gait.status if failed(x)] == ["aborted"], [x.message for x in gait.status]
+    still_idle_and_answering(gait)
+
+
 # --- a whole-body gait at h_t, run once for the tests below -----------------------------
 
 # How long the probe lets the gait run after its first RUNNING status [s]: long enough for

@@ -18,6 +18,8 @@
 //! (`locomotion::gait`): a plan that cannot be made (step too high for the legs, no body
 //! pose keeping the safety margin, bad start) is reported FAILED with the reason and the
 //! robot does not move. A measured margin below zero while walking stops the gait (FAILED).
+//! Planning (seconds) runs beside the node's loop, so an ABORT (FAILED "aborted", the plan
+//! is dropped), a new START or SIGTERM is heard while it plans.
 //!
 //! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the gait node
 //! acts only on stamps, never on arrival order or its clock. A START stamped t (the period
@@ -37,6 +39,7 @@
 //! `urdf/cricket.urdf`), `lockstep` (default false), `lockstep_lookahead_s` (default 0).
 use std::collections::{HashMap, VecDeque};
 use std::path::Path;
+use std::sync::Arc;
 
 use cricket_msgs::builtin_interfaces::{Duration as RosDuration, Time};
 use cricket_msgs::cricket::{GaitCommand, GaitStatus, LocomotionMode, StepDescription};
@@ -47,7 +50,7 @@ use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::gait::control::{self, Measured};
-use locomotion::gait::{GaitKind, GaitParams, GaitRobot, Plan, Step, plan_rear_body, plan_whole_body};
+use locomotion::gait::{GaitError, GaitKind, GaitParams, GaitRobot, Plan, Step, plan_rear_body, plan_whole_body};
 use locomotion::params::ParamValue;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 
@@ -61,6 +64,15 @@ struct Running {
     min_margin: f64,
     /// Lockstep: joint states stamped before this are not answered [s].
     answer_from_s: f64,
+}
+
+/// A plan being made beside the node's loop, and what its START said.
+struct Planning {
+    job: tokio::task::JoinHandle<Result<Plan, String>>,
+    kind: GaitKind,
+    /// The START's time [s] and stamp (lockstep: its header; real time: when it came).
+    t_c: f64,
+    stamp_c: Time,
 }
 
 /// Joint states and odometry kept for lockstep (a period's pair is looked up by stamp).
@@ -118,6 +130,7 @@ async fn gait_node() -> Result<(), RosError> {
     let robot = if urdf.is_empty() { GaitRobot::load_default() } else { GaitRobot::from_urdf_file(Path::new(&urdf)) }
         .map_err(|e| RosError::Param(e.to_string()))?;
     let names = control::joint_names(&robot);
+    let robot = Arc::new(robot);
 
     let commands = node.subscription::<GaitCommand>("gait_command", qos::reliable())?;
     let joints_sub = node.subscription::<JointState>("joint_states", qos::reliable())?;
@@ -136,6 +149,7 @@ async fn gait_node() -> Result<(), RosError> {
     let mut pending_start: Option<GaitCommand> = None;
     let mut step_msg: Option<StepDescription> = None;
     let mut running: Option<(Running, GaitKind)> = None;
+    let mut planning: Option<Planning> = None;
     let status = |stamp: Time, gait: u8, state: u8, phase: &str, progress: f64, m: f64, min: f64, message: String| GaitStatus {
         header: Header::new(stamp, "base_link"),
         gait,
@@ -155,10 +169,22 @@ async fn gait_node() -> Result<(), RosError> {
         // Lockstep, idle: the joint states and odometry wait in their readers (the last 10,
         // while the transition node holds the sim within a period of a START), not taken
         // one wake-up per control period.
-        let follow = !lockstep || running.is_some() || pending_start.is_some();
+        let follow = !lockstep || running.is_some() || pending_start.is_some() || planning.is_some();
+        let mut planned: Option<(Result<Plan, String>, GaitKind, f64, Time)> = None;
         tokio::select! {
             biased;
             _ = node.shutdown_requested() => break,
+            r = async {
+                match planning.as_mut() {
+                    Some(p) => (&mut p.job).await,
+                    None => std::future::pending().await,
+                }
+            }, if planning.is_some() => {
+                if let Some(p) = planning.take() {
+                    let r = r.unwrap_or_else(|e| Err(format!("the planner stopped: {e}")));
+                    planned = Some((r, p.kind, p.t_c, p.stamp_c));
+                }
+            }
             s = step_sub.recv() => step_msg = Some(s),
             c = commands.recv() => {
                 if c.command != GaitCommand::START && c.command != GaitCommand::ABORT {
@@ -193,6 +219,29 @@ async fn gait_node() -> Result<(), RosError> {
                 }
             }
         }
+        // A plan made: walk it (from the START's period in lockstep, from now in real time).
+        if let Some((result, kind, t_c, stamp_c)) = planned {
+            match result {
+                Ok(plan) => {
+                    log.info(&format!(
+                        "{} gait planned for a {:.3} m step: {:.1} s, {} moves, planned min margin {:.3} m",
+                        kind.name(), plan.step.height_m, plan.duration_s, plan.segments.len(), plan.min_margin_m
+                    ));
+                    if !lockstep {
+                        stop_tracks();
+                    }
+                    // Lockstep: the START's own period is closed already; answer the next.
+                    // Real time: the gait's time starts now that it is planned (planning
+                    // takes seconds; starting at the command would skip into the plan).
+                    let t0 = if lockstep { t_c } else { node.clock().now().as_secs() };
+                    running = Some((Running { plan, t0, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
+                }
+                Err(e) => {
+                    log.warn(&format!("{} gait refused: {e}", kind.name()));
+                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, e));
+                }
+            }
+        }
         // Lockstep: a START is handled once the state of its period is in.
         if let Some(c) = &pending_start {
             let t_c = c.header.stamp.as_secs();
@@ -208,6 +257,10 @@ async fn gait_node() -> Result<(), RosError> {
             if c.command == GaitCommand::ABORT {
                 if let Some((r, g)) = running.take() {
                     status_pub.publish(status(stamp_c, gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, "aborted".into()));
+                } else if let Some(p) = planning.take() {
+                    // The planner thread finishes on its own; its plan is never used.
+                    p.job.abort();
+                    status_pub.publish(status(stamp_c, gait_code(p.kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, "aborted".into()));
                 }
                 continue;
             }
@@ -238,38 +291,32 @@ async fn gait_node() -> Result<(), RosError> {
                 Some(s) if s.height_m > 0.0 => s.riser_x_m,
                 _ => b.translation.vector.x + c.step_distance_m,
             };
-            let planned = Step::new(c.step_height_m, riser).and_then(|step| {
-                let start = control::measured_state(&robot, &Measured { joints: &sj, body: b })?;
-                if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
-                    eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
-                    for (i, t) in robot.tips_world(&start).iter().enumerate() {
-                        eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, step.riser_x_m - robot.roller_radius_m - t.x, start.q[i]);
-                    }
-                }
-                match kind {
-                    GaitKind::WholeBody => plan_whole_body(&robot, &params, start, step),
-                    GaitKind::RearBody => plan_rear_body(&robot, &params, start, step),
-                }
+            if planning.is_some() || running.is_some() {
+                log.warn(&format!("a new {} START replaces the gait under way", kind.name()));
+                running = None;
+            }
+            let (robot_p, params_p) = (Arc::clone(&robot), params);
+            let (height, measured_joints) = (c.step_height_m, sj);
+            let job = tokio::task::spawn_blocking(move || {
+                let robot = &*robot_p;
+                Step::new(height, riser)
+                    .and_then(|step| {
+                        let start = control::measured_state(robot, &Measured { joints: &measured_joints, body: b })?;
+                        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+                            eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
+                            for (i, t) in robot.tips_world(&start).iter().enumerate() {
+                                eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, step.riser_x_m - robot.roller_radius_m - t.x, start.q[i]);
+                            }
+                        }
+                        match kind {
+                            GaitKind::WholeBody => plan_whole_body(robot, &params_p, start, step),
+                            GaitKind::RearBody => plan_rear_body(robot, &params_p, start, step),
+                        }
+                    })
+                    .map_err(|e: GaitError| e.to_string())
             });
-            match planned {
-                Ok(plan) => {
-                    log.info(&format!(
-                        "{} gait planned for a {:.3} m step: {:.1} s, {} moves, planned min margin {:.3} m",
-                        kind.name(), plan.step.height_m, plan.duration_s, plan.segments.len(), plan.min_margin_m
-                    ));
-                    if !lockstep {
-                        stop_tracks();
-                    }
-                    // Lockstep: the START's own period is closed already; answer the next.
-                    // Real time: the gait's time starts now that it is planned (planning
-                    // takes seconds; starting at the command would skip into the plan).
-                    let t0 = if lockstep { t_c } else { node.clock().now().as_secs() };
-                    running = Some((Running { plan, t0, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
-                }
-                Err(e) => {
-                    log.warn(&format!("{} gait refused: {e}", kind.name()));
-                    refuse(gait_code(kind), e.to_string());
-                }
+            if let Some(old) = planning.replace(Planning { job, kind, t_c, stamp_c }) {
+                old.job.abort();
             }
         }
         // The joint states to answer now: in lockstep every one not yet answered whose
