@@ -783,6 +783,15 @@ fn set_domain(domain: u16) {
     unsafe { std::env::set_var("ROS_DOMAIN_ID", domain.to_string()) };
 }
 
+/// The private graph of `negotiate` stays on this machine: DDS on the loopback interface
+/// only (`ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`, inherited by every child). With the
+/// default range each sample also went to this machine's other interface address: 24 % of
+/// the graph's UDP sends (53,000 against 40,500 for the 3 h_t case).
+fn set_localhost_only() {
+    // SAFETY: as `set_domain`, before any thread of this process is started.
+    unsafe { std::env::set_var("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST") };
+}
+
 pub fn run(a: Args) -> CliResult {
     let s = setup(&a.step_height, &a.thresholds)?;
     let confirm = confirmation_args(a.confirm_time, a.confirm_distance)?;
@@ -794,6 +803,7 @@ pub fn run(a: Args) -> CliResult {
     let claim = private_domain()?;
     let domain = claim.domain;
     set_domain(domain);
+    set_localhost_only();
     let log_dir = std::env::temp_dir().join(format!("cricket-negotiate-{}", std::process::id()));
     let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;
     let wall = Instant::now();

@@ -61,7 +61,10 @@ pub mod shutdown;
 
 pub use clock::{NodeClock, Timer};
 pub use log::Logger;
-pub use node::{DomainClaim, NodeSpec, Pub, RosNode, Sub, claim_private_domain, domain_id_from_env};
+pub use node::{
+    DiscoveryRange, DomainClaim, NodeSpec, Pub, RosNode, Sub, claim_private_domain, context_from_env, discovery_range_from_env,
+    domain_id_from_env,
+};
 pub use params::{ParamDecl, ParamType, Params};
 
 /// Why a node cannot start or run: printed as one line `error: ...`, exit status 2.

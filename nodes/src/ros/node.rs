@@ -9,7 +9,7 @@ use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::rosgraph_msgs::Clock;
 use cricket_msgs::std_msgs::Header;
 use locomotion::params::ParamValue;
-use ros2_client::{Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, QosProfile};
+use ros2_client::{Context, MessageTypeName, Name, NodeName, NodeOptions, QosProfile};
 use tokio::sync::watch;
 
 use super::args::NodeArgs;
@@ -43,6 +43,54 @@ pub fn parse_domain_id(value: Option<&str>) -> Result<u16, RosError> {
     }
 }
 
+/// How far DDS discovery reaches, from `ROS_AUTOMATIC_DISCOVERY_RANGE` (ROS 2 Jazzy; the
+/// older `ROS_LOCALHOST_ONLY=1` counts as `LOCALHOST`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DiscoveryRange {
+    /// `SUBNET` or `SYSTEM_DEFAULT` (or unset): every IPv4 interface.
+    Subnet,
+    /// `LOCALHOST`: the loopback interface only. On a machine with another interface this
+    /// also halves the traffic of a local graph: RustDDS announces, and so sends every sample
+    /// to, one locator per interface, and here both lead back to this machine.
+    Localhost,
+}
+
+/// The discovery range from the environment.
+pub fn discovery_range_from_env() -> Result<DiscoveryRange, RosError> {
+    parse_discovery_range(
+        std::env::var("ROS_AUTOMATIC_DISCOVERY_RANGE").ok().as_deref(),
+        std::env::var("ROS_LOCALHOST_ONLY").ok().as_deref(),
+    )
+}
+
+/// `ROS_AUTOMATIC_DISCOVERY_RANGE` and `ROS_LOCALHOST_ONLY` as a range (the first wins).
+pub fn parse_discovery_range(range: Option<&str>, localhost_only: Option<&str>) -> Result<DiscoveryRange, RosError> {
+    match range.map(str::trim) {
+        None | Some("") => Ok(if localhost_only.map(str::trim) == Some("1") { DiscoveryRange::Localhost } else { DiscoveryRange::Subnet }),
+        Some(r) => match r.to_ascii_uppercase().as_str() {
+            "SUBNET" | "SYSTEM_DEFAULT" => Ok(DiscoveryRange::Subnet),
+            "LOCALHOST" => Ok(DiscoveryRange::Localhost),
+            "OFF" => Err(RosError::Args(
+                "ROS_AUTOMATIC_DISCOVERY_RANGE=OFF (no discovery at all) is not supported; use LOCALHOST".into(),
+            )),
+            _ => Err(RosError::Args(format!(
+                "ROS_AUTOMATIC_DISCOVERY_RANGE=`{r}` is not one of SUBNET, LOCALHOST, OFF, SYSTEM_DEFAULT"
+            ))),
+        },
+    }
+}
+
+/// The DDS context of this process: the domain of `ROS_DOMAIN_ID`, discovery as far as
+/// `ROS_AUTOMATIC_DISCOVERY_RANGE` says. Every node and `cricket bag` joins DDS through it.
+pub fn context_from_env() -> Result<Context, RosError> {
+    let domain = domain_id_from_env()?;
+    let mut builder = ros2_client::dds::rustdds::DomainParticipantBuilder::new(domain);
+    if discovery_range_from_env()? == DiscoveryRange::Localhost {
+        builder = builder.with_only_networks([std::net::Ipv4Addr::LOCALHOST]);
+    }
+    let participant = builder.build().map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))?;
+    Context::from_domain_participant(participant).map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))
+}
 
 /// A DDS domain held for a private graph (see [`claim_private_domain`]); released on drop.
 pub struct DomainClaim {
@@ -104,8 +152,7 @@ impl RosNode {
         }
         let (params, unknown) = Params::declare(&given, decls)?;
         let domain = domain_id_from_env()?;
-        let context = Context::with_options(ContextOptions::new().domain_id(domain))
-            .map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))?;
+        let context = context_from_env()?;
 
         let mut options = NodeOptions::new().enable_rosout(true);
         for d in params.decls() {
@@ -177,8 +224,10 @@ impl RosNode {
                 unknown.join(", ")
             ));
         }
+        let localhost = discovery_range_from_env()? == DiscoveryRange::Localhost;
         me.log.info(&format!(
-            "started on domain {domain}{}",
+            "started on domain {domain}{}{}",
+            if localhost { " (localhost only)" } else { "" },
             if use_sim_time { ", following /clock" } else { "" }
         ));
         Ok(me)
@@ -368,6 +417,22 @@ mod tests {
         for bad in ["233", "-1", "abc", "1.5"] {
             let e = parse_domain_id(Some(bad)).unwrap_err().to_string();
             assert!(e.contains("ROS_DOMAIN_ID") && e.contains(bad), "{e}");
+        }
+    }
+
+    #[test]
+    fn discovery_ranges() {
+        use DiscoveryRange::*;
+        assert_eq!(parse_discovery_range(None, None).unwrap(), Subnet);
+        assert_eq!(parse_discovery_range(Some("LOCALHOST"), None).unwrap(), Localhost);
+        assert_eq!(parse_discovery_range(Some(" localhost "), None).unwrap(), Localhost);
+        assert_eq!(parse_discovery_range(Some("SUBNET"), Some("1")).unwrap(), Subnet, "the Jazzy variable wins");
+        assert_eq!(parse_discovery_range(Some("SYSTEM_DEFAULT"), None).unwrap(), Subnet);
+        assert_eq!(parse_discovery_range(None, Some("1")).unwrap(), Localhost, "ROS_LOCALHOST_ONLY=1");
+        assert_eq!(parse_discovery_range(Some(""), Some("0")).unwrap(), Subnet);
+        for bad in ["OFF", "everywhere"] {
+            let e = parse_discovery_range(Some(bad), None).unwrap_err().to_string();
+            assert!(e.contains("ROS_AUTOMATIC_DISCOVERY_RANGE") && e.contains(bad), "{e}");
         }
     }
 }

@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 
 use futures::{StreamExt, pin_mut};
 use ros2_client::dds::rustdds::{self, QosPolicyBuilder, RTPSEntity, TopicKind};
-use ros2_client::{Context, ContextOptions, NodeName, NodeOptions};
+use ros2_client::{Context, NodeName, NodeOptions};
 use serde::Deserialize;
 use tokio::signal::unix::{SignalKind, signal};
 
@@ -73,9 +73,7 @@ struct Incoming {
 
 /// A DDS context and a node (spinner running) named `name`.
 pub(super) fn start_node(name: &str) -> Result<(Context, ros2_client::Node, tokio::task::JoinHandle<()>), CliError> {
-    let domain = crate::ros::domain_id_from_env().map_err(|e| CliError(e.to_string()))?;
-    let ctx = Context::with_options(ContextOptions::new().domain_id(domain))
-        .map_err(|e| CliError(format!("cannot join DDS domain {domain}: {e:?}")))?;
+    let ctx = crate::ros::context_from_env().map_err(|e| CliError(e.to_string()))?;
     let node_name = NodeName::new("/", name).map_err(|e| CliError(format!("node name {name}: {e:?}")))?;
     let mut node = ctx
         .new_node(node_name, NodeOptions::new().enable_rosout(false))
