@@ -44,14 +44,17 @@
       # the phase 3 lifts (climbing.rs `scan_phase_three`, no swing path) finds body poses
       # for both 2 h_t rear lifts with level, unrolled landings only with the front tracks
       # closer (-0.35: RR margin up to 0.06 m); at 0 only with ~0.7 rad abducted landings.
+      # 2 h_t plans at 0 with the tilted rear steps (`rear_tilt_rad`) and the sideways shift.
       extra_spread_m: 0.0
       # Where a track first rests on the step top, past the riser [m]: front, the tip roller
       # axis; rear, the front (ankle) roller axis (a rear track points backward from its
       # ankle, so its back end may overhang the edge). The roller radius (h_t/2 = 0.049)
       # plus 6 / 11 mm so the roller is wholly on the top; the front value is as small as
       # that allows, since every millimetre of the first touchdown stretches the rear legs.
-      # Rear 0.16 / 0.22 / 0.28 m (the whole track on the top at 0.28) were tried at 2 h_t:
-      # phase 3 fails there too (RR lift, or RL at 0.28 with the sideways excursion).
+      # Rear 0.16 / 0.22 / 0.28 m (the whole track on the top at 0.28) were tried at 2 h_t
+      # with level rear tracks on the ground: phase 3 fails there too (RR lift, or RL at 0.28
+      # with the sideways excursion; also with the sideways body shift and the front tracks
+      # 0.15 / 0.35 m closer). 0.06 plans at 2 h_t after the tilted steps (`rear_tilt_rad`).
       front_landing_past_riser_m: 0.055
       rear_landing_past_riser_m: 0.06
       # Sideways excursion of the phase 3 rear swings [m]: the tip rises and is carried
@@ -62,8 +65,22 @@
       # 135 deg knee limit) can pass beside it; the track still lands level and unrolled on
       # its line. 0 (off): at h_t it is not needed, and 0.03 / 0.06 m did not make the 2 h_t
       # phase 3 plan (its RR lift: no body pose with the margin lets the ankle roller rise
-      # beside the riser and carry over the edge); kept as the documented lever.
+      # beside the riser and carry over the edge; 0.1 / 0.15 m with the sideways shift: no
+      # pose for the RL lift); kept as the documented lever.
       rear_swing_outward_m: 0.0
+      # Slope [rad] of the rear tracks' tilted step, phase 3 (climbing.rs `phase_three`): only
+      # where the level rear lifts find no safe move (2 h_t and up; h_t never uses it). Each
+      # rear track first steps towards the riser on its tip roller with its ankle end raised
+      # by this slope, the ankle roller the swing clearance short of the riser, the ankle
+      # then held while it stands; then the tracks lift onto the top and land level. A level
+      # rear track on the ground keeps its tip a track length (0.22 m) behind the riser, and
+      # at 2 h_t the body pose that gives the rear right lift its margin left that foot out
+      # of reach (swing IK: tip 0.5 m behind the body centre); tilted by 1.0 rad the tip is
+      # 0.1 m nearer. 2 h_t (with the sideways shift below): 0.7, 0.8 and 0.9 rad leave no
+      # safe pose for the rear right lift, 1.0 plans (min margin 0.0115 m; in the sim 0.0111
+      # m measured, all four tracks on the top), 1.1 rad: the rear left track comes within a
+      # roller radius of the riser in its tilted step (a narrow window).
+      rear_tilt_rad: 1.0
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
       # under its start and end before it moves across (the tip roller must clear the step
       # edge with room for the PD lag).
@@ -99,9 +116,14 @@
       max_body_shift_z_m: 0.2
       max_body_shift_y_m: 0.06
       search_step_m: 0.01
-      # Sideways shift in phase 3 only for steps at or above this height [m] (thesis 8.2:
-      # "when obstacle height was high (bigger than 3 h_t)"; h_t = 0.098 m).
-      sideways_shift_min_height_m: 0.294
+      # Sideways shift in phase 3 only for steps at or above this height [m]. Thesis 8.2
+      # says both "the body can't move forward the same length when negotiating step height
+      # of 2h_t and 3h_t ... So in this case, the body moves sideways after stepping the rear
+      # left leg" (the Phase 3 paragraph) and "bigger than 3h_t" (the summary); 0.19 m takes
+      # the first: 2 h_t = 0.196 m and up (less 6 mm for a measured height). At 2 h_t the
+      # phase 3 lifts plan only with it (without: the tilted steps' rear right lift finds no
+      # safe pose); h_t (0.098 m) is below it, its plan unchanged. 0.294 (3 h_t) before.
+      sideways_shift_min_height_m: 0.19
       # Validation sampling: every move is checked (IK of every stance leg within limits,
       # margin, terrain clearance) at this time step [s].
       check_step_s: 0.05

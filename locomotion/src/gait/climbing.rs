@@ -9,6 +9,9 @@
 //!   2d front 2 s_f; 2e rear s_r;
 //! - 3 body forward, rear left tip up onto the step, (body sideways for high steps, Fig.
 //!   8-13), rear right up; then the body settles level over the four tracks on the top.
+//!   Where those level lifts find no safe move (2 h_t), each rear track first steps to the
+//!   riser tilted on its tip roller (ankle end up), then both lift and land level: not in
+//!   the thesis, whose rear legs reach further; see `tilted_rear_steps`.
 //!   Which way the body goes before each lift is not imposed: the planner finds the
 //!   smallest body move that gives the margin, which is the thesis's forward/backward
 //!   pattern where that is what the geometry needs.
@@ -203,28 +206,81 @@ fn phases_one_two(pl: &mut Planner) -> Result<(), GaitError> {
     Ok(())
 }
 
-/// Phase 3 of 8.2: rear legs up, sideways body shift allowed for high steps.
+/// Phase 3 of 8.2: rear legs up, sideways body shift allowed for high steps. The level lifts
+/// of [`rear_lifts`] first (all h_t needs); where they find no safe move, the same after
+/// [`tilted_rear_steps`].
 fn phase_three(pl: &mut Planner) -> Result<(), GaitError> {
+    let saved = (pl.state, pl.t, pl.segments.len());
+    let Err(level_err) = rear_lifts(pl, false) else { return Ok(()) };
+    (pl.state, pl.t) = (saved.0, saved.1);
+    pl.segments.truncate(saved.2);
+    tilted_rear_steps(pl).and_then(|()| rear_lifts(pl, true)).map_err(|e| {
+        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+            eprintln!("phase 3 with level lifts: {level_err}; after tilted steps: {e}");
+        }
+        e
+    })
+}
+
+/// Length of a rear track between its end roller axes [m].
+fn rear_track_len(robot: &GaitRobot) -> f64 {
+    let f = robot.legs[RL].frames(&robot.legs[RL].home);
+    (f.tip - f.ankle()).norm()
+}
+
+/// The rear lifts of phase 3 (rear left, rear right onto the top, each after its body
+/// move), then the settle. A rear track lands level with its front (ankle) roller
+/// `rear_landing_past_riser_m` past the riser; its back end (the tip) may overhang the edge,
+/// the track then resting on the ankle roller and the edge (the rolling that follows takes
+/// it the rest of the way). `after_tilt`: the tracks stand tilted (`tilted_rear_steps`) and
+/// land level (otherwise each keeps its own closure, as every other swing).
+fn rear_lifts(pl: &mut Planner, after_tilt: bool) -> Result<(), GaitError> {
     let (robot, params, step) = (pl.robot, pl.params, pl.step);
     let r = robot.roller_radius_m;
     let sideways = step.height_m >= params.sideways_shift_min_height_m;
-    // A rear track lands level with its front (ankle) roller `rear_landing_past_riser_m`
-    // past the riser; its back end (the tip) may overhang the edge, the track then resting
-    // on the ankle roller and the edge (the rolling that follows takes it the rest of the way).
-    let track_len = {
-        let f = robot.legs[RL].frames(&robot.legs[RL].home);
-        (f.tip - f.ankle()).norm()
-    };
+    let track_len = rear_track_len(robot);
     for leg in [RL, RR] {
         let p = robot.tips_world(&pl.state)[leg];
         let x = step.riser_x_m + params.rear_landing_past_riser_m - track_len;
         let t = Point3::new(x, p.y, step.height_m + r);
         pl.swing_outward_m = params.rear_swing_outward_m;
+        if after_tilt {
+            pl.land_ankle_rise = Some(0.0);
+        }
         let done = pl.body_then_swing("3", leg, t, sideways);
         pl.swing_outward_m = 0.0;
+        pl.land_ankle_rise = None;
         done?;
     }
     pl.settle("end")
+}
+
+/// Phase 3 preparation where the level lifts find no safe move (2 h_t): each rear track
+/// steps towards the riser on its tip roller, its ankle end raised by `rear_tilt_rad` and
+/// the ankle roller the swing clearance short of the riser, and stands so (ankle held). A
+/// level rear track keeps its tip a track length behind the riser; tilted, the tip is
+/// `track_len (1 - cos tilt)` nearer, so the body pose that gives the other rear lift its
+/// margin can still reach the foot.
+fn tilted_rear_steps(pl: &mut Planner) -> Result<(), GaitError> {
+    let (robot, params, step) = (pl.robot, pl.params, pl.step);
+    let r = robot.roller_radius_m;
+    let (sin_t, cos_t) = params.rear_tilt_rad.sin_cos();
+    let x = step.riser_x_m - r - params.swing_clearance_m - rear_track_len(robot) * cos_t;
+    pl.ground_step = true;
+    pl.land_ankle_rise = Some(sin_t);
+    let mut done = Ok(());
+    for leg in [RL, RR] {
+        let p = robot.tips_world(&pl.state)[leg];
+        if x > p.x {
+            done = pl.body_then_swing("3", leg, Point3::new(x, p.y, r), false);
+            if done.is_err() {
+                break;
+            }
+        }
+    }
+    pl.ground_step = false;
+    pl.land_ankle_rise = None;
+    done
 }
 
 fn finish(pl: Planner, gait: GaitKind, rear_start_s: f64, _rear_state: GaitState) -> Plan {
@@ -402,6 +458,8 @@ mod tests {
         assert_eq!(&phases[..3], &["1a", "1b", "1c"]);
         assert_eq!(phases[phases.len() - 2..], ["3", "end"]);
         assert!(plan.rear_start_s > 0.0 && plan.rear_start_s < plan.duration_s);
+        // h_t needs no tilted rear step: every track stands level all along.
+        assert!(plan.segments.iter().all(|s| s.end.level == [true; 4]));
         // The rear-body gait from the state at phase 3 is the whole-body gait's tail.
         let rear_start = rear_body_start(&plan).unwrap();
         let rear = plan_rear_body(&robot, &params, rear_start, step).unwrap();
@@ -414,8 +472,8 @@ mod tests {
     #[test]
     fn at_twice_track_height_phases_one_and_two_bring_the_rear_tracks_to_the_riser() {
         // 2 h_t: the full rear stride leaves no safe pose for the RR lift of 2a (the support
-        // diagonal RL-FR is too far forward); the halved stride does. Phase 3 does not plan
-        // yet at 2 h_t (see params/gait.yaml), so this checks what does.
+        // diagonal RL-FR is too far forward); the halved stride does. Phase 3 is checked in
+        // `at_twice_track_height_tilted_rear_steps_bring_all_four_tracks_onto_the_top`.
         let (robot, params) = setup();
         let step = Step::new(0.196, 1.0).unwrap();
         let start = whole_body_start(&robot, &params, 1.0);
@@ -437,6 +495,73 @@ mod tests {
         let plan = pl.into_plan(GaitKind::WholeBody, 0.0);
         assert!(plan.min_margin_m >= params.safety_margin_m);
         assert!(plan.segments.iter().any(|s| s.phase == "2a"));
+    }
+
+    #[test]
+    fn at_twice_track_height_tilted_rear_steps_bring_all_four_tracks_onto_the_top() {
+        // 2 h_t phase 3 as `phase_three` plans it once the level lifts have found no safe move
+        // (that search is left out here for the test's time; `explore_heights` runs the
+        // whole gait): the tilted steps, then the rear lifts landing level, then the settle.
+        let (robot, params) = setup();
+        let step = Step::new(0.196, 1.0).unwrap();
+        let start = whole_body_start(&robot, &params, 1.0);
+        let mut pl = Planner::new(&robot, &params, step, start);
+        phases_one_two(&mut pl).unwrap();
+        let n12 = pl.segments.len();
+        tilted_rear_steps(&mut pl).unwrap();
+        let r = robot.roller_radius_m;
+        let len = rear_track_len(&robot);
+        // Both rear tracks stand on their tip rollers on the ground, tilted by rear_tilt_rad
+        // (ankle end up), the ankle roller clear of the riser, the ankle held.
+        let iso = pl.state.body.isometry();
+        for i in [RL, RR] {
+            let f = robot.legs[i].frames(&pl.state.q[i]);
+            let (tip, ankle) = (iso * f.tip, iso * f.ankle());
+            assert!((tip.z - r).abs() < 1e-6, "leg {i} tip z {}", tip.z);
+            assert!(((ankle.z - tip.z) / len - params.rear_tilt_rad.sin()).abs() < 1e-6, "leg {i} slope");
+            assert!(ankle.x <= step.riser_x_m - r, "leg {i} ankle roller at {}", ankle.x);
+            assert!(!pl.state.level[i] && pl.state.stance[i]);
+        }
+        rear_lifts(&mut pl, true).unwrap();
+        let plan = pl.into_plan(GaitKind::WholeBody, 0.0);
+        assert!(plan.segments.len() > n12 + 4);
+        assert!(plan.segments.iter().all(|s| s.min_margin_m >= params.safety_margin_m));
+        // Second method for the margin along phase 3: the URDF model's whole-tree centre of
+        // mass and crate::stability over the standing legs' end rollers that touch the terrain.
+        let model = RobotModel::from_urdf_file(&crate::model::default_urdf_path()).unwrap();
+        let t3 = plan.segments[n12].start_s;
+        let mut t = t3;
+        while t <= plan.duration_s {
+            let s = plan.sample(&robot, t).unwrap();
+            let mut q = model.home_pose();
+            for (i, leg) in crate::model::Leg::ALL.iter().enumerate() {
+                for (k, j) in LegJoint::DH.iter().enumerate() {
+                    q[model.movable_position(&leg.joint_name(*j)).unwrap()] = s.q[i][k];
+                }
+            }
+            let contacts: Vec<_> = (0..4)
+                .filter(|&i| s.stance[i])
+                .flat_map(|i| {
+                    let f = robot.legs[i].frames(&s.q[i]);
+                    let iso = s.body.isometry();
+                    [iso * f.tip, iso * f.ankle()]
+                })
+                .filter(|p| (step.distance(p.x, p.z) - r).abs() < 1e-3)
+                .collect();
+            let m = crate::stability::robot_stability_margin(&model, &q, &s.body.isometry(), &contacts).unwrap();
+            assert!(m >= params.safety_margin_m - 1e-6, "t {t}: margin {m}");
+            t += 0.1;
+        }
+        // All four tracks end level on the top, each with an end roller past the edge.
+        let end = plan.final_state();
+        assert_eq!(end.level, [true; 4]);
+        let frames = robot.frames(&end.q);
+        let iso = end.body.isometry();
+        for (i, f) in frames.iter().enumerate() {
+            let (a, b) = (iso * f.tip, iso * f.ankle());
+            assert!((a.z - (step.height_m + r)).abs() < 1e-6 && (b.z - (step.height_m + r)).abs() < 1e-6, "leg {i} not level on the top");
+            assert!(a.x.max(b.x) >= step.riser_x_m + r - 1e-9, "leg {i} not over the top");
+        }
     }
 
     /// The state the gait node measured in the sim (`cricket negotiate --step-height 1ht`,

@@ -37,6 +37,11 @@ pub enum Closure {
     Level { body_pitch: f64 },
     /// Ankle held at the guess's value.
     HeldAnkle,
+    /// Track at a slope in the world, its ankle end above its tip by `ankle_rise` [-] (the
+    /// sine of the slope) times the track length; the body's pitch [rad] is given. A rear
+    /// track (its tip at the back) so tilted stands on its tip roller with the ankle roller
+    /// up, nearer to a riser in front of it. `ankle_rise` 0 is [`Closure::Level`].
+    Sloped { body_pitch: f64, ankle_rise: f64 },
 }
 
 /// A leg of the model, as the gait uses it.
@@ -139,6 +144,12 @@ impl WalkingLeg {
                 let axis = f.links[3].rotation * Vector3::x();
                 // Scaled by the track length so both parts are metres.
                 self.tip_in_distal.norm() * axis.dot(&up)
+            }
+            Closure::Sloped { body_pitch, ankle_rise } => {
+                // The distal axis points from the ankle to the tip: down by the rise.
+                let up = Vector3::new(body_pitch.sin(), 0.0, body_pitch.cos());
+                let axis = f.links[3].rotation * Vector3::x();
+                self.tip_in_distal.norm() * (axis.dot(&up) + ankle_rise)
             }
             Closure::HeldAnkle => 0.2 * (q[3] - held),
         };
@@ -320,6 +331,15 @@ mod tests {
             let axis_body = f.links[3].rotation * Vector3::x();
             let world = nalgebra::UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -pitch) * axis_body;
             assert!(world.z.abs() < 1e-7, "{leg}: {world}");
+            assert!((f.tip - p).norm() < 1e-7);
+            // Sloped track at a pitched body: the ankle end above the tip by the asked sine
+            // of the slope times the track length, in the world.
+            let rise = 0.6;
+            let s = w.solve(&p, &w.home, Closure::Sloped { body_pitch: pitch, ankle_rise: rise }, 0.0).unwrap();
+            let f = w.frames(&s);
+            let world = nalgebra::UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -pitch);
+            let (a, t) = (world * f.ankle(), world * f.tip);
+            assert!(((a.z - t.z) / (a - t).norm() - rise).abs() < 1e-7, "{leg}: slope {}", (a.z - t.z) / (a - t).norm());
             assert!((f.tip - p).norm() < 1e-7);
             let far = Point3::new(p.x, p.y, p.z - 1.0);
             assert!(w.solve(&far, &w.home, Closure::HeldAnkle, 0.0).is_err());

@@ -19,6 +19,7 @@ pub struct GaitParams {
     pub front_landing_past_riser_m: f64,
     pub rear_landing_past_riser_m: f64,
     pub rear_swing_outward_m: f64,
+    pub rear_tilt_rad: f64,
     pub swing_clearance_m: f64,
     pub terrain_clearance_m: f64,
     pub joint_acceleration_rad_per_s2: f64,
@@ -87,6 +88,7 @@ impl GaitParams {
         let non_negative = [
             ("target_margin_m", self.target_margin_m),
             ("rear_swing_outward_m", self.rear_swing_outward_m),
+            ("rear_tilt_rad", self.rear_tilt_rad),
             ("terrain_clearance_m", self.terrain_clearance_m),
             ("max_body_pitch_rad", self.max_body_pitch_rad),
             ("max_body_shift_x_m", self.max_body_shift_x_m),

@@ -48,11 +48,19 @@ pub struct Planner<'a> {
     pub t: f64,
     /// Sideways excursion of the swings [m] (see [`Planner::swing_via`]): 0 but in phase 3.
     pub swing_outward_m: f64,
+    /// Slope of the swinging track at touchdown: `Some(s)`: its ankle end `s` track lengths
+    /// (the sine of the slope) above its tip, the leg then standing with that slope
+    /// (`s` = 0: level) and its ankle held while it stands if `s` > 0 (the track pivots on
+    /// its tip roller); `None`: the leg's own closure (see [`Planner::solve_knot`]).
+    pub land_ankle_rise: Option<f64>,
+    /// The swing stays on the ground it starts on (no carry over the riser): phase 3's
+    /// tilted step of a rear track towards the riser, its ankle roller rising beside it.
+    pub ground_step: bool,
 }
 
 impl<'a> Planner<'a> {
     pub fn new(robot: &'a GaitRobot, params: &'a GaitParams, step: Step, start: GaitState) -> Self {
-        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0, swing_outward_m: 0.0 }
+        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0, swing_outward_m: 0.0, land_ankle_rise: None, ground_step: false }
     }
 
     fn world_tips(&self) -> [Point3<f64>; 4] {
@@ -92,6 +100,11 @@ impl<'a> Planner<'a> {
                     self.step.distance(p.x, p.z) - r > -1e-3
                 })
         };
+        if landing {
+            if let Some(ankle_rise) = self.land_ankle_rise {
+                return w.solve(target, prev, Closure::Sloped { body_pitch: pose.pitch, ankle_rise }, guard);
+            }
+        }
         let first = w.solve(target, prev, self.state.closure(leg, pose.pitch), guard);
         if let Ok(q) = &first {
             if clear(q) {
@@ -211,7 +224,7 @@ impl<'a> Planner<'a> {
         let iso = self.state.body.isometry();
         let fwd = ((iso * f.ankle()).x - (iso * f.tip).x).max(0.0);
         let riser = self.step.riser_x_m;
-        let crosses = (start.x + fwd < riser) != (target.x + fwd < riser);
+        let crosses = !self.ground_step && (start.x + fwd < riser) != (target.x + fwd < riser);
         let top = self.step.ground_z(start.x).max(self.step.ground_z(target.x)).max(if crosses { self.step.height_m } else { 0.0 });
         let z = (top + r + c).max(start.z).max(target.z);
         let y_out = target.y + target.y.signum() * self.swing_outward_m;
@@ -333,7 +346,10 @@ impl<'a> Planner<'a> {
         debug_assert!((t0 - total).abs() < 1e-9);
         let mut q_end = self.state.q;
         q_end[leg] = *knots.last().unwrap();
-        let end = GaitState { q: q_end, ..self.state };
+        let mut end = GaitState { q: q_end, ..self.state };
+        if let Some(ankle_rise) = self.land_ankle_rise {
+            end.level[leg] = ankle_rise == 0.0;
+        }
         Ok(Segment {
             phase,
             description: description.to_string(),
