@@ -68,8 +68,9 @@ pub struct Args {
     /// Record every topic into a bag in this directory (must not exist).
     #[arg(long)]
     record: Option<PathBuf>,
-    /// With --record: only these topics (e.g. /energy_state /locomotion_mode); default all.
-    #[arg(long, num_args = 1.., requires = "record")]
+    /// With --record: only these topics (e.g. /energy_state /locomotion_mode, or comma
+    /// separated); default all.
+    #[arg(long, num_args = 1.., value_delimiter = ',', requires = "record")]
     record_topics: Vec<String>,
     /// Print exactly one JSON object instead of the text summary.
     #[arg(long)]
