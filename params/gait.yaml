@@ -130,6 +130,14 @@
       # Highest joint-limit use allowed [rad]: solutions closer than this to a limit are
       # refused so the PD controller has room to correct.
       joint_limit_guard_rad: 0.02
+      # Static joint torques (locomotion/src/gait/statics.rs): every validated sample's
+      # holding torques (gravity only; contact forces of least joint-spring energy, tau =
+      # -J^T F plus the links' weights) are computed and each segment records their largest
+      # fraction of the leg motor's torque at its current limit (params/motors.yaml
+      # motor.leg, 21.2 N m). Measured, not enforced: the h_t plan, which the sim walks,
+      # needs 1.23 x that limit by this model (phase 2e), so a limit would refuse h_t.
+      # Standard gravity [m/s^2], as params/sim.yaml's (the loads of the torque check).
+      gravity_m_per_s2: 9.81
       # Gap [m] between the front track tips' rollers and the riser when the whole-body
       # gait starts (thesis Fig. 8-3: "starts right in the front of the negotiating step").
       # Used by `cricket calibrate` to place the robot; the gait node uses the measured gap.

@@ -728,6 +728,18 @@ mod tests {
         }
     }
 
+    /// Largest static torque utilisation (|tau| / motor limit) of each phase, in plan order.
+    fn torque_by_phase(p: &super::super::plan::Plan) -> Vec<(&'static str, f64)> {
+        let mut out: Vec<(&'static str, f64)> = Vec::new();
+        for s in &p.segments {
+            match out.iter_mut().find(|(ph, _)| *ph == s.phase) {
+                Some((_, u)) => *u = u.max(s.max_torque_utilisation),
+                None => out.push((s.phase, s.max_torque_utilisation)),
+            }
+        }
+        out.iter().map(|&(ph, u)| (ph, (u * 1000.0).round() / 1000.0)).collect()
+    }
+
     #[test]
     #[ignore]
     fn explore_heights() {
@@ -745,9 +757,17 @@ mod tests {
             match plan_whole_body(&robot, &params, start, step) {
                 Ok(p) => {
                     println!("h {h:.3}: {:.1} s, min margin {:.4}, {} segments, phases {:?} ({:?})", p.duration_s, p.min_margin_m, p.segments.len(), p.phase_durations(), t0.elapsed());
+                    println!("  max static torque / motor limit by phase: {:?}", torque_by_phase(&p));
                     let t1 = std::time::Instant::now();
                     match plan_rear_body(&robot, &params, rear_body_start(&p).unwrap(), step) {
-                        Ok(r) => println!("  rear-body: {:.1} s, min margin {:.4}, {} segments ({:?})", r.duration_s, r.min_margin_m, r.segments.len(), t1.elapsed()),
+                        Ok(r) => println!(
+                            "  rear-body: {:.1} s, min margin {:.4}, {} segments, max torque use {:?} ({:?})",
+                            r.duration_s,
+                            r.min_margin_m,
+                            r.segments.len(),
+                            torque_by_phase(&r),
+                            t1.elapsed()
+                        ),
                         Err(e) => println!("  rear-body: {e}"),
                     }
                 }

@@ -8,6 +8,7 @@ use std::path::Path;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 use crate::model::{Leg, RobotModel};
+use crate::motor::MotorParams;
 
 use super::GaitError;
 use super::leg::{Closure, LegAngles, LegFrames, WalkingLeg};
@@ -78,6 +79,9 @@ pub struct GaitRobot {
     pub body_half_extents: Vector3<f64>,
     /// Body height above flat ground in the home pose with the tip rollers on the ground [m].
     pub home_body_height_m: f64,
+    /// The leg joints' motor (`motor.leg` of `params/motors.yaml`): its torque limit bounds
+    /// the stances the planner accepts ([`super::statics`]).
+    pub leg_motor: MotorParams,
 }
 
 fn urdf_collision_sizes(path: &Path, root: &str, distal: &str) -> Result<(f64, Vector3<f64>), GaitError> {
@@ -115,7 +119,11 @@ impl GaitRobot {
         let body_com = root.inertial.com;
         let leg_mass: f64 = legs.iter().flat_map(|l| l.chain().links.iter().map(|k| k.mass)).sum();
         let tip_z = legs[0].tip(&legs[0].home).z;
+        let motors = crate::params::load_default("motors.yaml", "/cricket").map_err(GaitError::Param)?;
+        let leg_motor: MotorParams = motors.section("motor.leg").map_err(GaitError::Param)?;
+        leg_motor.validate().map_err(|e| GaitError::Geometry(format!("params/motors.yaml: {e}")))?;
         Ok(GaitRobot {
+            leg_motor,
             legs,
             body_mass,
             body_com,
@@ -184,22 +192,29 @@ impl GaitRobot {
     /// flat ground stands on its whole length; one overhanging a step edge on the roller
     /// over the top) [m].
     pub fn margin_with(&self, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step) -> f64 {
-        let t = body.isometry();
-        let r = self.roller_radius_m;
-        let mut feet: Vec<Point3<f64>> = Vec::with_capacity(8);
-        for i in (0..4).filter(|&i| stance[i]) {
-            let p = t * frames[i].tip;
-            if (step.distance(p.x, p.z) - r).abs() < ANKLE_CONTACT_TOL_M {
-                feet.push(p);
-            }
-            let a = t * frames[i].ankle();
-            if (step.distance(a.x, a.z) - r).abs() < ANKLE_CONTACT_TOL_M {
-                feet.push(a);
-            }
-        }
+        let feet: Vec<Point3<f64>> = self.contacts(body, frames, stance, step).into_iter().map(|(_, p)| p).collect();
         let c = self.center_of_mass(body, frames);
         // No contacts or a non-finite point: not statically stable.
         stability_margin(&nalgebra::Point2::new(c.x, c.y), &feet).unwrap_or(f64::NEG_INFINITY)
+    }
+
+    /// Support contacts of the standing legs in the world [m], with their leg index: each end
+    /// roller (tip, ankle) of a standing track that rests on the terrain (within 1 mm).
+    pub fn contacts(&self, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step) -> Vec<(usize, Point3<f64>)> {
+        let t = body.isometry();
+        let r = self.roller_radius_m;
+        let mut feet = Vec::with_capacity(8);
+        for i in (0..4).filter(|&i| stance[i]) {
+            let p = t * frames[i].tip;
+            if (step.distance(p.x, p.z) - r).abs() < ANKLE_CONTACT_TOL_M {
+                feet.push((i, p));
+            }
+            let a = t * frames[i].ankle();
+            if (step.distance(a.x, a.z) - r).abs() < ANKLE_CONTACT_TOL_M {
+                feet.push((i, a));
+            }
+        }
+        feet
     }
 
     /// Smallest terrain clearance [m] of the state, and what it is: body box points must

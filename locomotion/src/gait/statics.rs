@@ -1,0 +1,398 @@
+//! Static joint torques of a stance: can the leg motors hold it?
+//!
+//! Quasi-static, gravity only (no velocities, no accelerations: the static gaits of thesis
+//! chapter 8 move slowly and every planned state is meant to be held).
+//!
+//! 1. Ground reaction forces. The standing legs touch the terrain at the contact points of
+//!    [`GaitRobot::contacts`] (a standing track's end rollers that rest on the terrain, the
+//!    same points the stability margin S_SM uses). Each carries a force F_k [N] (world x, y,
+//!    z; the ground can push, f_z ≥ 0, and hold by friction); the robot of mass m [kg] with
+//!    its centre of mass c [m] is in equilibrium when
+//!
+//!    Σ F_k = (0, 0, m g),   Σ (p_k − c) × F_k = 0                        (A f = b, 6 × 3n)
+//!
+//!    Three contacts or more: statically indeterminate (the more so as a track on both
+//!    rollers counts twice), and the vertical-only split of the support (3 contacts: the
+//!    lever rule) is not what the legs feel: with the legs held by position-controlled
+//!    joints of equal stiffness k and rigid links, the forces that arise are those of least
+//!    complementary energy Σ τ_j² / 2k among the statically admissible ones (Menabrea /
+//!    Castigliano), τ = τ₀ + G f the joint torques (τ₀: the links' weights; G: each contact
+//!    force component's torques, step 2). So: f = argmin |τ₀ + G f|² subject to A f = b and
+//!    f_z ≥ 0 ([`distribute`]; a contact that would pull is dropped). This also the
+//!    least-squares smallest torques the motors can get away with if they all stiffen
+//!    alike. Friction is not bounded (the sim's μ = 0.87 is not checked) and the belt
+//!    resting on a step edge is not a contact here (the end rollers only, as for S_SM).
+//!    With G = I, τ₀ = 0 the rule is the minimum-norm split ([`min_norm_forces`], tested
+//!    against the equal split and the lever rule).
+//!
+//! 2. Joint torques. The torque τ_j [N m] motor j of a leg must give to hold its distal
+//!    part still balances the moments about its axis a_j (unit, world) through its origin
+//!    o_j [m] of every external force on the links beyond it: the contact forces F_k =
+//!    (0, 0, f_k) at the leg's contact points p_k (on the track, beyond every joint) and the
+//!    weights −m_i g ẑ of the links i ≥ j at their centres of mass c_i:
+//!
+//!    τ_j = − a_j · [ Σ_k (p_k − o_j) × F_k + Σ_{i ≥ j} (c_i − o_j) × (−m_i g ẑ) ]
+//!
+//!    which is τ = −Jᵀ F for the contacts (J's column j at p is a_j × (p − o_j)) plus the
+//!    gravity term of the inverse dynamics at zero velocity and acceleration. A swinging leg
+//!    carries only its links' weights.
+//!
+//! 3. Utilisation |τ_j| / τ_max with τ_max = n K_t I_max the leg motor's joint torque at its
+//!    current limit ([`MotorParams::torque_limit`], eq. 4.5, `params/motors.yaml` via
+//!    [`GaitRobot::leg_motor`]); [`TorqueCheck`] refuses a state above u τ_max. The planner
+//!    records the utilisation of every segment but does not refuse on it: by this model the
+//!    h_t plan the sim walks needs 1.23 τ_max (see `params/gait.yaml`).
+
+use nalgebra::{DMatrix, DVector, Point3, Vector3};
+
+use crate::motor::MotorParams;
+
+use super::leg::LegFrames;
+use super::robot::{BodyPose, GaitRobot};
+use super::terrain::Step;
+
+/// Joint names of a leg, in [`super::leg::LegAngles`] order.
+pub const JOINT_NAMES: [&str; 4] = ["abduction", "flexion", "knee", "ankle"];
+
+/// Why a stance's static load cannot be computed or held.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StaticsError {
+    #[error("the {n} support contacts do not hold the robot statically (fewer than 3, or all on one line)")]
+    Degenerate { n: usize },
+    #[error("{0} is not finite")]
+    NotFinite(&'static str),
+    #[error("{leg} {joint} would need {torque_nm:.2} N m to hold the stance, above {limit_nm:.2} N m ({utilisation} x the motor's {motor_nm:.2} N m)")]
+    TorqueExceeded { leg: crate::model::Leg, joint: &'static str, torque_nm: f64, limit_nm: f64, utilisation: f64, motor_nm: f64 },
+}
+
+/// Contact forces [N] (world x, y, z per contact) holding weight `weight_n` [N] acting
+/// downwards through `com` [m], at contacts `points` [m], that minimise |τ₀ + G f|²
+/// (`g`: m × 3n, columns contact by contact x, y, z; `tau0`: m) with every vertical
+/// component f_z ≥ 0 (module doc, step 1). G = I, τ₀ = 0: the minimum-norm split.
+///
+/// The equality-constrained least squares is solved through its KKT system by SVD; a
+/// contact whose vertical force comes out negative (pull) is dropped, the most negative
+/// first, and the rest solved again (active set without re-entry).
+pub fn distribute(points: &[[f64; 3]], com: [f64; 3], weight_n: f64, g: &DMatrix<f64>, tau0: &DVector<f64>) -> Result<Vec<[f64; 3]>, StaticsError> {
+    if !(weight_n.is_finite() && com.iter().all(|v| v.is_finite())) {
+        return Err(StaticsError::NotFinite("the weight or the centre of mass"));
+    }
+    if points.iter().flatten().any(|v| !v.is_finite()) || g.iter().chain(tau0.iter()).any(|v| !v.is_finite()) {
+        return Err(StaticsError::NotFinite("a contact point or lever arm"));
+    }
+    let n = points.len();
+    let mut active: Vec<usize> = (0..n).collect();
+    let tol = 1e-9 * weight_n.abs().max(1.0);
+    loop {
+        let m = active.len();
+        if m < 3 {
+            return Err(StaticsError::Degenerate { n });
+        }
+        let u = 3 * m;
+        // KKT: [GᵀG Aᵀ; A 0] [f; λ] = [−Gᵀ τ₀; b]; A: Σ F = (0, 0, W), Σ (p − c) × F = 0.
+        let ga = DMatrix::from_fn(g.nrows(), u, |r, c| g[(r, 3 * active[c / 3] + c % 3)]);
+        let gtg = ga.transpose() * &ga;
+        let gtt = ga.transpose() * tau0;
+        let mut kkt = DMatrix::zeros(u + 6, u + 6);
+        let mut rhs = DVector::zeros(u + 6);
+        kkt.view_mut((0, 0), (u, u)).copy_from(&gtg);
+        for (c, &k) in active.iter().enumerate() {
+            let r = Vector3::new(points[k][0] - com[0], points[k][1] - com[1], points[k][2] - com[2]);
+            for d in 0..3 {
+                let mut e = Vector3::zeros();
+                e[d] = 1.0;
+                let mom = r.cross(&e);
+                let col = [e.x, e.y, e.z, mom.x, mom.y, mom.z];
+                for (row, v) in col.iter().enumerate() {
+                    kkt[(u + row, 3 * c + d)] = *v;
+                    kkt[(3 * c + d, u + row)] = *v;
+                }
+                rhs[3 * c + d] = -gtt[3 * c + d];
+            }
+        }
+        rhs[u + 2] = weight_n;
+        let scale = kkt.amax().max(1.0);
+        let x = kkt.clone().svd(true, true).solve(&rhs, 1e-12 * scale).map_err(|_| StaticsError::Degenerate { n })?;
+        // Equilibrium must hold (collinear contacts leave A rank-deficient).
+        let resid = (&kkt * &x - &rhs).rows(u, 6).amax();
+        if !(resid <= tol) {
+            return Err(StaticsError::Degenerate { n });
+        }
+        let (worst, fmin) = (0..m).map(|c| (c, x[3 * c + 2])).min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        if fmin >= -tol {
+            let mut f = vec![[0.0; 3]; n];
+            for (c, &k) in active.iter().enumerate() {
+                f[k] = [x[3 * c], x[3 * c + 1], x[3 * c + 2].max(0.0)];
+            }
+            return Ok(f);
+        }
+        active.remove(worst);
+    }
+}
+
+/// The minimum-norm split ([`distribute`] with G = I, τ₀ = 0).
+pub fn min_norm_forces(points: &[[f64; 3]], com: [f64; 3], weight_n: f64) -> Result<Vec<[f64; 3]>, StaticsError> {
+    let n = 3 * points.len();
+    distribute(points, com, weight_n, &DMatrix::identity(n, n), &DVector::zeros(n))
+}
+
+/// One standing contact and the vertical force it carries.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactForce {
+    /// Leg index ([`crate::model::Leg::ALL`] order).
+    pub leg: usize,
+    /// Contact point in the world [m].
+    pub point: Point3<f64>,
+    /// Ground reaction in the world [N]; its z component ≥ 0 (pushing up).
+    pub force: Vector3<f64>,
+}
+
+/// The static load of a state: contact forces and every joint's holding torque.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticLoad {
+    pub contacts: Vec<ContactForce>,
+    /// τ [N m] of abduction, flexion, knee, ankle of FL, FR, RL, RR.
+    pub torques: [[f64; 4]; 4],
+}
+
+/// Static load of the robot at body pose `body` with leg frames `frames`, legs `stance`
+/// standing on `step`, gravity `g` [m/s^2] along world −z.
+pub fn static_load(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step, g: f64) -> Result<StaticLoad, StaticsError> {
+    let found = robot.contacts(body, frames, stance, step);
+    let com = robot.center_of_mass(body, frames);
+    let pts: Vec<[f64; 3]> = found.iter().map(|(_, p)| [p.x, p.y, p.z]).collect();
+    // τ₀: the links' weights alone; column k of G: the torques of a unit force at contact k.
+    let tau0 = leg_torques(robot, body, frames, &[], g);
+    let tau0 = DVector::from_iterator(16, tau0.iter().flatten().copied());
+    let mut gm = DMatrix::zeros(16, 3 * found.len());
+    for (k, &(leg, point)) in found.iter().enumerate() {
+        for d in 0..3 {
+            let mut force = Vector3::zeros();
+            force[d] = 1.0;
+            let unit = leg_torques(robot, body, frames, &[ContactForce { leg, point, force }], 0.0);
+            for (r, v) in unit.iter().flatten().enumerate() {
+                gm[(r, 3 * k + d)] = *v;
+            }
+        }
+    }
+    let f = distribute(&pts, [com.x, com.y, com.z], robot.total_mass() * g, &gm, &tau0)?;
+    let contacts: Vec<ContactForce> =
+        found.iter().zip(&f).map(|(&(leg, point), f)| ContactForce { leg, point, force: Vector3::new(f[0], f[1], f[2]) }).collect();
+    let torques = leg_torques(robot, body, frames, &contacts, g);
+    Ok(StaticLoad { contacts, torques })
+}
+
+/// Joint torques [N m] holding every leg against its contact forces and link weights
+/// (module doc, step 2).
+pub fn leg_torques(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], contacts: &[ContactForce], g: f64) -> [[f64; 4]; 4] {
+    let t = body.isometry();
+    let down = Vector3::new(0.0, 0.0, -g);
+    let mut out = [[0.0; 4]; 4];
+    for (i, leg) in robot.legs.iter().enumerate() {
+        let links = &leg.chain().links;
+        for j in 0..4 {
+            let frame = t * frames[i].links[j];
+            let o = frame * Point3::origin();
+            let a = frame.rotation * links[j].axis.into_inner();
+            let mut moment = Vector3::zeros();
+            for c in contacts.iter().filter(|c| c.leg == i) {
+                moment += (c.point - o).cross(&c.force);
+            }
+            for (k, link) in links.iter().enumerate().skip(j) {
+                let ck = t * frames[i].links[k] * Point3::from(link.com);
+                moment += (ck - o).cross(&(link.mass * down));
+            }
+            out[i][j] = -a.dot(&moment);
+        }
+    }
+    out
+}
+
+/// Largest |τ_j| / τ_max of a state over every joint of the four legs [-]: the static load
+/// ([`static_load`]) against the leg motor's torque at its current limit.
+pub fn utilisation(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step, g: f64) -> Result<f64, StaticsError> {
+    let load = static_load(robot, body, frames, stance, step, g)?;
+    let limit = robot.leg_motor.torque_limit();
+    let mut worst: f64 = 0.0;
+    for v in load.torques.iter().flatten() {
+        if !v.is_finite() {
+            return Err(StaticsError::NotFinite("a joint torque"));
+        }
+        worst = worst.max(v.abs() / limit);
+    }
+    Ok(worst)
+}
+
+/// The torque check of the planner: motor limit times the allowed utilisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueCheck {
+    /// Leg motor's joint torque at its current limit [N m].
+    pub motor_limit_nm: f64,
+    /// Fraction of it a planned stance may use [-].
+    pub utilisation: f64,
+    /// Gravity [m/s^2].
+    pub gravity_m_per_s2: f64,
+}
+
+impl TorqueCheck {
+    pub fn new(motor: &MotorParams, utilisation: f64, gravity_m_per_s2: f64) -> Self {
+        TorqueCheck { motor_limit_nm: motor.torque_limit(), utilisation, gravity_m_per_s2 }
+    }
+
+    /// Largest |τ| / τ_max of the state [-], or the first joint above u τ_max.
+    pub fn check(&self, robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step) -> Result<f64, StaticsError> {
+        let load = static_load(robot, body, frames, stance, step, self.gravity_m_per_s2)?;
+        let limit = self.utilisation * self.motor_limit_nm;
+        let mut worst: f64 = 0.0;
+        for (i, tau) in load.torques.iter().enumerate() {
+            for (j, &v) in tau.iter().enumerate() {
+                if !v.is_finite() {
+                    return Err(StaticsError::NotFinite("a joint torque"));
+                }
+                if v.abs() > limit {
+                    return Err(StaticsError::TorqueExceeded {
+                        leg: robot.legs[i].leg,
+                        joint: JOINT_NAMES[j],
+                        torque_nm: v.abs(),
+                        limit_nm: limit,
+                        utilisation: self.utilisation,
+                        motor_nm: self.motor_limit_nm,
+                    });
+                }
+                worst = worst.max(v.abs() / self.motor_limit_nm);
+            }
+        }
+        Ok(worst)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn symmetric_four_contacts_share_the_weight_equally() {
+        let f = min_norm_forces(&[[0.5, 0.3, 0.0], [0.5, -0.3, 0.0], [-0.5, 0.3, 0.0], [-0.5, -0.3, 0.0]], [0.0, 0.0, 0.0], 400.0).unwrap();
+        for v in &f {
+            assert!((v[2] - 100.0).abs() < 1e-9 && v[0].abs() < 1e-9 && v[1].abs() < 1e-9, "{f:?}");
+        }
+    }
+
+    #[test]
+    fn three_contacts_give_the_lever_rule() {
+        // Contacts (0,0), (1,0), (0,1); the weight at (0.2, 0.3): f1 = W x, f2 = W y,
+        // f0 = W (1 − x − y) (barycentric coordinates).
+        // Centre of mass in the contacts' plane: the horizontal forces are not needed and the
+        // minimum-norm split has none.
+        let f = min_norm_forces(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [0.2, 0.3, 0.0], 10.0).unwrap();
+        assert!((f[0][2] - 5.0).abs() < 1e-9 && (f[1][2] - 2.0).abs() < 1e-9 && (f[2][2] - 3.0).abs() < 1e-9, "{f:?}");
+    }
+
+    #[test]
+    fn collinear_contacts_are_refused() {
+        // Centre of mass off the contacts' line: no equilibrium.
+        let e = min_norm_forces(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]], [0.5, 0.1, 0.2], 10.0).unwrap_err();
+        assert_eq!(e, StaticsError::Degenerate { n: 3 });
+        assert!(min_norm_forces(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [0.5, 0.0, 0.0], 10.0).is_err());
+        assert!(min_norm_forces(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, f64::NAN, 0.0]], [0.5, 0.0, 0.0], 10.0).is_err());
+    }
+
+    fn robot() -> GaitRobot {
+        GaitRobot::load_default().unwrap()
+    }
+
+    /// Forces sum to m g and balance the moments about the centre of mass, for the home
+    /// stance (eight contacts) and a three-leg stance.
+    #[test]
+    fn forces_balance_the_weight_in_real_stances() {
+        let r = robot();
+        let g = 9.81;
+        let step = Step::new(0.1, 100.0).unwrap();
+        let mut s = r.home_state(0.0);
+        for stance in [[true; 4], [true, true, true, false]] {
+            let frames = r.frames(&s.q);
+            let load = static_load(&r, &s.body, &frames, &stance, &step, g).unwrap();
+            let c = r.center_of_mass(&s.body, &frames);
+            let sum: Vector3<f64> = load.contacts.iter().map(|c| c.force).sum();
+            let w = r.total_mass() * g;
+            assert!((sum - Vector3::new(0.0, 0.0, w)).norm() < 1e-9 * w, "sum {sum}");
+            let m: Vector3<f64> = load.contacts.iter().map(|k| (k.point - c).cross(&k.force)).sum();
+            assert!(m.norm() < 1e-9 * w, "moment {m}");
+            assert!(load.contacts.iter().all(|k| k.force.z >= 0.0));
+            assert!(load.contacts.iter().all(|k| stance[k.leg]));
+        }
+    }
+
+    /// Second method: virtual work. With V(q) the links' potential energy and F the contact
+    /// force at p(q), the holding torque is τ = ∂V/∂q − Jᵀ F, J = ∂p/∂q by central
+    /// differences of the leg's forward kinematics.
+    #[test]
+    fn torques_match_virtual_work() {
+        let r = robot();
+        let g = 9.81;
+        let mut s = r.home_state(0.0);
+        s.q[0] = [0.2, -0.5, 1.0, -1.2];
+        s.body.pitch = 0.1;
+        let leg = 0;
+        let t = s.body.isometry();
+        let w = &r.legs[leg];
+        let f = 57.0;
+        let p_of = |q: &[f64; 4]| t * w.frames(q).tip;
+        let v_of = |q: &[f64; 4]| {
+            let fr = w.frames(q);
+            w.chain().links.iter().enumerate().map(|(k, l)| l.mass * g * (t * fr.links[k] * Point3::from(l.com)).z).sum::<f64>()
+        };
+        let frames = r.frames(&s.q);
+        let force = Vector3::new(11.0, -7.0, f);
+        let contacts = [ContactForce { leg, point: p_of(&s.q[leg]), force }];
+        let tau = leg_torques(&r, &s.body, &frames, &contacts, g)[leg];
+        let h = 1e-6;
+        for j in 0..4 {
+            let (mut qp, mut qm) = (s.q[leg], s.q[leg]);
+            qp[j] += h;
+            qm[j] -= h;
+            let dv = (v_of(&qp) - v_of(&qm)) / (2.0 * h);
+            let dp = (p_of(&qp) - p_of(&qm)) / (2.0 * h);
+            let expected = dv - dp.dot(&force);
+            assert!((tau[j] - expected).abs() < 1e-6, "joint {j}: {} vs {expected}", tau[j]);
+        }
+    }
+
+    /// Closed form of a planar leg: abduction 0, body level, the flexion, knee and ankle axes
+    /// horizontal and parallel. A vertical force f at the tip and no weights: the knee holds
+    /// f times the horizontal distance from the knee axis to the tip, the ankle f times the
+    /// track's horizontal length.
+    #[test]
+    fn planar_leg_knee_torque_is_force_times_lever_arm() {
+        let r = robot();
+        let s = r.home_state(0.0);
+        let frames = r.frames(&s.q);
+        let t = s.body.isometry();
+        let leg = 0;
+        let tip = t * frames[leg].tip;
+        let contacts = [ContactForce { leg, point: tip, force: Vector3::new(0.0, 0.0, 80.0) }];
+        let tau = leg_torques(&r, &s.body, &frames, &contacts, 0.0)[leg];
+        let knee = t * frames[leg].knee();
+        let ankle = t * (frames[leg].links[3] * Point3::origin());
+        assert!((tau[2].abs() - 80.0 * (tip.x - knee.x).abs()).abs() < 1e-9, "knee {} vs {}", tau[2], 80.0 * (tip.x - knee.x).abs());
+        assert!((tau[3].abs() - 80.0 * (tip.x - ankle.x).abs()).abs() < 1e-9);
+        // The abduction axis (body x) passes at the tip's lateral offset: f times that.
+        let shoulder = t * (frames[leg].links[0] * Point3::origin());
+        assert!((tau[0].abs() - 80.0 * (tip.y - shoulder.y).abs()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_stance_above_the_limit_is_refused_with_leg_and_joint() {
+        let r = robot();
+        let step = Step::new(0.1, 100.0).unwrap();
+        let s = r.home_state(0.0);
+        let frames = r.frames(&s.q);
+        let ok = TorqueCheck::new(&r.leg_motor, 0.8, 9.81);
+        let u = ok.check(&r, &s.body, &frames, &s.stance, &step).unwrap();
+        assert!(u > 0.0 && u < 0.8);
+        let weak = TorqueCheck { motor_limit_nm: ok.motor_limit_nm * u / 0.8 * 0.99, ..ok };
+        let e = weak.check(&r, &s.body, &frames, &s.stance, &step).unwrap_err();
+        assert!(matches!(e, StaticsError::TorqueExceeded { .. }), "{e}");
+        assert!(e.to_string().contains("N m"), "{e}");
+    }
+}
