@@ -308,7 +308,7 @@ mod tests {
         let r = robot();
         let g = 9.81;
         let step = Step::new(0.1, 100.0).unwrap();
-        let mut s = r.home_state(0.0);
+        let s = r.home_state(0.0);
         for stance in [[true; 4], [true, true, true, false]] {
             let frames = r.frames(&s.q);
             let load = static_load(&r, &s.body, &frames, &stance, &step, g).unwrap();
