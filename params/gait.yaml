@@ -136,8 +136,7 @@
       # fraction of the leg motor's torque at its current limit (params/motors.yaml
       # motor.leg, 21.2 N m). Measured, not enforced: the h_t plan, which the sim walks,
       # needs 1.23 x that limit by this model (phase 2e), so a limit would refuse h_t.
-      # Standard gravity [m/s^2], as params/sim.yaml's (the loads of the torque check).
-      gravity_m_per_s2: 9.81
+      # Its gravity is the sim's (params/sim.yaml sim.gravity_m_s2).
       # Gap [m] between the front track tips' rollers and the riser when the whole-body
       # gait starts (thesis Fig. 8-3: "starts right in the front of the negotiating step").
       # Used by `cricket calibrate` to place the robot; the gait node uses the measured gap.

@@ -363,6 +363,28 @@ mod tests {
         assert!(matches!(e, GaitError::BadStart(_)), "{e}");
     }
 
+    /// The stability margin of a plan sample by a second method: the URDF model's whole-tree
+    /// centre of mass and `crate::stability` over the standing legs' end rollers that touch
+    /// the terrain [m].
+    fn second_method_margin(model: &RobotModel, robot: &GaitRobot, s: &crate::gait::plan::GaitSample, step: &Step) -> f64 {
+        let mut q = model.home_pose();
+        for (i, leg) in crate::model::Leg::ALL.iter().enumerate() {
+            for (k, j) in LegJoint::DH.iter().enumerate() {
+                q[model.movable_position(&leg.joint_name(*j)).unwrap()] = s.q[i][k];
+            }
+        }
+        let contacts: Vec<_> = (0..4)
+            .filter(|&i| s.stance[i])
+            .flat_map(|i| {
+                let f = robot.legs[i].frames(&s.q[i]);
+                let iso = s.body.isometry();
+                [iso * f.tip, iso * f.ankle()]
+            })
+            .filter(|p| (step.distance(p.x, p.z) - robot.roller_radius_m).abs() < 1e-3)
+            .collect();
+        crate::stability::robot_stability_margin(model, &q, &s.body.isometry(), &contacts).unwrap()
+    }
+
     #[test]
     fn planned_moves_keep_feet_fixed_margin_safe_and_are_deterministic() {
         let (robot, params) = setup();
@@ -380,22 +402,7 @@ mod tests {
             let s = plan.sample(&robot, t).unwrap();
             let state = GaitState { body: s.body, q: s.q, stance: s.stance, level: [true; 4] };
             let tips = robot.tips_world(&state);
-            let mut q = model.home_pose();
-            for (i, leg) in crate::model::Leg::ALL.iter().enumerate() {
-                for (k, j) in LegJoint::DH.iter().enumerate() {
-                    q[model.movable_position(&leg.joint_name(*j)).unwrap()] = s.q[i][k];
-                }
-            }
-            let contacts: Vec<_> = (0..4)
-                .filter(|&i| s.stance[i])
-                .flat_map(|i| {
-                    let f = robot.legs[i].frames(&s.q[i]);
-                    let iso = s.body.isometry();
-                    [iso * f.tip, iso * f.ankle()]
-                })
-                .filter(|p| (step.distance(p.x, p.z) - robot.roller_radius_m).abs() < 1e-3)
-                .collect();
-            let m = crate::stability::robot_stability_margin(&model, &q, &s.body.isometry(), &contacts).unwrap();
+            let m = second_method_margin(&model, &robot, &s, &step);
             assert!(m >= params.safety_margin_m - 1e-6, "t {t}: margin {m}");
             // Standing feet do not move (the body moves as a parallel manipulator), and the
             // legs that already swung stand where they landed.
@@ -533,22 +540,7 @@ mod tests {
         let mut t = t3;
         while t <= plan.duration_s {
             let s = plan.sample(&robot, t).unwrap();
-            let mut q = model.home_pose();
-            for (i, leg) in crate::model::Leg::ALL.iter().enumerate() {
-                for (k, j) in LegJoint::DH.iter().enumerate() {
-                    q[model.movable_position(&leg.joint_name(*j)).unwrap()] = s.q[i][k];
-                }
-            }
-            let contacts: Vec<_> = (0..4)
-                .filter(|&i| s.stance[i])
-                .flat_map(|i| {
-                    let f = robot.legs[i].frames(&s.q[i]);
-                    let iso = s.body.isometry();
-                    [iso * f.tip, iso * f.ankle()]
-                })
-                .filter(|p| (step.distance(p.x, p.z) - r).abs() < 1e-3)
-                .collect();
-            let m = crate::stability::robot_stability_margin(&model, &q, &s.body.isometry(), &contacts).unwrap();
+            let m = second_method_margin(&model, &robot, &s, &step);
             assert!(m >= params.safety_margin_m - 1e-6, "t {t}: margin {m}");
             t += 0.1;
         }

@@ -35,7 +35,6 @@ pub struct GaitParams {
     pub sideways_shift_min_height_m: f64,
     pub check_step_s: f64,
     pub joint_limit_guard_rad: f64,
-    pub gravity_m_per_s2: f64,
     pub start_gap_m: f64,
     pub calibration_approach_speed_m_per_s: f64,
     pub calibration_settle_s: f64,
@@ -75,7 +74,6 @@ impl GaitParams {
             ("pitch_step_rad", self.pitch_step_rad),
             ("search_step_m", self.search_step_m),
             ("check_step_s", self.check_step_s),
-            ("gravity_m_per_s2", self.gravity_m_per_s2),
             ("calibration_approach_speed_m_per_s", self.calibration_approach_speed_m_per_s),
             ("calibration_timeout_s", self.calibration_timeout_s),
         ];

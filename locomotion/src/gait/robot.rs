@@ -82,6 +82,9 @@ pub struct GaitRobot {
     /// The leg joints' motor (`motor.leg` of `params/motors.yaml`): its torque limit bounds
     /// the stances the planner accepts ([`super::statics`]).
     pub leg_motor: MotorParams,
+    /// Gravity [m/s^2]: the sim's (`sim.gravity_m_s2` of `params/sim.yaml`), the loads of
+    /// the torque check.
+    pub gravity_m_s2: f64,
 }
 
 fn urdf_collision_sizes(path: &Path, root: &str, distal: &str) -> Result<(f64, Vector3<f64>), GaitError> {
@@ -122,8 +125,14 @@ impl GaitRobot {
         let motors = crate::params::load_default("motors.yaml", "/cricket").map_err(GaitError::Param)?;
         let leg_motor: MotorParams = motors.section("motor.leg").map_err(GaitError::Param)?;
         leg_motor.validate().map_err(|e| GaitError::Geometry(format!("params/motors.yaml: {e}")))?;
+        let sim = crate::params::load_default("sim.yaml", "/cricket_sim").map_err(GaitError::Param)?;
+        let gravity_m_s2 = sim.double("sim.gravity_m_s2").map_err(GaitError::Param)?;
+        if !(gravity_m_s2.is_finite() && gravity_m_s2 > 0.0) {
+            return Err(GaitError::Geometry(format!("params/sim.yaml: sim.gravity_m_s2 must be > 0, got {gravity_m_s2}")));
+        }
         Ok(GaitRobot {
             leg_motor,
+            gravity_m_s2,
             legs,
             body_mass,
             body_com,
