@@ -52,8 +52,7 @@
       end_past_riser_m: 0.098
       # Number of other wheels pushing through the body, eq. 4.8 (quadruped) [-].
       other_wheels: 3.0
-      # Gravity g [m/s^2].
-      gravity_m_per_s2: 9.81
+      # Gravity g: params/sim.yaml sim.gravity_m_s2 (written once, for every model).
       # The study's ranges, thesis 6.1: h in [0, 0.392] m (4 r_w), desired speed 3..5 m/s.
       # Inputs outside them are rejected as errors.
       max_step_height_m: 0.392

@@ -15,7 +15,8 @@ cricket_sim:
       # currents wander 16 mA (2 % of the largest; nodes/tests/sim_physics.rs allows 1 %); two
       # keep them within 3.3 mA (0.4 %) for 7 % more time per step. Measured, not derived.
       solver_stabilization_iterations: 2
-      # Standard gravity [m/s^2].
+      # Standard gravity [m/s^2]; also the g of the chapter 4/5 models (rolling.yaml,
+      # walking.yaml) and of the gait planner's statics (locomotion::params::gravity_m_s2).
       gravity_m_s2: 9.81
       # Thesis 7.4: track-terrain friction tuned to 0.87 (a track stays still on a slope of
       # atan(0.87)). Every collider gets it with the Average rule, so every pair has 0.87.

@@ -34,5 +34,4 @@
       # Samples per trajectory segment for the energy integral (composite Simpson, even).
       # The convergence test doubles it and checks the energy moves < 0.1 %.
       samples_per_segment: 400
-      # Gravity [m/s^2].
-      gravity_m_per_s2: 9.81
+      # Gravity g: params/sim.yaml sim.gravity_m_s2 (written once, for every model).

@@ -288,6 +288,17 @@ pub fn load_default(file: &str, node_fqn: &str) -> Result<ParamSet, ParamError> 
     ParamSet::from_file(&default_params_dir().join(file), node_fqn)
 }
 
+/// Gravity g [m/s^2]: `sim.gravity_m_s2` of `params/sim.yaml`, the one place it is written;
+/// the sim, the chapter 4/5 models and the gait planner's statics all take it from there.
+pub fn gravity_m_s2() -> Result<f64, ParamError> {
+    let g = load_default("sim.yaml", "/cricket_sim")?.double("sim.gravity_m_s2")?;
+    if g > 0.0 {
+        Ok(g)
+    } else {
+        Err(ParamError::Invalid { name: "sim.gravity_m_s2".into(), message: format!("must be > 0, got {g}") })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

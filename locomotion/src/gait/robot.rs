@@ -125,11 +125,7 @@ impl GaitRobot {
         let motors = crate::params::load_default("motors.yaml", "/cricket").map_err(GaitError::Param)?;
         let leg_motor: MotorParams = motors.section("motor.leg").map_err(GaitError::Param)?;
         leg_motor.validate().map_err(|e| GaitError::Geometry(format!("params/motors.yaml: {e}")))?;
-        let sim = crate::params::load_default("sim.yaml", "/cricket_sim").map_err(GaitError::Param)?;
-        let gravity_m_s2 = sim.double("sim.gravity_m_s2").map_err(GaitError::Param)?;
-        if !(gravity_m_s2.is_finite() && gravity_m_s2 > 0.0) {
-            return Err(GaitError::Geometry(format!("params/sim.yaml: sim.gravity_m_s2 must be > 0, got {gravity_m_s2}")));
-        }
+        let gravity_m_s2 = crate::params::gravity_m_s2().map_err(GaitError::Param)?;
         Ok(GaitRobot {
             leg_motor,
             gravity_m_s2,

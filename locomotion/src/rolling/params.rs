@@ -42,7 +42,8 @@ pub struct RollingParams {
     pub end_past_riser_m: f64,
     /// Number of other wheels in eq. 4.8 [-].
     pub other_wheels: f64,
-    /// g [m/s²].
+    /// g [m/s²]: not in the file, [`crate::params::gravity_m_s2`] (set by `from_set`).
+    #[serde(skip)]
     pub gravity_m_per_s2: f64,
     /// Largest step height accepted [m].
     pub max_step_height_m: f64,
@@ -97,7 +98,8 @@ impl RollingParams {
     }
 
     pub fn from_set(set: &ParamSet) -> Result<Self, RollingError> {
-        let p: RollingParams = set.section("rolling")?;
+        let mut p: RollingParams = set.section("rolling")?;
+        p.gravity_m_per_s2 = crate::params::gravity_m_s2()?;
         p.validate()?;
         Ok(p)
     }

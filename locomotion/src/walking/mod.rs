@@ -122,7 +122,8 @@ impl WalkingModel {
 
     /// From `params/walking.yaml`, `params/walking_leg.yaml` and `params/motors.yaml`.
     pub fn load_default() -> Result<Self, WalkingError> {
-        let gait: WalkingParams = load_default("walking.yaml", "/cricket")?.section("walking")?;
+        let mut gait: WalkingParams = load_default("walking.yaml", "/cricket")?.section("walking")?;
+        gait.gravity_m_per_s2 = crate::params::gravity_m_s2()?;
         let leg = WalkingLegParams::load_default()?;
         let motors: ParamSet = load_default("motors.yaml", "/cricket")?;
         Self::new(gait, leg, motors.section("motor.leg")?)

@@ -27,7 +27,8 @@ pub struct WalkingParams {
     pub body_share_mass_kg: f64,
     /// Samples per segment for Simpson's rule (even) [-].
     pub samples_per_segment: usize,
-    /// g [m/s²].
+    /// g [m/s²]: not in the file, [`crate::params::gravity_m_s2`] (set by the loader).
+    #[serde(skip)]
     pub gravity_m_per_s2: f64,
 }
 
