@@ -395,8 +395,13 @@ def whole_body_run(tmp_path_factory):
         probe.wait_status(lambda s: s.state != GaitStatus.STATE_IDLE, timeout=20, what="the gait's first status")
         first_status_s = time.monotonic() - t_start
         ros.spin_for(RUN_S)
+        # The node answers a joint state with a target, then its status: stop feeding and let
+        # the last answers arrive, so the recording does not end between the two.
+        probe.feeding = False
+        ros.spin_for(0.3)
         run = {"alive": node.alive(), "targets": list(probe.targets), "status": list(probe.status),
                "cmd_vel": list(probe.cmd_vel), "first_status_s": first_status_s}
+        probe.feeding = True
         probe.start(command=GaitCommand.ABORT)
         probe.wait_status(lambda s: failed(s) and s.message == "aborted", timeout=5, what="the abort")
         ros.spin_for(0.3)
