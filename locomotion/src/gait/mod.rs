@@ -9,7 +9,7 @@
 //! - [`planner`]: body-first move building with validation and the body-pose search.
 //! - [`plan`]: the timed plan and its sampling (quintic swings, eq. 5.41-5.52).
 //! - [`climbing`]: the whole-body (8.2) and rear-body (8.3) sequences.
-//! - [`statics`]: contact forces and joint torques of a stance, the motor torque check.
+//! - [`statics`]: contact forces and joint torques of a stance, their use of the leg motors.
 //! - [`control`]: joint targets from a plan, and the gait state / margin measured back.
 pub mod climbing;
 pub mod control;

@@ -193,7 +193,7 @@ impl<'a> Planner<'a> {
             if let Some(v) = self.robot.terrain_violation(&pose, &frames, &self.step, p.terrain_clearance_m, 1e-3) {
                 return Err(GaitError::NoSafeMove { phase, what: format!("{description}: {v}") });
             }
-            if let Ok(u) = utilisation(self.robot, &pose, &frames, &self.state.stance, &self.step, self.robot.gravity_m_s2) {
+            if let Ok(u) = utilisation(self.robot, &pose, &frames, &self.state.stance, &self.step) {
                 max_u = max_u.max(u);
             }
             min_margin = min_margin.min(m);
@@ -348,7 +348,7 @@ impl<'a> Planner<'a> {
                 if let Some(v) = self.robot.terrain_violation(&self.state.body, &frames, &self.step, p.terrain_clearance_m, 1e-3) {
                     return Err(no(v));
                 }
-                if let Ok(u) = utilisation(self.robot, &self.state.body, &frames, &stance, &self.step, self.robot.gravity_m_s2) {
+                if let Ok(u) = utilisation(self.robot, &self.state.body, &frames, &stance, &self.step) {
                     max_u = max_u.max(u);
                 }
                 min_margin = min_margin.min(m);

@@ -39,20 +39,16 @@
 //!
 //! 3. Utilisation |τ_j| / τ_max with τ_max = n K_t I_max the leg motor's joint torque at its
 //!    current limit ([`MotorParams::torque_limit`], eq. 4.5, `params/motors.yaml` via
-//!    [`GaitRobot::leg_motor`]); [`TorqueCheck`] refuses a state above u τ_max. The planner
+//!    [`GaitRobot::leg_motor`]), gravity the robot's (`params/sim.yaml`). The planner
 //!    records the utilisation of every segment but does not refuse on it: by this model the
-//!    h_t plan the sim walks needs 1.23 τ_max (see `params/gait.yaml`).
+//!    h_t plan the sim walks needs 1.23 τ_max (see `params/gait.yaml`), so a check that
+//!    refused on it would refuse a gait the motors carry.
 
 use nalgebra::{DMatrix, DVector, Point3, Vector3};
-
-use crate::motor::MotorParams;
 
 use super::leg::LegFrames;
 use super::robot::{BodyPose, GaitRobot};
 use super::terrain::Step;
-
-/// Joint names of a leg, in [`super::leg::LegAngles`] order.
-pub const JOINT_NAMES: [&str; 4] = ["abduction", "flexion", "knee", "ankle"];
 
 /// Why a stance's static load cannot be computed or held.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -61,8 +57,6 @@ pub enum StaticsError {
     Degenerate { n: usize },
     #[error("{0} is not finite")]
     NotFinite(&'static str),
-    #[error("{leg} {joint} would need {torque_nm:.2} N m to hold the stance, above {limit_nm:.2} N m ({utilisation} x the motor's {motor_nm:.2} N m)")]
-    TorqueExceeded { leg: crate::model::Leg, joint: &'static str, torque_nm: f64, limit_nm: f64, utilisation: f64, motor_nm: f64 },
 }
 
 /// Contact forces [N] (world x, y, z per contact) holding weight `weight_n` [N] acting
@@ -209,9 +203,10 @@ pub fn leg_torques(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], 
 }
 
 /// Largest |τ_j| / τ_max of a state over every joint of the four legs [-]: the static load
-/// ([`static_load`]) against the leg motor's torque at its current limit.
-pub fn utilisation(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step, g: f64) -> Result<f64, StaticsError> {
-    let load = static_load(robot, body, frames, stance, step, g)?;
+/// ([`static_load`], under the robot's gravity) against the leg motor's torque at its
+/// current limit.
+pub fn utilisation(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step) -> Result<f64, StaticsError> {
+    let load = static_load(robot, body, frames, stance, step, robot.gravity_m_s2)?;
     let limit = robot.leg_motor.torque_limit();
     let mut worst: f64 = 0.0;
     for v in load.torques.iter().flatten() {
@@ -221,49 +216,6 @@ pub fn utilisation(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], 
         worst = worst.max(v.abs() / limit);
     }
     Ok(worst)
-}
-
-/// The torque check of the planner: motor limit times the allowed utilisation.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TorqueCheck {
-    /// Leg motor's joint torque at its current limit [N m].
-    pub motor_limit_nm: f64,
-    /// Fraction of it a planned stance may use [-].
-    pub utilisation: f64,
-    /// Gravity [m/s^2].
-    pub gravity_m_per_s2: f64,
-}
-
-impl TorqueCheck {
-    pub fn new(motor: &MotorParams, utilisation: f64, gravity_m_per_s2: f64) -> Self {
-        TorqueCheck { motor_limit_nm: motor.torque_limit(), utilisation, gravity_m_per_s2 }
-    }
-
-    /// Largest |τ| / τ_max of the state [-], or the first joint above u τ_max.
-    pub fn check(&self, robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step) -> Result<f64, StaticsError> {
-        let load = static_load(robot, body, frames, stance, step, self.gravity_m_per_s2)?;
-        let limit = self.utilisation * self.motor_limit_nm;
-        let mut worst: f64 = 0.0;
-        for (i, tau) in load.torques.iter().enumerate() {
-            for (j, &v) in tau.iter().enumerate() {
-                if !v.is_finite() {
-                    return Err(StaticsError::NotFinite("a joint torque"));
-                }
-                if v.abs() > limit {
-                    return Err(StaticsError::TorqueExceeded {
-                        leg: robot.legs[i].leg,
-                        joint: JOINT_NAMES[j],
-                        torque_nm: v.abs(),
-                        limit_nm: limit,
-                        utilisation: self.utilisation,
-                        motor_nm: self.motor_limit_nm,
-                    });
-                }
-                worst = worst.max(v.abs() / self.motor_limit_nm);
-            }
-        }
-        Ok(worst)
-    }
 }
 
 #[cfg(test)]
@@ -382,17 +334,19 @@ mod tests {
     }
 
     #[test]
-    fn a_stance_above_the_limit_is_refused_with_leg_and_joint() {
+    fn utilisation_is_the_worst_joint_over_the_motor_limit_and_linear_in_gravity() {
         let r = robot();
         let step = Step::new(0.1, 100.0).unwrap();
         let s = r.home_state(0.0);
         let frames = r.frames(&s.q);
-        let ok = TorqueCheck::new(&r.leg_motor, 0.8, 9.81);
-        let u = ok.check(&r, &s.body, &frames, &s.stance, &step).unwrap();
-        assert!(u > 0.0 && u < 0.8);
-        let weak = TorqueCheck { motor_limit_nm: ok.motor_limit_nm * u / 0.8 * 0.99, ..ok };
-        let e = weak.check(&r, &s.body, &frames, &s.stance, &step).unwrap_err();
-        assert!(matches!(e, StaticsError::TorqueExceeded { .. }), "{e}");
-        assert!(e.to_string().contains("N m"), "{e}");
+        let u = utilisation(&r, &s.body, &frames, &s.stance, &step).unwrap();
+        let load = static_load(&r, &s.body, &frames, &s.stance, &step, r.gravity_m_s2).unwrap();
+        let worst = load.torques.iter().flatten().fold(0.0f64, |m, t| m.max(t.abs()));
+        assert!(u > 0.0 && (u - worst / r.leg_motor.torque_limit()).abs() < 1e-12, "{u} vs {worst}");
+        // Contact forces and link weights both scale with g, so every torque does.
+        let mut heavy = r.clone();
+        heavy.gravity_m_s2 *= 2.0;
+        let u2 = utilisation(&heavy, &s.body, &frames, &s.stance, &step).unwrap();
+        assert!((u2 - 2.0 * u).abs() < 1e-9 * u, "{u2} vs 2 x {u}");
     }
 }
