@@ -477,10 +477,12 @@ mod tests {
     }
 
     #[test]
-    fn at_twice_track_height_phases_one_and_two_bring_the_rear_tracks_to_the_riser() {
-        // 2 h_t: the full rear stride leaves no safe pose for the RR lift of 2a (the support
-        // diagonal RL-FR is too far forward); the halved stride does. Phase 3 is checked in
-        // `at_twice_track_height_tilted_rear_steps_bring_all_four_tracks_onto_the_top`.
+    fn at_twice_track_height_the_rear_tracks_reach_the_riser_then_step_tilted_onto_the_top() {
+        // 2 h_t, phases 1 and 2: the full rear stride leaves no safe pose for the RR lift of
+        // 2a (the support diagonal RL-FR is too far forward); the halved stride does.
+        // Then phase 3 as `phase_three` plans it once the level lifts have found no safe move
+        // (that search is left out here for the test's time; `explore_heights` runs the
+        // whole gait): the tilted steps, then the rear lifts landing level, then the settle.
         let (robot, params) = setup();
         let step = Step::new(0.196, 1.0).unwrap();
         let start = whole_body_start(&robot, &params, 1.0);
@@ -499,24 +501,11 @@ mod tests {
             assert!((tips[i].z - r).abs() < 1e-6);
             assert!(a.x <= limit + 1e-9 && a.x > limit - 0.1 * params.rear_stride_m, "leg {i} ankle at {}", a.x);
         }
-        let plan = pl.into_plan(GaitKind::WholeBody, 0.0);
-        assert!(plan.min_margin_m >= params.safety_margin_m);
-        assert!(plan.segments.iter().any(|s| s.phase == "2a"));
-    }
+        assert!(pl.segments.iter().any(|s| s.phase == "2a"));
+        assert!(pl.segments.iter().all(|s| s.min_margin_m >= params.safety_margin_m));
 
-    #[test]
-    fn at_twice_track_height_tilted_rear_steps_bring_all_four_tracks_onto_the_top() {
-        // 2 h_t phase 3 as `phase_three` plans it once the level lifts have found no safe move
-        // (that search is left out here for the test's time; `explore_heights` runs the
-        // whole gait): the tilted steps, then the rear lifts landing level, then the settle.
-        let (robot, params) = setup();
-        let step = Step::new(0.196, 1.0).unwrap();
-        let start = whole_body_start(&robot, &params, 1.0);
-        let mut pl = Planner::new(&robot, &params, step, start);
-        phases_one_two(&mut pl).unwrap();
         let n12 = pl.segments.len();
         tilted_rear_steps(&mut pl).unwrap();
-        let r = robot.roller_radius_m;
         let len = rear_track_len(&robot);
         // Both rear tracks stand on their tip rollers on the ground, tilted by rear_tilt_rad
         // (ankle end up), the ankle roller clear of the riser, the ankle held.

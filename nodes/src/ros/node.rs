@@ -83,9 +83,13 @@ pub fn parse_discovery_range(range: Option<&str>, localhost_only: Option<&str>) 
 /// The DDS context of this process: the domain of `ROS_DOMAIN_ID`, discovery as far as
 /// `ROS_AUTOMATIC_DISCOVERY_RANGE` says. Every node and `cricket bag` joins DDS through it.
 pub fn context_from_env() -> Result<Context, RosError> {
-    let domain = domain_id_from_env()?;
+    context_for(domain_id_from_env()?, discovery_range_from_env()?)
+}
+
+/// The DDS context on `domain` with discovery over `range`.
+pub fn context_for(domain: u16, range: DiscoveryRange) -> Result<Context, RosError> {
     let mut builder = ros2_client::dds::rustdds::DomainParticipantBuilder::new(domain);
-    if discovery_range_from_env()? == DiscoveryRange::Localhost {
+    if range == DiscoveryRange::Localhost {
         builder = builder.with_only_networks([std::net::Ipv4Addr::LOCALHOST]);
     }
     let participant = builder.build().map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))?;
@@ -151,8 +155,8 @@ impl RosNode {
             );
         }
         let (params, unknown) = Params::declare(&given, decls)?;
-        let domain = domain_id_from_env()?;
-        let context = context_from_env()?;
+        let (domain, range) = (domain_id_from_env()?, discovery_range_from_env()?);
+        let context = context_for(domain, range)?;
 
         let mut options = NodeOptions::new().enable_rosout(true);
         for d in params.decls() {
@@ -224,10 +228,9 @@ impl RosNode {
                 unknown.join(", ")
             ));
         }
-        let localhost = discovery_range_from_env()? == DiscoveryRange::Localhost;
         me.log.info(&format!(
             "started on domain {domain}{}{}",
-            if localhost { " (localhost only)" } else { "" },
+            if range == DiscoveryRange::Localhost { " (localhost only)" } else { "" },
             if use_sim_time { ", following /clock" } else { "" }
         ));
         Ok(me)
