@@ -110,18 +110,50 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
     check_height(robot, &step)?;
     check_start(robot, &start, &step, false)?;
     let mut pl = Planner::new(robot, params, step, start);
-    phases_one_two(&mut pl)?;
+    let last_rear_pair_s = phases_one_two(&mut pl)?;
     let rear_start_s = pl.t;
-    let rear_state = pl.state;
     phase_three(&mut pl)?;
-    Ok(finish(pl, GaitKind::WholeBody, rear_start_s, rear_state))
+    let mut plan = pl.into_plan(GaitKind::WholeBody, rear_start_s);
+    plan.replan_at_s = last_rear_pair_s;
+    Ok(plan)
 }
 
-/// Phases 1 (front legs up) and 2 (moving forward) of 8.2.
-fn phases_one_two(pl: &mut Planner) -> Result<(), GaitError> {
+/// The rest of a whole-body gait (8.2) from `start`, a state measured where a plan had
+/// reached a phase 2 rear pair (front tips on the step top, rear tips on the ground before
+/// the riser): phase 2 on from its sub-phase `label` ("2a" .. "2e"), then phase 3. The
+/// strides are measured from where the tips are, so the rear tracks stop at the distance
+/// from the riser the gait needs whatever the robot slid on the way (see
+/// [`Plan::replan_at_s`]).
+pub fn plan_whole_body_rest(robot: &GaitRobot, params: &GaitParams, start: GaitState, step: Step, label: &str) -> Result<Plan, GaitError> {
+    check_height(robot, &step)?;
+    check_start(robot, &start, &step, true)?;
+    let i = PHASE_TWO_LABELS
+        .iter()
+        .position(|l| *l == label)
+        .ok_or_else(|| GaitError::BadStart(format!("phase {label} is not a phase 2 sub-phase")))?;
+    // The rest starts with a rear pair: the first even move with that label.
+    let first = if i % 2 == 0 { i } else { i + 5 };
+    let mut pl = Planner::new(robot, params, step, start);
+    phase_two(&mut pl, first)?;
+    let rear_start_s = pl.t;
+    phase_three(&mut pl)?;
+    Ok(pl.into_plan(GaitKind::WholeBody, rear_start_s))
+}
+
+/// The sub-phases of phase 2 in their order (thesis 8.2, Fig. 8-7 to 8-11).
+const PHASE_TWO_LABELS: [&str; 5] = ["2a", "2b", "2c", "2d", "2e"];
+
+/// Phases 1 (front legs up) and 2 (moving forward) of 8.2; the start time of phase 2's
+/// last rear pair (None if phase 2 moved no rear leg).
+fn phases_one_two(pl: &mut Planner) -> Result<Option<f64>, GaitError> {
+    phase_one(pl)?;
+    phase_two(pl, 0)
+}
+
+/// Phase 1 of 8.2: front legs up.
+fn phase_one(pl: &mut Planner) -> Result<(), GaitError> {
     let (robot, params, step) = (pl.robot, pl.params, pl.step);
     let r = robot.roller_radius_m;
-    let (sf, sr) = (params.front_stride_m, params.rear_stride_m);
     let up_front = |pl: &Planner, leg: usize| {
         let p = robot.tips_world(&pl.state)[leg];
         Point3::new(step.riser_x_m + params.front_landing_past_riser_m, p.y, step.height_m + r)
@@ -137,13 +169,23 @@ fn phases_one_two(pl: &mut Planner) -> Result<(), GaitError> {
             pl.body_then_swing(phase, leg, t, false)?;
         }
     }
+    Ok(())
+}
+
+/// Phase 2 of 8.2 from move `first` (0 = 2a; move k is a rear pair for even k, a front pair
+/// for odd k, labelled `PHASE_TWO_LABELS[k % 5]`); returns the start time of its last rear
+/// pair.
+fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
+    let (robot, params, step) = (pl.robot, pl.params, pl.step);
+    let r = robot.roller_radius_m;
+    let (sf, sr) = (params.front_stride_m, params.rear_stride_m);
     // Phase 2: moving forward, rear and front pairs in turn (2a rear, 2b front, 2c rear,
     // 2d front, 2e rear). The thesis's five sub-phases are one pass; the pattern repeats
     // (labels cycling) while the rear tips are still more than a rear stride short of the
     // riser, since this URDF's rear legs cannot reach as far as the thesis's. A front move is
     // skipped when it would spread the tips further apart than in the home pose plus
     // `extra_spread_m`.
-    let labels = ["2a", "2b", "2c", "2d", "2e"];
+    let labels = PHASE_TWO_LABELS;
     let home_spread = {
         let h = robot.home_state(0.0);
         let t = robot.tips_world(&h);
@@ -156,7 +198,8 @@ fn phases_one_two(pl: &mut Planner) -> Result<(), GaitError> {
         (f.tip - f.ankle()).norm()
     };
     let rear_limit = step.riser_x_m - r - params.terrain_clearance_m - track_len;
-    let mut k = 0;
+    let mut k = first;
+    let mut last_rear_pair_s = None;
     loop {
         let phase = labels[k % 5];
         let tips = robot.tips_world(&pl.state);
@@ -187,6 +230,7 @@ fn phases_one_two(pl: &mut Planner) -> Result<(), GaitError> {
                 pl.segments.truncate(saved.2);
                 pair(pl, 0.5 * dx)?;
             }
+            last_rear_pair_s = Some(saved.1);
         } else {
             for leg in [FR, FL] {
                 let now = robot.tips_world(&pl.state);
@@ -199,11 +243,11 @@ fn phases_one_two(pl: &mut Planner) -> Result<(), GaitError> {
             }
         }
         k += 1;
-        if k > 40 {
+        if k > first + 40 {
             return Err(GaitError::NoSafeMove { phase, what: "phase 2 does not bring the rear tips to the riser".into() });
         }
     }
-    Ok(())
+    Ok(last_rear_pair_s)
 }
 
 /// Phase 3 of 8.2: rear legs up, sideways body shift allowed for high steps. The level lifts

@@ -11,6 +11,8 @@
 //! - [`climbing`]: the whole-body (8.2) and rear-body (8.3) sequences.
 //! - [`statics`]: contact forces and joint torques of a stance, their use of the leg motors.
 //! - [`control`]: joint targets from a plan, and the gait state / margin measured back.
+//! - [`walk`]: walking a plan with its one closed-loop point (the rest re-planned from the
+//!   measured state before phase 2's last rear pair).
 pub mod climbing;
 pub mod control;
 pub mod leg;
@@ -20,12 +22,14 @@ pub mod planner;
 pub mod robot;
 pub mod statics;
 pub mod terrain;
+pub mod walk;
 
-pub use climbing::{plan_rear_body, plan_whole_body, rear_body_start, whole_body_start};
+pub use climbing::{plan_rear_body, plan_whole_body, plan_whole_body_rest, rear_body_start, whole_body_start};
 pub use params::GaitParams;
 pub use plan::{GaitKind, GaitSample, Plan};
 pub use robot::{BodyPose, GaitRobot, GaitState};
 pub use terrain::Step;
+pub use walk::Walk;
 
 use crate::model::{Leg, ModelError};
 use crate::params::ParamError;

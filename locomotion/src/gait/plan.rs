@@ -87,6 +87,13 @@ pub struct Plan {
     /// Time the rear legs start to negotiate the step (start of phase 3) [s]; the
     /// rear-body energy window (thesis 9.1) starts here.
     pub rear_start_s: f64,
+    /// Whole-body gait: where the rest is planned again from the measured state [s], the
+    /// start of phase 2's last rear pair (see [`super::Walk`]). Walked open loop, the
+    /// robot slides a few millimetres on its tracks over the minutes of phases 1 and 2
+    /// (2 h_t from the state after a long push: 7.6 mm forward by phase 3), and the rear
+    /// tracks, whose ankle rollers stop `terrain_clearance_m` short of the riser, then rub
+    /// up the riser and catch its edge in phase 3.
+    pub replan_at_s: Option<f64>,
 }
 
 /// s(τ), s'(τ), s''(τ) of the rest-to-rest quintic time law.

@@ -17,7 +17,11 @@
 //! On START the whole gait is planned from the measured state before anything moves
 //! (`locomotion::gait`): a plan that cannot be made (step too high for the legs, no body
 //! pose keeping the safety margin, bad start) is reported FAILED with the reason and the
-//! robot does not move. A measured margin below zero while walking stops the gait (FAILED).
+//! robot does not move. A whole-body gait is walked as a `locomotion::gait::Walk`: at the
+//! start of phase 2's last rear pair it holds and its rest is planned again from the
+//! measured state (the robot slides a few mm on its tracks while walking), as in
+//! `cricket calibrate`; a rest that cannot be planned stops the gait (FAILED). A measured
+//! margin below zero while walking stops the gait (FAILED).
 //! Planning (seconds) runs beside the node's loop, so an ABORT (FAILED "aborted", the plan
 //! is dropped), a new START or SIGTERM is heard while it plans.
 //!
@@ -50,7 +54,7 @@ use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::gait::control::{self, Measured};
-use locomotion::gait::{GaitError, GaitKind, GaitParams, GaitRobot, Plan, Step, plan_rear_body, plan_whole_body};
+use locomotion::gait::{GaitError, GaitKind, GaitParams, GaitRobot, Plan, Step, Walk, plan_rear_body, plan_whole_body};
 use locomotion::params::ParamValue;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 
@@ -59,7 +63,7 @@ fn main() -> std::process::ExitCode {
 }
 
 struct Running {
-    plan: Plan,
+    walk: Walk,
     t0: f64,
     min_margin: f64,
     /// Lockstep: joint states stamped before this are not answered [s].
@@ -73,6 +77,9 @@ struct Planning {
     /// The START's time [s] and stamp (lockstep: its header; real time: when it came).
     t_c: f64,
     stamp_c: Time,
+    /// The rest of the running walk (planned at its re-plan point), not a new gait; in
+    /// lockstep with the walk time it starts at.
+    rest: Option<Option<f64>>,
 }
 
 /// Joint states and odometry kept for lockstep (a period's pair is looked up by stamp).
@@ -170,7 +177,7 @@ async fn gait_node() -> Result<(), RosError> {
         // while the transition node holds the sim within a period of a START), not taken
         // one wake-up per control period.
         let follow = !lockstep || running.is_some() || pending_start.is_some() || planning.is_some();
-        let mut planned: Option<(Result<Plan, String>, GaitKind, f64, Time)> = None;
+        let mut planned: Option<(Result<Plan, String>, GaitKind, f64, Time, Option<Option<f64>>)> = None;
         tokio::select! {
             biased;
             _ = node.shutdown_requested() => break,
@@ -182,7 +189,7 @@ async fn gait_node() -> Result<(), RosError> {
             }, if planning.is_some() => {
                 if let Some(p) = planning.take() {
                     let r = r.unwrap_or_else(|e| Err(format!("the planner stopped: {e}")));
-                    planned = Some((r, p.kind, p.t_c, p.stamp_c));
+                    planned = Some((r, p.kind, p.t_c, p.stamp_c, p.rest));
                 }
             }
             s = step_sub.recv() => step_msg = Some(s),
@@ -220,7 +227,27 @@ async fn gait_node() -> Result<(), RosError> {
             }
         }
         // A plan made: walk it (from the START's period in lockstep, from now in real time).
-        if let Some((result, kind, t_c, stamp_c)) = planned {
+        if let Some((result, kind, _, stamp_c, Some(rest_at))) = planned.take_if(|p| p.4.is_some()) {
+            // The rest of the running walk: go on with it (lockstep: from the walk time of
+            // the joint state waiting for its answer; real time: from now, the robot held).
+            match (result, running.as_mut()) {
+                (Ok(plan), Some((r, _))) => {
+                    log.info(&format!(
+                        "rest of the {} gait planned from the measured state: {:.1} s, {} moves, planned min margin {:.3} m",
+                        kind.name(), plan.duration_s, plan.segments.len(), plan.min_margin_m
+                    ));
+                    let t = rest_at.unwrap_or_else(|| node.clock().now().as_secs() - r.t0);
+                    r.walk.go_on(t, plan);
+                }
+                (Err(e), Some((r, _))) => {
+                    log.warn(&format!("{} gait stopped: the rest could not be planned: {e}", kind.name()));
+                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, format!("the rest could not be planned: {e}")));
+                    running = None;
+                }
+                (_, None) => {}
+            }
+        }
+        if let Some((result, kind, t_c, stamp_c, None)) = planned {
             match result {
                 Ok(plan) => {
                     log.info(&format!(
@@ -234,7 +261,7 @@ async fn gait_node() -> Result<(), RosError> {
                     // Real time: the gait's time starts now that it is planned (planning
                     // takes seconds; starting at the command would skip into the plan).
                     let t0 = if lockstep { t_c } else { node.clock().now().as_secs() };
-                    running = Some((Running { plan, t0, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
+                    running = Some((Running { walk: Walk::new(plan), t0, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
                 }
                 Err(e) => {
                     log.warn(&format!("{} gait refused: {e}", kind.name()));
@@ -256,6 +283,9 @@ async fn gait_node() -> Result<(), RosError> {
             let stamp_c = if lockstep { c.header.stamp.clone() } else { node.clock().now() };
             if c.command == GaitCommand::ABORT {
                 if let Some((r, g)) = running.take() {
+                    if let Some(p) = planning.take() {
+                        p.job.abort(); // the rest of this walk
+                    }
                     status_pub.publish(status(stamp_c, gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, "aborted".into()));
                 } else if let Some(p) = planning.take() {
                     // The planner thread finishes on its own; its plan is never used.
@@ -315,14 +345,17 @@ async fn gait_node() -> Result<(), RosError> {
                     })
                     .map_err(|e: GaitError| e.to_string())
             });
-            if let Some(old) = planning.replace(Planning { job, kind, t_c, stamp_c }) {
+            if let Some(old) = planning.replace(Planning { job, kind, t_c, stamp_c, rest: None }) {
                 old.job.abort();
             }
         }
         // The joint states to answer now: in lockstep every one not yet answered whose
         // period's odometry is in, in stamp order.
         let mut to_answer: Vec<(JointState, Option<Isometry3<f64>>)> = vec![];
-        if let Some((r, _)) = &running {
+        // Lockstep: nothing is answered while the rest of the walk is planned (the sim
+        // waits for the answer, as for the first plan).
+        let replanning = planning.as_ref().is_some_and(|p| p.rest.is_some());
+        if let Some((r, _)) = running.as_ref().filter(|_| !(lockstep && replanning)) {
             if lockstep {
                 let odom_upto = odom_hist.back().map_or(f64::NEG_INFINITY, |(t, _)| *t);
                 for (t, js) in &js_hist {
@@ -341,9 +374,29 @@ async fn gait_node() -> Result<(), RosError> {
             let t_js = stamp_js.as_secs();
             r.answer_from_s = t_js + 1e-9;
             let (stamp, t) = if lockstep { (stamp_js, t_js - r.t0) } else { (node.clock().now(), node.clock().now().as_secs() - r.t0) };
+            // The walk's re-plan point (`locomotion::gait::Walk`): plan the rest from this
+            // measured state beside the loop. Lockstep: this joint state is answered once
+            // the rest is planned; real time: the walk holds meanwhile.
+            if r.walk.replan_due(t + lookahead) && planning.is_none() {
+                let Some(b) = b else { break };
+                let (robot_p, params_p, first) = (Arc::clone(&robot), params, r.walk.first().clone());
+                let measured_joints = joints_of(&js);
+                let job = tokio::task::spawn_blocking(move || {
+                    let robot = &*robot_p;
+                    control::measured_state(robot, &Measured { joints: &measured_joints, body: b })
+                        .and_then(|now| Walk::plan_rest(&first, robot, &params_p, now))
+                        .map_err(|e: GaitError| e.to_string())
+                });
+                let rest_at = if lockstep { Some(t + lookahead) } else { None };
+                planning = Some(Planning { job, kind, t_c: t, stamp_c: stamp.clone(), rest: Some(rest_at) });
+                if lockstep {
+                    r.answer_from_s = t_js; // answer this state after the re-plan
+                    break;
+                }
+            }
             // The targets are the plan at the time they act (a pipelined sim applies them
             // one period later); the margin is checked for the stance of the measured time.
-            let sample = match control::sample(&r.plan, &robot, t + lookahead) {
+            let sample = match r.walk.sample(&robot, t + lookahead) {
                 Ok(s) => s,
                 Err(e) => {
                     status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
@@ -364,16 +417,16 @@ async fn gait_node() -> Result<(), RosError> {
                 }],
             });
             let js_joints = joints_of(&js);
-            let stance = if lookahead > 0.0 { control::sample(&r.plan, &robot, t).map_or(sample.stance, |s| s.stance) } else { sample.stance };
+            let stance = if lookahead > 0.0 { r.walk.sample(&robot, t).map_or(sample.stance, |s| s.stance) } else { sample.stance };
             let margin = match b {
-                Some(b) => control::measured_margin(&robot, &Measured { joints: &js_joints, body: b }, &stance, &r.plan.step)
+                Some(b) => control::measured_margin(&robot, &Measured { joints: &js_joints, body: b }, &stance, &r.walk.first().step)
                     .unwrap_or(f64::NEG_INFINITY),
                 None => f64::NEG_INFINITY,
             };
             r.min_margin = r.min_margin.min(margin);
             let (state, message) = if margin < 0.0 {
                 (GaitStatus::STATE_FAILED, format!("measured stability margin {margin:.3} m < 0 in phase {}: stopped", sample.phase))
-            } else if t + lookahead >= r.plan.duration_s {
+            } else if t + lookahead >= r.walk.duration_s() && !r.walk.replan_due(t + lookahead) {
                 (GaitStatus::STATE_DONE, String::new())
             } else {
                 (GaitStatus::STATE_RUNNING, String::new())

@@ -19,7 +19,7 @@ use std::path::PathBuf;
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use locomotion::gait::control::{self, Measured};
-use locomotion::gait::{GaitParams, GaitRobot, GaitState, Step, plan_whole_body};
+use locomotion::gait::{GaitParams, GaitRobot, GaitState, Step, Walk, plan_whole_body};
 use locomotion::thresholds::{GaitEntry, ThresholdTable};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use serde::Serialize;
@@ -99,10 +99,11 @@ pub struct Driven {
     pub min_margin: f64,
 }
 
-/// Drive `plan` in `w` from now, one control period at a time (lockstep: this process
-/// steps the world), with the gait node's code, then hold the last targets for
-/// `calibration_hold_s`. Inner `Err`: the robot tipped (measured margin < 0).
-pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, plan: &locomotion::gait::Plan, step: &Step) -> Result<Result<Driven, String>, CliError> {
+/// Walk `walk` in `w` from now, one control period at a time (lockstep: this process
+/// steps the world), with the gait node's code (the rest planned again at the walk's
+/// re-plan point, [`Walk`]), then hold the last targets for `calibration_hold_s`. Inner
+/// `Err`: the robot tipped (measured margin < 0), or the rest could not be planned.
+pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, walk: &mut Walk, step: &Step) -> Result<Result<Driven, String>, CliError> {
     let dt = w.params().time_step_s;
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
     let names = control::joint_names(robot);
@@ -110,14 +111,21 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, plan: &locom
     let e0 = w.energy().drawn_j;
     let mut e_rear = None;
     let mut min_margin = f64::INFINITY;
-    let end = plan.duration_s + params.calibration_hold_s;
-    while w.time_s() - t0 < end {
+    while w.time_s() - t0 < walk.duration_s() + params.calibration_hold_s {
         let t = w.time_s() - t0;
         if w.steps() % every == 0 {
-            let s = plan.sample(robot, t)?;
+            if walk.replan_due(t) {
+                let (j, b) = measured(w);
+                let now = control::measured_state(robot, &Measured { joints: &j, body: b })?;
+                match Walk::plan_rest(walk.first(), robot, params, now) {
+                    Ok(rest) => walk.go_on(t, rest),
+                    Err(e) => return Ok(Err(format!("the rest of the gait could not be planned at {t:.2} s: {e}"))),
+                }
+            }
+            let s = walk.sample(robot, t)?;
             let (p, v, a) = control::targets(&s);
             for (i, n) in names.iter().enumerate() {
-                let (vel, acc) = if t < plan.duration_s { (v[i], a[i]) } else { (0.0, 0.0) };
+                let (vel, acc) = if t < walk.duration_s() { (v[i], a[i]) } else { (0.0, 0.0) };
                 w.set_joint_target(n, crate::sim::JointTarget { position: p[i], velocity: vel, acceleration: acc })?;
             }
             w.set_belt_speed_all(0.0)?;
@@ -127,7 +135,7 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, plan: &locom
             if m < 0.0 {
                 return Ok(Err(format!("tipping: measured margin {m:.3} m in phase {} at {t:.2} s", s.phase)));
             }
-            if e_rear.is_none() && t >= plan.rear_start_s {
+            if e_rear.is_none() && t >= walk.rear_start_s() {
                 e_rear = Some(w.energy().drawn_j);
             }
         }
@@ -180,7 +188,8 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         Ok(p) => p,
         Err(e) => return Ok(failed(h, format!("plan refused: {e}"), w.time_s())),
     };
-    let d = match drive(&mut w, robot, params, &plan, &step)? {
+    let mut walk = Walk::new(plan);
+    let d = match drive(&mut w, robot, params, &mut walk, &step)? {
         Ok(d) => d,
         Err(why) => return Ok(failed(h, why, w.time_s())),
     };
@@ -205,11 +214,11 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         ok: true,
         message: String::new(),
         whole_energy_j: e1 - e0,
-        whole_duration_s: plan.duration_s,
+        whole_duration_s: walk.duration_s(),
         rear_energy_j: e1 - e_rear.unwrap_or(e0),
-        rear_duration_s: plan.duration_s - plan.rear_start_s,
+        rear_duration_s: walk.duration_s() - walk.rear_start_s(),
         min_margin_m: min_margin,
-        planned_min_margin_m: plan.min_margin_m,
+        planned_min_margin_m: walk.planned_min_margin_m(),
         sim_time_s: w.time_s(),
     })
 }
@@ -313,7 +322,7 @@ mod tests {
             pl.body_then_swing("1a", leg, t, false).unwrap();
         }
         let plan = pl.into_plan(GaitKind::WholeBody, f64::INFINITY);
-        let d = drive(&mut w, &robot, &params, &plan, &step).unwrap().unwrap();
+        let d = drive(&mut w, &robot, &params, &mut Walk::new(plan), &step).unwrap().unwrap();
         assert!(d.min_margin > 0.0, "measured margin {}", d.min_margin);
         let (j, b) = measured(&w);
         let s = control::measured_state(&robot, &Measured { joints: &j, body: b }).unwrap();
