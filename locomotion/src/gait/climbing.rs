@@ -204,8 +204,12 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
         let phase = labels[k % 5];
         let tips = robot.tips_world(&pl.state);
         if k % 2 == 0 {
-            // The last rear stride may be short: it ends at the limit.
-            let dx = sr.min(rear_limit - tips[RL].x.max(tips[RR].x));
+            // The last rear stride may be short: it ends at the limit. A full stride that
+            // would leave less than a quarter stride is stretched to the limit instead: a
+            // rest re-planned after a few mm of slide (`Walk`) would otherwise add a pair of
+            // 1-2 cm strides (h_t: 13 mm, 12 s) where the first plan had stopped 7 mm short.
+            let remaining = rear_limit - tips[RL].x.max(tips[RR].x);
+            let dx = if remaining < 1.25 * sr { remaining } else { sr };
             if dx < 0.1 * sr {
                 break;
             }

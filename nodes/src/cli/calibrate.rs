@@ -118,7 +118,14 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, walk: &mut W
                 let (j, b) = measured(w);
                 let now = control::measured_state(robot, &Measured { joints: &j, body: b })?;
                 match Walk::plan_rest(walk.first(), robot, params, now) {
-                    Ok(rest) => walk.go_on(t, rest),
+                    Ok(rest) => {
+                        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+                            let f = walk.first();
+                            let k = f.segments.iter().position(|s| s.start_s >= t - 1e-9).unwrap_or(0);
+                            eprintln!("re-plan at {t:.2}: first plan's rest {} moves {:.1} s, re-planned {} moves {:.1} s", f.segments.len() - k, f.duration_s - t, rest.segments.len(), rest.duration_s);
+                        }
+                        walk.go_on(t, rest)
+                    }
                     Err(e) => return Ok(Err(format!("the rest of the gait could not be planned at {t:.2} s: {e}"))),
                 }
             }
@@ -271,7 +278,7 @@ pub fn run(a: Args) -> CliResult {
         eprintln!("warning: {:.4} m: no gait measured, written as not applying: {}", r.height_m, r.message);
     }
     let method = format!(
-        "cricket calibrate --heights {} (rapier sim, lockstep, whole-body gait of params/gait.yaml; rear-body = its phase 3 onwards; energy eq. 6.3)",
+        "cricket calibrate --heights {} (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)",
         sorted.iter().map(|h| format!("{h}")).collect::<Vec<_>>().join(",")
     );
     let whole = results
