@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 240080000000
+    nanoseconds: 255120000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2384
+  message_count: 2548
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -58,7 +58,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 484
+    message_count: 514
   - topic_metadata:
       name: /energy_state
       type: cricket_msgs/msg/EnergyState
@@ -80,7 +80,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 486
+    message_count: 518
   - topic_metadata:
       name: /gait_command
       type: cricket_msgs/msg/GaitCommand
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 420
+    message_count: 458
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -146,7 +146,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 482
+    message_count: 512
   - topic_metadata:
       name: /locomotion_mode
       type: cricket_msgs/msg/LocomotionMode
@@ -190,7 +190,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 2
+    message_count: 3
   - topic_metadata:
       name: /odom
       type: nav_msgs/msg/Odometry
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 482
+    message_count: 512
   - topic_metadata:
       name: /rosout
       type: rcl_interfaces/msg/Log
@@ -294,7 +294,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 22
+    message_count: 25
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 240080000000
-    message_count: 2384
+      nanoseconds: 255120000000
+    message_count: 2548
   custom_data: null
   ros_distro: jazzy

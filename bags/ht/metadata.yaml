@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 235100000000
+    nanoseconds: 235220000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 2347
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 418
+    message_count: 417
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -294,7 +294,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 24
+    message_count: 25
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 235100000000
+      nanoseconds: 235220000000
     message_count: 2347
   custom_data: null
   ros_distro: jazzy
