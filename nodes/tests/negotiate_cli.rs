@@ -1,7 +1,8 @@
 //! `cricket negotiate` as a user runs it: bad input is refused before any node starts, and
 //! a node that dies mid-run is named, gives its own exit status, and leaves no process
 //! behind. Stand-in nodes (shell scripts in `CRICKET_NODE_DIR`) play the sim, energy
-//! monitor and gait; the transition node is the real binary.
+//! monitor and gait; the transition node is the real binary. Two runs use the four real
+//! nodes: the repeatability check and a whole 2 h_t negotiation.
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
@@ -206,5 +207,34 @@ fn two_lockstep_runs_give_identical_summaries() {
     assert!(a["total_energy_j"].as_f64().unwrap() > 100.0, "the robot rolled and drew energy: {a}");
     assert!(a["timeline"].as_array().unwrap().len() >= 2, "a mode change was seen: {a}");
     assert_eq!(strip(&a), strip(&b), "two lockstep runs with the same inputs differ");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// The whole graph (the real four nodes, lockstep) over a step of 2 h_t with the
+/// repository's calibrated thresholds: the rule switches to the whole-body gait, the gait
+/// node re-plans the rest of the walk from the measured state before phase 2's last rear
+/// pair (`locomotion::gait::Walk`) and the robot ends on the top, rolling. Walked open loop
+/// from the state after the push, the robot slid 7.6 mm towards the riser by phase 3 and the
+/// gait stopped at 91 % (a rear track caught the step edge); this run failed that way before
+/// the re-plan. About a minute of wall time.
+#[test]
+fn two_track_heights_are_negotiated_by_the_whole_body_gait() {
+    let dir = scratch("2ht");
+    let out = cricket()
+        .args(["negotiate", "--step-height", "2ht", "--json", "--plot"])
+        .arg(dir.join("2ht.png"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}\n{stdout}");
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap_or_else(|e| panic!("not one JSON object ({e}): {stdout}"));
+    assert_eq!(v["succeeded"], true, "{v}");
+    assert_eq!(v["trigger"], "whole_body", "{v}");
+    let modes: Vec<&str> = v["timeline"].as_array().unwrap().iter().map(|m| m["mode"].as_str().unwrap()).collect();
+    assert_eq!(modes, ["rolling", "preparing", "walking", "rolling"], "{v}");
+    // Walking drew energy beyond the switch point, and the threshold is the calibrated one.
+    let (e_rw, t_wb) = (v["e_rw_j"].as_f64().unwrap(), v["t_wb_j"].as_f64().unwrap());
+    assert!(t_wb > 1000.0 && e_rw > 1.5 * t_wb, "E_Rw {e_rw} J, T_wb {t_wb} J");
     let _ = std::fs::remove_dir_all(dir);
 }
