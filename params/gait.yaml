@@ -86,7 +86,11 @@
       # edge with room for the PD lag).
       swing_clearance_m: 0.04
       # Clearance [m] kept between any leg or body point and the terrain (step top, riser,
-      # ground) other than a standing foot's own contact.
+      # ground) other than a standing foot's own contact. Phase 2 also stops the rear tracks'
+      # ankle rollers this much short of the riser; the robot slides more than that on its
+      # tracks over a walk (2 h_t after a long push: 7.6 mm by phase 3), which is why the rest
+      # of a whole-body gait is re-planned from the measured state before phase 2's last rear
+      # pair (locomotion/src/gait/walk.rs).
       terrain_clearance_m: 0.01
       # Largest joint acceleration of a swing [rad/s^2] and largest body acceleration of a
       # body move [m/s^2]: thesis 9.3, "the joint accelerations are held constant between
