@@ -227,12 +227,15 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
                 Ok(())
             };
             if let Err(e) = pair(pl, dx) {
-                if 0.5 * dx < 0.1 * sr {
+                // Half a stride at most, also after a stretched one (the half that 2 h_t's
+                // 2a needs is half of a full stride).
+                let half = 0.5 * dx.min(sr);
+                if half < 0.1 * sr {
                     return Err(e);
                 }
                 (pl.state, pl.t) = (saved.0, saved.1);
                 pl.segments.truncate(saved.2);
-                pair(pl, 0.5 * dx)?;
+                pair(pl, half)?;
             }
             last_rear_pair_s = Some(saved.1);
         } else {

@@ -82,6 +82,14 @@ struct Planning {
     rest: Option<Option<f64>>,
 }
 
+/// A walk that ended (done or failed) while its rest was being planned: drop that job, so
+/// a later ABORT or START does not take it for a gait under way.
+fn drop_rest(planning: &mut Option<Planning>) {
+    if let Some(p) = planning.take_if(|p| p.rest.is_some()) {
+        p.job.abort();
+    }
+}
+
 /// Joint states and odometry kept for lockstep (a period's pair is looked up by stamp).
 const HISTORY: usize = 64;
 
@@ -241,7 +249,10 @@ async fn gait_node() -> Result<(), RosError> {
                 }
                 (Err(e), Some((r, _))) => {
                     log.warn(&format!("{} gait stopped: the rest could not be planned: {e}", kind.name()));
-                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, format!("the rest could not be planned: {e}")));
+                    // Phase and progress of the point the walk held at.
+                    let held = r.walk.first().replan_at_s.and_then(|tr| r.walk.sample(&robot, tr).ok());
+                    let (phase, progress) = held.map_or(("", 0.0), |s| (s.phase, s.progress));
+                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, phase, progress, 0.0, r.min_margin, format!("the rest could not be planned: {e}")));
                     running = None;
                 }
                 (_, None) => {}
@@ -378,7 +389,10 @@ async fn gait_node() -> Result<(), RosError> {
             // measured state beside the loop. Lockstep: this joint state is answered once
             // the rest is planned; real time: the walk holds meanwhile.
             if r.walk.replan_due(t + lookahead) && planning.is_none() {
-                let Some(b) = b else { break };
+                let Some(b) = b else {
+                    r.answer_from_s = t_js; // no body pose yet: this state is answered later
+                    break;
+                };
                 let (robot_p, params_p, first) = (Arc::clone(&robot), params, r.walk.first().clone());
                 let measured_joints = joints_of(&js);
                 let job = tokio::task::spawn_blocking(move || {
@@ -401,6 +415,7 @@ async fn gait_node() -> Result<(), RosError> {
                 Err(e) => {
                     status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
                     running = None;
+                    drop_rest(&mut planning);
                     break;
                 }
             };
@@ -434,6 +449,7 @@ async fn gait_node() -> Result<(), RosError> {
             status_pub.publish(status(stamp, gait_code(kind), state, sample.phase, sample.progress, margin, r.min_margin, message));
             if state != GaitStatus::STATE_RUNNING {
                 running = None;
+                drop_rest(&mut planning);
             }
         }
     }

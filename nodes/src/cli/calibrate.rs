@@ -116,8 +116,9 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, walk: &mut W
         if w.steps() % every == 0 {
             if walk.replan_due(t) {
                 let (j, b) = measured(w);
-                let now = control::measured_state(robot, &Measured { joints: &j, body: b })?;
-                match Walk::plan_rest(walk.first(), robot, params, now) {
+                let rest = control::measured_state(robot, &Measured { joints: &j, body: b })
+                    .and_then(|now| Walk::plan_rest(walk.first(), robot, params, now));
+                match rest {
                     Ok(rest) => {
                         if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
                             let f = walk.first();
