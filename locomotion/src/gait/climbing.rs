@@ -185,7 +185,6 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
     // riser, since this URDF's rear legs cannot reach as far as the thesis's. A front move is
     // skipped when it would spread the tips further apart than in the home pose plus
     // `extra_spread_m`.
-    let labels = PHASE_TWO_LABELS;
     let home_spread = {
         let h = robot.home_state(0.0);
         let t = robot.tips_world(&h);
@@ -201,7 +200,7 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
     let mut k = first;
     let mut last_rear_pair_s = None;
     loop {
-        let phase = labels[k % 5];
+        let phase = PHASE_TWO_LABELS[k % 5];
         let tips = robot.tips_world(&pl.state);
         if k % 2 == 0 {
             // The last rear stride may be short: it ends at the limit. A full stride that
@@ -334,10 +333,6 @@ fn tilted_rear_steps(pl: &mut Planner) -> Result<(), GaitError> {
     done
 }
 
-fn finish(pl: Planner, gait: GaitKind, rear_start_s: f64, _rear_state: GaitState) -> Plan {
-    pl.into_plan(gait, rear_start_s)
-}
-
 /// The state of a whole-body plan when its phase 3 starts (front on the step, rear at the
 /// riser): the start state of the rear-body gait in calibration.
 pub fn rear_body_start(plan: &Plan) -> Option<GaitState> {
@@ -351,7 +346,7 @@ pub fn plan_rear_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, 
     check_start(robot, &start, &step, true)?;
     let mut pl = Planner::new(robot, params, step, start);
     phase_three(&mut pl)?;
-    Ok(finish(pl, GaitKind::RearBody, 0.0, start))
+    Ok(pl.into_plan(GaitKind::RearBody, 0.0))
 }
 
 /// The whole-body start of calibration: home pose, level, the front tip rollers
@@ -760,16 +755,11 @@ mod tests {
         }
     }
 
-    /// Largest static torque utilisation (|tau| / motor limit) of each phase, in plan order.
-    fn torque_by_phase(p: &super::super::plan::Plan) -> Vec<(&'static str, f64)> {
-        let mut out: Vec<(&'static str, f64)> = Vec::new();
-        for s in &p.segments {
-            match out.iter_mut().find(|(ph, _)| *ph == s.phase) {
-                Some((_, u)) => *u = u.max(s.max_torque_utilisation),
-                None => out.push((s.phase, s.max_torque_utilisation)),
-            }
-        }
-        out.iter().map(|&(ph, u)| (ph, (u * 1000.0).round() / 1000.0)).collect()
+    /// Largest static torque utilisation (|tau| / motor limit) of each phase, in plan order,
+    /// sampled every 0.05 s (the planner's check step).
+    fn torque_by_phase(robot: &GaitRobot, p: &Plan) -> Vec<(&'static str, f64)> {
+        let u = crate::gait::statics::utilisation_by_phase(robot, p, 0.05).unwrap();
+        u.iter().map(|&(ph, u)| (ph, (u * 1000.0).round() / 1000.0)).collect()
     }
 
     #[test]
@@ -789,7 +779,7 @@ mod tests {
             match plan_whole_body(&robot, &params, start, step) {
                 Ok(p) => {
                     println!("h {h:.3}: {:.1} s, min margin {:.4}, {} segments, phases {:?} ({:?})", p.duration_s, p.min_margin_m, p.segments.len(), p.phase_durations(), t0.elapsed());
-                    println!("  max static torque / motor limit by phase: {:?}", torque_by_phase(&p));
+                    println!("  max static torque / motor limit by phase: {:?}", torque_by_phase(&robot, &p));
                     let t1 = std::time::Instant::now();
                     match plan_rear_body(&robot, &params, rear_body_start(&p).unwrap(), step) {
                         Ok(r) => println!(
@@ -797,7 +787,7 @@ mod tests {
                             r.duration_s,
                             r.min_margin_m,
                             r.segments.len(),
-                            torque_by_phase(&r),
+                            torque_by_phase(&robot, &r),
                             t1.elapsed()
                         ),
                         Err(e) => println!("  rear-body: {e}"),

@@ -10,7 +10,7 @@ use crate::model::LegJoint;
 
 use super::GaitError;
 use super::leg::LegAngles;
-use super::plan::{GaitSample, Plan};
+use super::plan::GaitSample;
 use super::robot::{BodyPose, GaitRobot, GaitState};
 use super::terrain::Step;
 
@@ -97,9 +97,4 @@ pub fn measured_margin(robot: &GaitRobot, m: &Measured, stance: &[bool; 4], step
     }
     let c = robot.center_of_mass_iso(&m.body, &frames);
     Ok(crate::stability::stability_margin(&Point2::new(c.x, c.y), &contacts).unwrap_or(f64::NEG_INFINITY))
-}
-
-/// Sample a plan at `t` [s] (see [`Plan::sample`]).
-pub fn sample(plan: &Plan, robot: &GaitRobot, t: f64) -> Result<GaitSample, GaitError> {
-    plan.sample(robot, t)
 }

@@ -53,9 +53,6 @@ pub struct Segment {
     pub motion: Motion,
     /// Smallest stability margin over the validation samples [m].
     pub min_margin_m: f64,
-    /// Largest static joint torque over the validation samples, as a fraction of the leg
-    /// motor's torque limit [-] ([`super::statics`]).
-    pub max_torque_utilisation: f64,
     /// Validation samples (local time [s], angles) of a body move: IK warm starts.
     pub(crate) samples: Vec<(f64, [LegAngles; 4])>,
 }

@@ -4,9 +4,9 @@
 //! `check_step_s` before it is accepted: all standing legs' IK solvable within their limits
 //! (less a guard), the stability margin never below the safety margin, no leg or body point
 //! in the terrain. A move that fails is not added: the plan fails with a [`GaitError`],
-//! before anything has moved. Each validated sample's static joint torques are computed too
-//! ([`super::statics`]) and a segment records their largest use of the leg motors' limit
-//! (`Segment::max_torque_utilisation`); a move is not refused on it (see `params/gait.yaml`).
+//! before anything has moved. Static joint torques are not checked here: by the model of
+//! [`super::statics`] even the h_t plan the sim walks would be refused (see its module doc);
+//! [`super::statics::utilisation_by_phase`] measures them on a finished plan.
 //!
 //! Body pose choice: a grid search around the current pose (x, z and pitch; y as well in the
 //! phase 3 sideways shift), pitch first held, candidates reaching the target margin ranked
@@ -25,7 +25,6 @@ use super::leg::{Closure, LegAngles};
 use super::params::GaitParams;
 use super::plan::{Motion, Segment, TIME_LAW_PEAK_ACC, time_law};
 use super::robot::{BodyPose, GaitRobot, GaitState};
-use super::statics::utilisation;
 use super::terrain::Step;
 
 /// Weight of pitch against translation in the body-move cost [m/rad]: about the distance
@@ -162,7 +161,6 @@ impl<'a> Planner<'a> {
         let mut q = self.state.q;
         let mut samples = Vec::with_capacity(n + 1);
         let mut min_margin = f64::INFINITY;
-        let mut max_u: f64 = 0.0;
         for k in 0..=n {
             let tl = dur * k as f64 / n as f64;
             let (s, _, _) = time_law(tl / dur);
@@ -193,9 +191,6 @@ impl<'a> Planner<'a> {
             if let Some(v) = self.robot.terrain_violation(&pose, &frames, &self.step, p.terrain_clearance_m, 1e-3) {
                 return Err(GaitError::NoSafeMove { phase, what: format!("{description}: {v}") });
             }
-            if let Ok(u) = utilisation(self.robot, &pose, &frames, &self.state.stance, &self.step) {
-                max_u = max_u.max(u);
-            }
             min_margin = min_margin.min(m);
             samples.push((tl, q));
         }
@@ -209,7 +204,6 @@ impl<'a> Planner<'a> {
             end,
             motion: Motion::Body { from, to },
             min_margin_m: min_margin,
-            max_torque_utilisation: max_u,
             samples,
         })
     }
@@ -326,7 +320,6 @@ impl<'a> Planner<'a> {
         stance[leg] = false;
         let total: f64 = durations.iter().sum();
         let mut min_margin = f64::INFINITY;
-        let mut max_u: f64 = 0.0;
         let mut q = self.state.q;
         let mut t0 = 0.0;
         for (d, tr) in durations.iter().zip(&trajectories) {
@@ -348,9 +341,6 @@ impl<'a> Planner<'a> {
                 if let Some(v) = self.robot.terrain_violation(&self.state.body, &frames, &self.step, p.terrain_clearance_m, 1e-3) {
                     return Err(no(v));
                 }
-                if let Ok(u) = utilisation(self.robot, &self.state.body, &frames, &stance, &self.step) {
-                    max_u = max_u.max(u);
-                }
                 min_margin = min_margin.min(m);
             }
             t0 += d;
@@ -371,7 +361,6 @@ impl<'a> Planner<'a> {
             end,
             motion: Motion::Swing { leg, knots, durations, trajectories },
             min_margin_m: min_margin,
-            max_torque_utilisation: max_u,
             samples: Vec::new(),
         })
     }

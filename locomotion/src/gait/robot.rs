@@ -79,11 +79,11 @@ pub struct GaitRobot {
     pub body_half_extents: Vector3<f64>,
     /// Body height above flat ground in the home pose with the tip rollers on the ground [m].
     pub home_body_height_m: f64,
-    /// The leg joints' motor (`motor.leg` of `params/motors.yaml`): its torque limit bounds
-    /// the stances the planner accepts ([`super::statics`]).
+    /// The leg joints' motor (`motor.leg` of `params/motors.yaml`): its torque limit is what
+    /// [`super::statics::utilisation`] measures the static joint torques against.
     pub leg_motor: MotorParams,
     /// Gravity [m/s^2]: the sim's (`sim.gravity_m_s2` of `params/sim.yaml`), the loads of
-    /// the torque check.
+    /// [`super::statics`].
     pub gravity_m_s2: f64,
 }
 

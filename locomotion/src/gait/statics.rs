@@ -47,6 +47,7 @@
 use nalgebra::{DMatrix, DVector, Point3, Vector3};
 
 use super::leg::LegFrames;
+use super::plan::Plan;
 use super::robot::{BodyPose, GaitRobot};
 use super::terrain::Step;
 
@@ -216,6 +217,23 @@ pub fn utilisation(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], 
         worst = worst.max(v.abs() / limit);
     }
     Ok(worst)
+}
+
+/// Largest [`utilisation`] of each thesis phase of `plan`, in plan order, sampled every
+/// `dt_s` [s] (a diagnostic: the planner does not refuse on it). States whose load cannot be
+/// computed (fewer than three contacts) are skipped.
+pub fn utilisation_by_phase(robot: &GaitRobot, plan: &Plan, dt_s: f64) -> Result<Vec<(&'static str, f64)>, super::GaitError> {
+    let mut out: Vec<(&'static str, f64)> = Vec::new();
+    let n = (plan.duration_s / dt_s).ceil() as usize;
+    for k in 0..=n {
+        let s = plan.sample(robot, (k as f64 * dt_s).min(plan.duration_s))?;
+        let Ok(u) = utilisation(robot, &s.body, &robot.frames(&s.q), &s.stance, &plan.step) else { continue };
+        match out.iter_mut().find(|(ph, _)| *ph == s.phase) {
+            Some((_, m)) => *m = m.max(u),
+            None => out.push((s.phase, u)),
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]

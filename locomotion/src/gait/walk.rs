@@ -14,7 +14,7 @@
 use super::GaitError;
 use super::climbing::plan_whole_body_rest;
 use super::params::GaitParams;
-use super::plan::{GaitKind, GaitSample, Plan};
+use super::plan::{GaitSample, Plan};
 use super::robot::{GaitRobot, GaitState};
 
 /// A plan being walked, and the rest planned at its re-plan point once there is one.
@@ -33,10 +33,6 @@ impl Walk {
     /// The plan the walk started with.
     pub fn first(&self) -> &Plan {
         &self.plan
-    }
-
-    pub fn gait(&self) -> GaitKind {
-        self.plan.gait
     }
 
     /// True once `t` has reached the re-plan point and no rest is planned yet: the walk

@@ -70,22 +70,28 @@ struct Running {
     answer_from_s: f64,
 }
 
-/// A plan being made beside the node's loop, and what its START said.
+/// A plan being made beside the node's loop.
 struct Planning {
     job: tokio::task::JoinHandle<Result<Plan, String>>,
+    req: PlanRequest,
+}
+
+/// What a plan being made is for.
+struct PlanRequest {
     kind: GaitKind,
-    /// The START's time [s] and stamp (lockstep: its header; real time: when it came).
+    /// The START's (or the re-plan point's) time [s] and stamp (lockstep: its header; real
+    /// time: when it came).
     t_c: f64,
     stamp_c: Time,
     /// The rest of the running walk (planned at its re-plan point), not a new gait; in
-    /// lockstep with the walk time it starts at.
+    /// lockstep with the walk time it starts at (real time: when it is planned).
     rest: Option<Option<f64>>,
 }
 
 /// A walk that ended (done or failed) while its rest was being planned: drop that job, so
 /// a later ABORT or START does not take it for a gait under way.
 fn drop_rest(planning: &mut Option<Planning>) {
-    if let Some(p) = planning.take_if(|p| p.rest.is_some()) {
+    if let Some(p) = planning.take_if(|p| p.req.rest.is_some()) {
         p.job.abort();
     }
 }
@@ -185,7 +191,7 @@ async fn gait_node() -> Result<(), RosError> {
         // while the transition node holds the sim within a period of a START), not taken
         // one wake-up per control period.
         let follow = !lockstep || running.is_some() || pending_start.is_some() || planning.is_some();
-        let mut planned: Option<(Result<Plan, String>, GaitKind, f64, Time, Option<Option<f64>>)> = None;
+        let mut planned: Option<(Result<Plan, String>, PlanRequest)> = None;
         tokio::select! {
             biased;
             _ = node.shutdown_requested() => break,
@@ -197,7 +203,7 @@ async fn gait_node() -> Result<(), RosError> {
             }, if planning.is_some() => {
                 if let Some(p) = planning.take() {
                     let r = r.unwrap_or_else(|e| Err(format!("the planner stopped: {e}")));
-                    planned = Some((r, p.kind, p.t_c, p.stamp_c, p.rest));
+                    planned = Some((r, p.req));
                 }
             }
             s = step_sub.recv() => step_msg = Some(s),
@@ -235,7 +241,7 @@ async fn gait_node() -> Result<(), RosError> {
             }
         }
         // A plan made: walk it (from the START's period in lockstep, from now in real time).
-        if let Some((result, kind, _, stamp_c, Some(rest_at))) = planned.take_if(|p| p.4.is_some()) {
+        if let Some((result, PlanRequest { kind, stamp_c, rest: Some(rest_at), .. })) = planned.take_if(|(_, q)| q.rest.is_some()) {
             // The rest of the running walk: go on with it (lockstep: from the walk time of
             // the joint state waiting for its answer; real time: from now, the robot held).
             match (result, running.as_mut()) {
@@ -258,7 +264,7 @@ async fn gait_node() -> Result<(), RosError> {
                 (_, None) => {}
             }
         }
-        if let Some((result, kind, t_c, stamp_c, None)) = planned {
+        if let Some((result, PlanRequest { kind, t_c, stamp_c, .. })) = planned {
             match result {
                 Ok(plan) => {
                     log.info(&format!(
@@ -294,14 +300,12 @@ async fn gait_node() -> Result<(), RosError> {
             let stamp_c = if lockstep { c.header.stamp.clone() } else { node.clock().now() };
             if c.command == GaitCommand::ABORT {
                 if let Some((r, g)) = running.take() {
-                    if let Some(p) = planning.take() {
-                        p.job.abort(); // the rest of this walk
-                    }
+                    drop_rest(&mut planning);
                     status_pub.publish(status(stamp_c, gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, "aborted".into()));
                 } else if let Some(p) = planning.take() {
                     // The planner thread finishes on its own; its plan is never used.
                     p.job.abort();
-                    status_pub.publish(status(stamp_c, gait_code(p.kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, "aborted".into()));
+                    status_pub.publish(status(stamp_c, gait_code(p.req.kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, "aborted".into()));
                 }
                 continue;
             }
@@ -356,7 +360,7 @@ async fn gait_node() -> Result<(), RosError> {
                     })
                     .map_err(|e: GaitError| e.to_string())
             });
-            if let Some(old) = planning.replace(Planning { job, kind, t_c, stamp_c, rest: None }) {
+            if let Some(old) = planning.replace(Planning { job, req: PlanRequest { kind, t_c, stamp_c, rest: None } }) {
                 old.job.abort();
             }
         }
@@ -365,7 +369,7 @@ async fn gait_node() -> Result<(), RosError> {
         let mut to_answer: Vec<(JointState, Option<Isometry3<f64>>)> = vec![];
         // Lockstep: nothing is answered while the rest of the walk is planned (the sim
         // waits for the answer, as for the first plan).
-        let replanning = planning.as_ref().is_some_and(|p| p.rest.is_some());
+        let replanning = planning.as_ref().is_some_and(|p| p.req.rest.is_some());
         if let Some((r, _)) = running.as_ref().filter(|_| !(lockstep && replanning)) {
             if lockstep {
                 let odom_upto = odom_hist.back().map_or(f64::NEG_INFINITY, |(t, _)| *t);
@@ -402,7 +406,7 @@ async fn gait_node() -> Result<(), RosError> {
                         .map_err(|e: GaitError| e.to_string())
                 });
                 let rest_at = if lockstep { Some(t + lookahead) } else { None };
-                planning = Some(Planning { job, kind, t_c: t, stamp_c: stamp.clone(), rest: Some(rest_at) });
+                planning = Some(Planning { job, req: PlanRequest { kind, t_c: t, stamp_c: stamp.clone(), rest: Some(rest_at) } });
                 if lockstep {
                     r.answer_from_s = t_js; // answer this state after the re-plan
                     break;

@@ -119,14 +119,7 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, walk: &mut W
                 let rest = control::measured_state(robot, &Measured { joints: &j, body: b })
                     .and_then(|now| Walk::plan_rest(walk.first(), robot, params, now));
                 match rest {
-                    Ok(rest) => {
-                        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
-                            let f = walk.first();
-                            let k = f.segments.iter().position(|s| s.start_s >= t - 1e-9).unwrap_or(0);
-                            eprintln!("re-plan at {t:.2}: first plan's rest {} moves {:.1} s, re-planned {} moves {:.1} s", f.segments.len() - k, f.duration_s - t, rest.segments.len(), rest.duration_s);
-                        }
-                        walk.go_on(t, rest)
-                    }
+                    Ok(rest) => walk.go_on(t, rest),
                     Err(e) => return Ok(Err(format!("the rest of the gait could not be planned at {t:.2} s: {e}"))),
                 }
             }
