@@ -1,33 +1,9 @@
 //! `cricket dynamics`: the command-line contract, run as a user runs it.
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod common;
+use common::cricket;
 
 use locomotion::model::{RobotModel, default_urdf_path};
 use serde_json::{Value, json};
-
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn cricket(args: &[&str], stdin: &str) -> Run {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_cricket"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    // The command may exit before reading stdin (a broken URDF): a closed pipe is fine.
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    let out = child.wait_with_output().unwrap();
-    Run {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
 
 fn ok(sub: &str, state: &Value) -> Value {
     let r = cricket(&["dynamics", sub, "--input", "-"], &state.to_string());

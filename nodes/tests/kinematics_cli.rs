@@ -1,36 +1,13 @@
 //! `cricket kinematics fk|ik` and `cricket model`: the command-line contract, run as a user
 //! runs it, checked against the library's URDF chain (a route the CLI's D-H output is not
 //! computed by).
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod common;
+use common::cricket;
 
 use locomotion::kinematics::chain_fk::ChainFk;
 use locomotion::model::{Leg, RobotModel, default_urdf_path};
 use nalgebra::Isometry3;
 use serde_json::{Value, json};
-
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn cricket(args: &[&str], stdin: &str) -> Run {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_cricket"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
-    let out = child.wait_with_output().unwrap();
-    Run {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8(out.stderr).unwrap(),
-    }
-}
 
 fn ok(args: &[&str], input: &Value) -> Value {
     let r = cricket(args, &input.to_string());
