@@ -13,7 +13,11 @@ cricket_sim:
       # Stabilization passes per substep (rapier's default is 1). With the legs as separate
       # multibodies (leg_mount_mass_fraction) one pass let the 60 s standstill's holding
       # currents wander 16 mA (2 % of the largest; nodes/tests/sim_physics.rs allows 1 %); two
-      # keep them within 3.3 mA (0.4 %) for 7 % more time per step. Measured, not derived.
+      # kept them within 3.3 mA (0.4 %) for 7 % more time per step. Measured, not derived.
+      # Re-measured once the covered roller contacts were dropped (below; duplicate contact
+      # rows make the contact forces non-unique, which the solver wanders in): one pass
+      # 3.9 mA, two 6.8 mA (0.8 %), and no difference in steps/s; two kept, as the gaits and
+      # the thresholds table were measured with it.
       solver_stabilization_iterations: 2
       # Standard gravity [m/s^2]; also the g of the chapter 4/5 models (rolling.yaml,
       # walking.yaml) and of the gait planner's statics (locomotion::params::gravity_m_s2).
@@ -45,6 +49,22 @@ cricket_sim:
       # missed by 4.2 % (the check allows 2 %; the tracks' Joule heat rose from 53 to 73 J),
       # so 0 keeps the URDF shapes.
       track_hull_segments: 0
+      # A track's end rollers (cylinders of the box's height at its ends) touch the terrain
+      # on their bottom tangent line exactly where the belt box's bottom face does, so on
+      # flat ground every roller contact duplicates a box contact: 10 contact points a track
+      # instead of 4 (three solver rows each, every row a solve against its leg's multibody
+      # mass matrix). true: the contact hook (nodes/src/sim/belt.rs, BoxSpan) drops a roller's
+      # contact whose point lies within the box's span along the track, or at most
+      # covered_roller_tolerance_m beyond its end; the box's contact carries that point.
+      # A roller on a step edge, or below the box corner of a tilted track, keeps its contacts.
+      # Measured (cricket sim bench, this machine): 12.0k -> 14.9k steps/s flat, 12.2k ->
+      # 14.5k on the step; the energy balance of nodes/tests/sim_physics.rs unchanged
+      # (residual -0.127 % either way, Joule 52.6 -> 52.2 J). 0.001 m beyond the end: a roller
+      # point that far out is on a track tilted by asin(0.001 / 0.049) = 1.2 deg, whose
+      # lowest roller point is then r (1 - cos) = 10 um below the box corner (chosen: well
+      # under the ~5 mm a track sinks in).
+      drop_covered_roller_contacts: true
+      covered_roller_tolerance_m: 0.001
       # Which motor (section motor.<kind> of params/motors.yaml) drives each joint kind.
       motor_of_joint_kind:
         shoulder_abduction: leg

@@ -240,3 +240,47 @@ fn bad_input_is_refused_clearly() {
     w.step();
     assert!(w.joint_states().iter().all(|j| j.position.is_finite() && j.effort.is_finite()));
 }
+
+/// The belt hook drops an end roller's contacts where the belt box covers the same point
+/// (`sim.drop_covered_roller_contacts`). Checked against the sim with every contact kept:
+/// standing, both carry the robot's weight (Σ normal impulse = m g dt), with 4 contact points
+/// a track instead of up to 10; rolling at 0.2 m/s for 1.5 s, both travel as far (1 %) and
+/// draw the same energy within 5 %. Measured: 0.3000 m both; 10.39 vs 10.13 J (2.5 %). The
+/// energy bound is wider than the travel's because how four tracks on the ground share the
+/// traction is statically indeterminate and the solver's split moves with its settings
+/// alone: 1, 2, 3 stabilization passes drew 9.99, 10.39, 10.37 J with the drop and 10.04,
+/// 10.13, 10.19 J without.
+#[test]
+fn dropping_covered_roller_contacts_keeps_the_physics() {
+    let mut runs = vec![];
+    for drop in [true, false] {
+        let mut s = spec(0.0);
+        s.sim.drop_covered_roller_contacts = drop;
+        let mut w = World::new(&s).unwrap();
+        run(&mut w, 500, |w, _| w.hold_joints());
+        let (_, mass) = w.robot_com();
+        let contacts = w.contact_list();
+        let support: f64 = contacts.iter().map(|c| c.4[2]).sum::<f64>() / s.sim.time_step_s;
+        let weight = mass * s.sim.gravity_m_s2;
+        assert!((support - weight).abs() < 0.005 * weight, "drop {drop}: support {support} N, weight {weight} N");
+        assert!(contacts.iter().all(|c| c.1 && !c.2), "only belts on the floor");
+        let x0 = w.body_state().position[0];
+        let e0 = w.energy().drawn_j;
+        run(&mut w, 1000, |w, k| {
+            if k % 5 == 0 {
+                w.hold_joints();
+                w.set_belt_speed_all(if k < 750 { 0.2 } else { 0.0 }).unwrap();
+            }
+        });
+        let dx = w.body_state().position[0] - x0;
+        let drawn = w.energy().drawn_j - e0;
+        println!("drop {drop}: {} contact points standing, support {support:.2} N of {weight:.2} N; rolled {dx:.4} m drawing {drawn:.3} J", contacts.len());
+        runs.push((contacts.len(), dx, drawn));
+    }
+    let ((n_drop, dx_drop, e_drop), (n_all, dx_all, e_all)) = (runs[0], runs[1]);
+    assert_eq!(n_drop, 16, "4 box corners a track");
+    assert!(n_all >= 2 * n_drop, "the rollers' duplicates kept: {n_all}");
+    assert!(dx_drop > 0.2, "it rolled: {dx_drop} m");
+    assert!((dx_drop - dx_all).abs() < 0.01 * dx_all, "travel {dx_drop} vs {dx_all} m");
+    assert!((e_drop - e_all).abs() < 0.05 * e_all, "energy {e_drop} vs {e_all} J");
+}

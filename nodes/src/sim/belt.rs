@@ -28,9 +28,31 @@ pub struct BeltSurface {
     pub axis_world: Vector,
     /// Belt surface speed v = ω R [m/s].
     pub speed: Real,
+    /// For an end roller whose duplicate contacts are dropped: the belt box beside it.
+    pub covered_by: Option<BoxSpan>,
 }
 
-/// The physics hook: sets `tangent_velocity` on every solver contact of a belt collider.
+/// The stretch of an end roller's surface that the belt box also covers.
+///
+/// A track is a box between two end cylinders of the box's height (the URDF's stadium).
+/// Where a roller's contact point lies within the box's span along the track — its top or
+/// bottom tangent line, or its end cap beside the box — the box's face passes through the
+/// same point, and the box's own manifold with the same terrain carries that contact. Two
+/// constraints on one point only split the load and double the solver rows, so the hook
+/// drops the roller's. Beyond the span (a tilted track's roller below the box corner, a
+/// roller on a step edge) the roller's contacts stay.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxSpan {
+    /// The belt box collider of the same track.
+    pub belt_box: ColliderHandle,
+    /// The box's long axis in its own frame (0 = x, 1 = y, 2 = z).
+    pub axis: usize,
+    /// Half the box's length along that axis plus the tolerance (`sim.covered_roller_tolerance_m`) [m].
+    pub reach: Real,
+}
+
+/// The physics hook: sets `tangent_velocity` on every solver contact of a belt collider,
+/// and drops an end roller's contacts that the belt box covers ([`BoxSpan`]).
 #[derive(Debug, Default)]
 pub struct BeltHooks {
     pub belts: HashMap<ColliderHandle, BeltSurface>,
@@ -52,6 +74,7 @@ impl PhysicsHooks for BeltHooks {
             (None, Some(b)) => (*b, -1.0),
             (None, None) => return,
         };
+        let box_pose = belt.covered_by.map(|s| *context.colliders[s.belt_box].position());
         let Some(rigid) = context.rigid_mut() else { return };
         // The manifold normal points from collider 1 to collider 2.
         let n_out = *rigid.normal * sign;
@@ -60,6 +83,13 @@ impl PhysicsHooks for BeltHooks {
         let u = BeltHooks::surface_velocity(&belt, n_out) * sign;
         for c in rigid.solver_contacts.iter_mut() {
             c.tangent_velocity = u;
+        }
+        if let (Some(span), Some(pose)) = (belt.covered_by, box_pose) {
+            // Inside the hook the anchors are world points; the belt's own side is taken.
+            rigid.solver_contacts.retain(|c| {
+                let p = if sign > 0.0 { c.anchor1 } else { c.anchor2 };
+                pose.inverse_transform_point(p)[span.axis].abs() > span.reach
+            });
         }
     }
 }

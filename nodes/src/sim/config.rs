@@ -87,6 +87,10 @@ pub struct SimParams {
     /// Sides of the polygon a track's end cylinders become in its one convex collider;
     /// 0 keeps the URDF's shapes as separate colliders [-].
     pub track_hull_segments: usize,
+    /// Drop an end roller's contacts where the belt box covers the same point (`belt::BoxSpan`).
+    pub drop_covered_roller_contacts: bool,
+    /// How far beyond the box's ends [m] a roller contact still counts as covered.
+    pub covered_roller_tolerance_m: f64,
     /// Motor kind (a section `motor.<kind>` of `params/motors.yaml`) of each joint kind:
     /// the joint-name suffix after `<leg>_` (e.g. `knee`, `track`).
     pub motor_of_joint_kind: BTreeMap<String, String>,
@@ -139,6 +143,12 @@ impl SimParams {
         }
         if !self.friction.is_finite() || self.friction < 0.0 {
             return Err(SimError::Param(format!("`sim.friction` = {}: must be finite and >= 0", self.friction)));
+        }
+        if !self.covered_roller_tolerance_m.is_finite() || self.covered_roller_tolerance_m < 0.0 {
+            return Err(SimError::Param(format!(
+                "`sim.covered_roller_tolerance_m` = {}: must be finite and >= 0",
+                self.covered_roller_tolerance_m
+            )));
         }
         if !self.spawn_clearance_m.is_finite() || self.spawn_clearance_m < 0.0 {
             return Err(SimError::Param(format!(

@@ -13,7 +13,7 @@ use rapier3d::prelude::*;
 use rapier3d_urdf::urdf_rs::{JointType, Robot};
 use rapier3d_urdf::{UrdfColliderHandle, UrdfJointHandle, UrdfLinkHandle, UrdfLoaderOptions, UrdfRobot, UrdfRobotHandles};
 
-use super::belt::{BeltHooks, BeltSurface};
+use super::belt::{BeltHooks, BeltSurface, BoxSpan};
 use super::config::SimParams;
 use super::control::{JointTarget, joint_drive, track_drive};
 use super::energy::{EnergyLedger, MechanicalEnergy};
@@ -411,7 +411,18 @@ impl World {
                 owners.insert(c.handle, Owner::Robot { leg: leg.or(belt), belt });
                 if let Some(t) = belt {
                     colliders[c.handle].set_active_hooks(ActiveHooks::MODIFY_SOLVER_CONTACTS);
-                    hooks.belts.insert(c.handle, BeltSurface { track: t, axis_world: Vector::Z, speed: 0.0 });
+                    let covered_by = if p.drop_covered_roller_contacts && colliders[c.handle].shape().as_cylinder().is_some() {
+                        tracks[t].colliders.iter().find_map(|o| {
+                            colliders[*o].shape().as_cuboid().map(|cb| {
+                                let he = cb.half_extents;
+                                let axis = if he.x >= he.y && he.x >= he.z { 0 } else if he.y >= he.z { 1 } else { 2 };
+                                BoxSpan { belt_box: *o, axis, reach: he[axis] + p.covered_roller_tolerance_m as Real }
+                            })
+                        })
+                    } else {
+                        None
+                    };
+                    hooks.belts.insert(c.handle, BeltSurface { track: t, axis_world: Vector::Z, speed: 0.0, covered_by });
                 }
             }
         }
@@ -585,7 +596,9 @@ impl World {
             let axis_world = self.bodies[t.carrier].position().rotation * t.axis_local;
             for c in &t.colliders {
                 if let Some(b) = self.hooks.belts.get_mut(c) {
-                    *b = BeltSurface { track: i, axis_world, speed: (t.omega * self.sprocket_radius) as Real };
+                    b.track = i;
+                    b.axis_world = axis_world;
+                    b.speed = (t.omega * self.sprocket_radius) as Real;
                 }
             }
         }
@@ -617,7 +630,10 @@ impl World {
             let mut touching = false;
             for m in rigid.solver_manifolds() {
                 let n = m.data.normal;
-                for pt in &m.points {
+                // Only the points the solver used this step: a point the belt hook dropped
+                // (`belt.rs`, an end roller the box covers) keeps the impulse it last had.
+                for sc in &m.data.solver_contacts {
+                    let pt = &m.points[sc.contact_indices()[0] as usize];
                     let d = &pt.data;
                     if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
                         continue;
@@ -938,7 +954,10 @@ impl World {
             };
             let Owner::Robot { leg, belt } = robot_owner else { continue };
             for m in rigid.solver_manifolds() {
-                for pt in &m.points {
+                // Only the points the solver used this step: a point the belt hook dropped
+                // (`belt.rs`, an end roller the box covers) keeps the impulse it last had.
+                for sc in &m.data.solver_contacts {
+                    let pt = &m.points[sc.contact_indices()[0] as usize];
                     let d = &pt.data;
                     if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
                         continue;
