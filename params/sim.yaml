@@ -10,15 +10,18 @@ cricket_sim:
       # read back, and the belt drive force and contact dissipation would be wrong
       # (platform-facts.md, "Track as a conveyor").
       solver_substeps: 1
-      # Stabilization passes per substep (rapier's default is 1). With the legs as separate
-      # multibodies (leg_mount_mass_fraction) one pass let the 60 s standstill's holding
-      # currents wander 16 mA (2 % of the largest; nodes/tests/sim_physics.rs allows 1 %); two
-      # kept them within 3.3 mA (0.4 %) for 7 % more time per step. Measured, not derived.
-      # Re-measured once the covered roller contacts were dropped (below; duplicate contact
-      # rows make the contact forces non-unique, which the solver wanders in): one pass
-      # 3.9 mA, two 6.8 mA (0.8 %), and no difference in steps/s; two kept, as the gaits and
-      # the thresholds table were measured with it.
-      solver_stabilization_iterations: 2
+      # Stabilization passes per substep: rapier's default, 1. Measured on the 60 s standstill
+      # (nodes/tests/sim_physics.rs: peak-to-peak holding current over the last 10 s, 1 % of
+      # the largest allowed), the legs as separate multibodies (leg_mount_mass_fraction):
+      #   every roller contact kept, floor box: 1 pass 16 mA (2 %), 2 passes 3.3 mA (0.4 %),
+      #     so 2 were used until the contacts below changed;
+      #   covered roller contacts dropped, floor box: 1 pass 3.9 mA, 2 passes 6.8 mA;
+      #   dropped, floor half-space (now): 1 pass 2.7 mA (0.34 %), 2 passes 13.8 mA (fails),
+      #     3 passes 17.0 mA.
+      # Where the contact forces are not unique (duplicate contacts; four tracks sharing the
+      # lateral load) extra bias-free passes wander in that freedom instead of settling it.
+      # Steps/s measured the same for 1 and 2 within the +-5 % of the bench.
+      solver_stabilization_iterations: 1
       # Standard gravity [m/s^2]; also the g of the chapter 4/5 models (rolling.yaml,
       # walking.yaml) and of the gait planner's statics (locomotion::params::gravity_m_s2).
       gravity_m_s2: 9.81
@@ -37,9 +40,9 @@ cricket_sim:
       # to base_link by a fixed joint, each mount taking this share of base_link's mass and
       # inertia (same centre of mass; body + mounts = the URDF body). Chosen 0.1 (1 kg per
       # mount, the body keeps 6 kg). Measured (cricket sim bench, CPU time): 1.7x the steps/s of
-      # one multibody; torque read-back, energy balance and standstill still pass with
-      # solver_stabilization_iterations 2 (the glue joint is the only approximation: a stiff
-      # constraint solved by the solver instead of reduced coordinates).
+      # one multibody; torque read-back, energy balance and standstill still pass (the glue
+      # joint is the only approximation: a stiff constraint solved by the solver instead of
+      # reduced coordinates).
       leg_mount_mass_fraction: 0.1
       # > 0: each track (URDF: a box between two end cylinders, r 0.049 m) becomes one convex
       # collider, the hull of those shapes, the end cylinders as polygons of this many sides
@@ -79,11 +82,10 @@ cricket_sim:
       # Control period of the controllers; lockstep mode advances this much per answer.
       # Chosen 10 ms (100 Hz), the JointState rate measured in platform-facts.md.
       control_period_s: 0.01
-      floor:
-        # Chosen: room for the rolling study (start, 1 m run-up, 2 m step top).
-        half_length_m: 10.0
-        half_width_m: 3.0
-        thickness_m: 0.2
+      # The floor is the plane z = 0, unbounded (a half-space collider, nodes/src/sim/world.rs:
+      # its contacts with the tracks are closed forms; measured, cricket sim bench: 15.0k ->
+      # 16.7k steps/s flat against the 20 m x 6 m floor box it replaces, 14.5k -> 15.0k on
+      # the step; the robot never left that box, so nothing else changes).
       step:
         # 0 = flat ground. The case studies use h_t .. 4 h_t (thesis 9.3, 9.5).
         height_m: 0.0
@@ -91,6 +93,9 @@ cricket_sim:
         distance_m: 0.3
         # Step top length along x [m] (chosen: the whole robot fits on it).
         depth_m: 3.0
+        # Step width across the path [m] (chosen: the width of the floor box it had before,
+        # far wider than the robot, whose tracks run at y = +-0.25 m).
+        width_m: 6.0
       joint_control:
         # Leg joint PD gains (chosen). With the 0.35 kg m^2 reflected rotor inertia:
         # natural frequency sqrt(kp/J) = 53 rad/s, damping ratio kd / (2 sqrt(kp J)) = 1.1;

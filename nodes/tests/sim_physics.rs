@@ -245,11 +245,11 @@ fn bad_input_is_refused_clearly() {
 /// (`sim.drop_covered_roller_contacts`). Checked against the sim with every contact kept:
 /// standing, both carry the robot's weight (Σ normal impulse = m g dt), with 4 contact points
 /// a track instead of up to 10; rolling at 0.2 m/s for 1.5 s, both travel as far (1 %) and
-/// draw the same energy within 5 %. Measured: 0.3000 m both; 10.39 vs 10.13 J (2.5 %). The
+/// draw the same energy within 5 %. Measured: 0.3000 m both; 9.97 vs 9.79 J (1.8 %). The
 /// energy bound is wider than the travel's because how four tracks on the ground share the
 /// traction is statically indeterminate and the solver's split moves with its settings
-/// alone: 1, 2, 3 stabilization passes drew 9.99, 10.39, 10.37 J with the drop and 10.04,
-/// 10.13, 10.19 J without.
+/// alone: 1, 2, 3 stabilization passes drew 9.97, 10.44, 10.42 J with the drop and 9.79,
+/// 10.12, 10.10 J without.
 #[test]
 fn dropping_covered_roller_contacts_keeps_the_physics() {
     let mut runs = vec![];

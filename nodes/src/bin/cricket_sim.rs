@@ -182,7 +182,7 @@ async fn sim_node() -> Result<(), RosError> {
         height_m: height,
         riser_x_m: riser_x,
         depth_m: depth,
-        width_m: 2.0 * spec.sim.floor.half_width_m,
+        width_m: spec.sim.step.width_m,
     });
     log.info(&format!(
         "{} mode, step {height:.3} m at x = {riser_x:.3} m, {per_period} steps of {dt} s per control period",

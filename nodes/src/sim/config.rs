@@ -20,17 +20,8 @@ pub struct StepParams {
     pub distance_m: f64,
     /// Extent of the step top along x [m].
     pub depth_m: f64,
-}
-
-/// The floor: a box whose top face is the plane z = 0.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FloorParams {
-    /// Half extents of the floor box along x and y [m].
-    pub half_length_m: f64,
-    pub half_width_m: f64,
-    /// Thickness of the floor box [m].
-    pub thickness_m: f64,
+    /// Extent of the step across the robot's path (y) [m].
+    pub width_m: f64,
 }
 
 /// Leg joint position controllers (PD with velocity and acceleration feed-forward).
@@ -102,7 +93,6 @@ pub struct SimParams {
     pub watchdog_timeout_s: f64,
     /// Control period of the node (lockstep advances this much per answer) [s].
     pub control_period_s: f64,
-    pub floor: FloorParams,
     pub step: StepParams,
     pub joint_control: JointControlParams,
     pub events: EventParams,
@@ -124,10 +114,8 @@ impl SimParams {
         positive("rotor_inertia_kg_m2", self.rotor_inertia_kg_m2)?;
         positive("watchdog_timeout_s", self.watchdog_timeout_s)?;
         positive("control_period_s", self.control_period_s)?;
-        positive("floor.half_length_m", self.floor.half_length_m)?;
-        positive("floor.half_width_m", self.floor.half_width_m)?;
-        positive("floor.thickness_m", self.floor.thickness_m)?;
         positive("step.depth_m", self.step.depth_m)?;
+        positive("step.width_m", self.step.width_m)?;
         positive("joint_control.kp_nm_per_rad", self.joint_control.kp_nm_per_rad)?;
         positive("joint_control.kd_nm_s_per_rad", self.joint_control.kd_nm_s_per_rad)?;
         positive("events.on_top_margin_m", self.events.on_top_margin_m)?;

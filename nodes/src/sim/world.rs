@@ -450,10 +450,9 @@ impl World {
             rb.set_position(pose, true);
         }
 
-        // Floor (top face z = 0) and step.
-        let f = p.floor;
-        let floor = ColliderBuilder::cuboid(f.half_length_m as Real, f.half_width_m as Real, 0.5 * f.thickness_m as Real)
-            .translation(Vector::new(0.0, 0.0, -0.5 * f.thickness_m as Real))
+        // Floor: the plane z = 0, unbounded (a half-space: its contacts with the track
+        // shapes are closed forms, where a floor box needs the general convex-convex test).
+        let floor = ColliderBuilder::new(SharedShape::halfspace(Vector::Z))
             .friction(mu)
             .friction_combine_rule(CoefficientCombineRule::Average)
             .restitution(0.0)
@@ -463,7 +462,7 @@ impl World {
         let step_height = p.step.height_m;
         if step_height > 0.0 {
             let s = p.step;
-            let step = ColliderBuilder::cuboid(0.5 * s.depth_m as Real, f.half_width_m as Real, 0.5 * s.height_m as Real)
+            let step = ColliderBuilder::cuboid(0.5 * s.depth_m as Real, 0.5 * s.width_m as Real, 0.5 * s.height_m as Real)
                 .translation(Vector::new((step_x + 0.5 * s.depth_m) as Real, 0.0, 0.5 * s.height_m as Real))
                 .friction(mu)
                 .friction_combine_rule(CoefficientCombineRule::Average)
@@ -1118,8 +1117,8 @@ fn robot_aabb(bodies: &RigidBodySet, colliders: &ColliderSet, robot: &[RigidBody
 /// are exactly the URDF root link. Robot colliders only collide with the environment (the
 /// one multibody had its self-contacts disabled: same contact set).
 ///
-/// With one stabilization pass the split let the standstill holding currents wander 2 %
-/// (the check allows 1 %); with two they stay within 0.4 % (see `params/sim.yaml`).
+/// How many stabilization passes keep the standstill's holding currents steady depends on
+/// the contact set (`params/sim.yaml`, `solver_stabilization_iterations`).
 ///
 /// Returns the handles in the loader's layout (a root joint's `link1` is its mount, if
 /// any) and the mount bodies.
