@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 253950000000
+    nanoseconds: 254530000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2535
+  message_count: 2544
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -58,7 +58,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 511
+    message_count: 513
   - topic_metadata:
       name: /energy_state
       type: cricket_msgs/msg/EnergyState
@@ -80,7 +80,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 515
+    message_count: 517
   - topic_metadata:
       name: /gait_command
       type: cricket_msgs/msg/GaitCommand
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 457
+    message_count: 458
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -146,7 +146,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 509
+    message_count: 511
   - topic_metadata:
       name: /locomotion_mode
       type: cricket_msgs/msg/LocomotionMode
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 509
+    message_count: 511
   - topic_metadata:
       name: /rosout
       type: rcl_interfaces/msg/Log
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 253950000000
-    message_count: 2535
+      nanoseconds: 254530000000
+    message_count: 2544
   custom_data: null
   ros_distro: jazzy

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 13110000000
+    nanoseconds: 13040000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 136
+  message_count: 135
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -80,7 +80,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 30
+    message_count: 29
   - topic_metadata:
       name: /gait_command
       type: cricket_msgs/msg/GaitCommand
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 13110000000
-    message_count: 136
+      nanoseconds: 13040000000
+    message_count: 135
   custom_data: null
   ros_distro: jazzy

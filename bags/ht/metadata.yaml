@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 234420000000
+    nanoseconds: 234410000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 2339
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 234420000000
+      nanoseconds: 234410000000
     message_count: 2339
   custom_data: null
   ros_distro: jazzy
