@@ -284,3 +284,29 @@ fn dropping_covered_roller_contacts_keeps_the_physics() {
     assert!((dx_drop - dx_all).abs() < 0.01 * dx_all, "travel {dx_drop} vs {dx_all} m");
     assert!((e_drop - e_all).abs() < 0.05 * e_all, "energy {e_drop} vs {e_all} J");
 }
+
+/// Where the belt box does not cover a roller's contact, the roller keeps it: rolling into an
+/// h_t riser, the front tracks' leading rollers push on the riser face (contact normal
+/// horizontal, out of the robot forwards), which no face of a level belt box can touch.
+#[test]
+fn a_roller_on_the_riser_keeps_its_contacts() {
+    let s = spec(0.098);
+    let mut w = World::new(&s).unwrap();
+    run(&mut w, 1500, |w, k| {
+        if k % 5 == 0 {
+            w.hold_joints();
+            w.set_belt_speed_all(0.25).unwrap();
+        }
+    });
+    let on_riser: Vec<_> = w.contact_list().into_iter().filter(|c| c.1 && c.2 && c.3[0] > 0.9).collect();
+    let push: f64 = on_riser.iter().map(|c| -c.4[0]).sum::<f64>() / s.sim.time_step_s;
+    // The rollers' surfaces are the robot's front-most points: they stop at the riser (a
+    // dropped roller contact would let them pass into it until the box's end face met it,
+    // one roller radius on).
+    let front = w.robot_extent().1[0];
+    let (riser_x, _, _) = w.step_geometry();
+    println!("{} belt contacts on the riser, pushing {push:.1} N; front-most point {:.4} m from the riser", on_riser.len(), front - riser_x);
+    assert!(front - riser_x < 0.002, "the rollers stop at the riser: {} m past it", front - riser_x);
+    assert!([0, 1].iter().all(|l| on_riser.iter().any(|c| c.0 == Some(*l))), "both front rollers on the riser: {on_riser:?}");
+    assert!(push > 10.0, "they carry the push: {push} N");
+}
