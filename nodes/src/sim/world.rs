@@ -629,10 +629,7 @@ impl World {
             let mut touching = false;
             for m in rigid.solver_manifolds() {
                 let n = m.data.normal;
-                // Only the points the solver used this step: a point the belt hook dropped
-                // (`belt.rs`, an end roller the box covers) keeps the impulse it last had.
-                for sc in &m.data.solver_contacts {
-                    let pt = &m.points[sc.contact_indices()[0] as usize];
+                for pt in solved_points(m) {
                     let d = &pt.data;
                     if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
                         continue;
@@ -953,10 +950,7 @@ impl World {
             };
             let Owner::Robot { leg, belt } = robot_owner else { continue };
             for m in rigid.solver_manifolds() {
-                // Only the points the solver used this step: a point the belt hook dropped
-                // (`belt.rs`, an end roller the box covers) keeps the impulse it last had.
-                for sc in &m.data.solver_contacts {
-                    let pt = &m.points[sc.contact_indices()[0] as usize];
+                for pt in solved_points(m) {
                     let d = &pt.data;
                     if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
                         continue;
@@ -1083,6 +1077,13 @@ fn subtrees(robot: &Robot) -> HashMap<String, Vec<String>> {
         out.insert(l.name.clone(), v);
     }
     out
+}
+
+/// The points of a contact manifold the solver used in the last step. A point the belt hook
+/// dropped (`belt.rs`, an end roller the box covers) keeps the impulse it last had, so the
+/// impulse read-back must not walk `m.points` itself.
+fn solved_points(m: &ContactManifold) -> impl Iterator<Item = &TrackedContact<ContactData>> {
+    m.data.solver_contacts.iter().map(|sc| &m.points[sc.contact_indices()[0] as usize])
 }
 
 fn robot_aabb(bodies: &RigidBodySet, colliders: &ColliderSet, robot: &[RigidBodyHandle]) -> (Vector, Vector) {
