@@ -17,6 +17,8 @@ use std::sync::Once;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+/// Where a legend goes, for [`LinePlot::legend_at`].
+pub use plotters::chart::SeriesLabelPosition;
 
 /// Drawing failed (file, backend or font); one line.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -83,6 +85,8 @@ pub struct LinePlot {
     pub series: Vec<Series>,
     pub x_range: Option<(f64, f64)>,
     pub y_range: Option<(f64, f64)>,
+    /// Where the legend goes (upper left unless set).
+    pub legend_at: SeriesLabelPosition,
     /// Pixel size.
     pub size: (u32, u32),
 }
@@ -96,8 +100,13 @@ impl LinePlot {
             series: vec![],
             x_range: None,
             y_range: None,
+            legend_at: SeriesLabelPosition::UpperLeft,
             size: (1000, 650),
         }
+    }
+    pub fn legend_at(mut self, at: SeriesLabelPosition) -> Self {
+        self.legend_at = at;
+        self
     }
     pub fn with(mut self, s: Series) -> Self {
         self.series.push(s);
@@ -262,7 +271,7 @@ fn draw_lines(root: &DrawingArea<BitMapBackend, Shift>, plot: &LinePlot, xr: (f6
     if plot.series.iter().any(|s| !s.label.is_empty()) {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(plot.legend_at.clone())
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(150, 150, 150))
             .label_font((FONT, 15))

@@ -25,7 +25,7 @@ use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use serde::Serialize;
 
 use super::{CliError, CliResult};
-use crate::plot::{LinePlot, Mark, Series, line_plot};
+use crate::plot::{LinePlot, Mark, Series, SeriesLabelPosition, line_plot};
 use crate::sim::World;
 use crate::sim::scenario::world_with_step;
 
@@ -289,9 +289,13 @@ pub fn run(a: Args) -> CliResult {
     let table = ThresholdTable::new(method, sorted.clone(), whole, rear, notes, "cricket calibrate")?;
     std::fs::write(&a.output, table.to_yaml("Written by `cricket calibrate` (issue 6). Do not edit by hand: re-run it."))?;
     if let Some(p) = &a.plot {
+        // A refused height is a gap in the curves (NaN breaks a line), as the table never
+        // interpolates across it.
+        let curve = |e: fn(&HeightResult) -> f64| results.iter().map(|r| (r.height_m, if r.ok { e(r) } else { f64::NAN })).collect();
         let plot = LinePlot::new("Walking energy of the climbing gaits (thesis Fig. 9-4, 9-5)", "step height [m]", "energy [J]")
-            .with(Series::line("whole-body", results.iter().filter(|r| r.ok).map(|r| (r.height_m, r.whole_energy_j)).collect()).mark(Mark::LineAndPoints))
-            .with(Series::line("rear-body", results.iter().filter(|r| r.ok).map(|r| (r.height_m, r.rear_energy_j)).collect()).mark(Mark::LineAndPoints))
+            .legend_at(SeriesLabelPosition::MiddleRight)
+            .with(Series::line("whole-body", curve(|r| r.whole_energy_j)).mark(Mark::LineAndPoints))
+            .with(Series::line("rear-body", curve(|r| r.rear_energy_j)).mark(Mark::LineAndPoints))
             .with(Series::points("refused: no gait (at 0 J)", results.iter().filter(|r| !r.ok).map(|r| (r.height_m, 0.0)).collect()).color(3));
         line_plot(p, &plot)?;
     }
