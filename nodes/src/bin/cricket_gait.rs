@@ -83,15 +83,28 @@ struct PlanRequest {
     /// time: when it came).
     t_c: f64,
     stamp_c: Time,
-    /// The rest of the running walk (planned at its re-plan point), not a new gait; in
-    /// lockstep with the walk time it starts at (real time: when it is planned).
-    rest: Option<Option<f64>>,
+    purpose: Purpose,
+}
+
+/// A new gait, or the rest of the running walk.
+enum Purpose {
+    /// A START's gait.
+    Gait,
+    /// The rest of the running walk, planned at its re-plan point; `from_s`: in lockstep
+    /// the walk time it starts at (real time: None, it starts when it is planned).
+    Rest { from_s: Option<f64> },
+}
+
+impl PlanRequest {
+    fn is_rest(&self) -> bool {
+        matches!(self.purpose, Purpose::Rest { .. })
+    }
 }
 
 /// A walk that ended (done or failed) while its rest was being planned: drop that job, so
 /// a later ABORT or START does not take it for a gait under way.
 fn drop_rest(planning: &mut Option<Planning>) {
-    if let Some(p) = planning.take_if(|p| p.req.rest.is_some()) {
+    if let Some(p) = planning.take_if(|p| p.req.is_rest()) {
         p.job.abort();
     }
 }
@@ -241,7 +254,7 @@ async fn gait_node() -> Result<(), RosError> {
             }
         }
         // A plan made: walk it (from the START's period in lockstep, from now in real time).
-        if let Some((result, PlanRequest { kind, stamp_c, rest: Some(rest_at), .. })) = planned.take_if(|(_, q)| q.rest.is_some()) {
+        if let Some((result, PlanRequest { kind, stamp_c, purpose: Purpose::Rest { from_s }, .. })) = planned.take_if(|(_, q)| q.is_rest()) {
             // The rest of the running walk: go on with it (lockstep: from the walk time of
             // the joint state waiting for its answer; real time: from now, the robot held).
             match (result, running.as_mut()) {
@@ -250,7 +263,7 @@ async fn gait_node() -> Result<(), RosError> {
                         "rest of the {} gait planned from the measured state: {:.1} s, {} moves, planned min margin {:.3} m",
                         kind.name(), plan.duration_s, plan.segments.len(), plan.min_margin_m
                     ));
-                    let t = rest_at.unwrap_or_else(|| node.clock().now().as_secs() - r.t0);
+                    let t = from_s.unwrap_or_else(|| node.clock().now().as_secs() - r.t0);
                     r.walk.go_on(t, plan);
                 }
                 (Err(e), Some((r, _))) => {
@@ -360,7 +373,7 @@ async fn gait_node() -> Result<(), RosError> {
                     })
                     .map_err(|e: GaitError| e.to_string())
             });
-            if let Some(old) = planning.replace(Planning { job, req: PlanRequest { kind, t_c, stamp_c, rest: None } }) {
+            if let Some(old) = planning.replace(Planning { job, req: PlanRequest { kind, t_c, stamp_c, purpose: Purpose::Gait } }) {
                 old.job.abort();
             }
         }
@@ -369,7 +382,7 @@ async fn gait_node() -> Result<(), RosError> {
         let mut to_answer: Vec<(JointState, Option<Isometry3<f64>>)> = vec![];
         // Lockstep: nothing is answered while the rest of the walk is planned (the sim
         // waits for the answer, as for the first plan).
-        let replanning = planning.as_ref().is_some_and(|p| p.req.rest.is_some());
+        let replanning = planning.as_ref().is_some_and(|p| p.req.is_rest());
         if let Some((r, _)) = running.as_ref().filter(|_| !(lockstep && replanning)) {
             if lockstep {
                 let odom_upto = odom_hist.back().map_or(f64::NEG_INFINITY, |(t, _)| *t);
@@ -405,8 +418,8 @@ async fn gait_node() -> Result<(), RosError> {
                         .and_then(|now| Walk::plan_rest(&first, robot, &params_p, now))
                         .map_err(|e: GaitError| e.to_string())
                 });
-                let rest_at = if lockstep { Some(t + lookahead) } else { None };
-                planning = Some(Planning { job, req: PlanRequest { kind, t_c: t, stamp_c: stamp.clone(), rest: Some(rest_at) } });
+                let from_s = if lockstep { Some(t + lookahead) } else { None };
+                planning = Some(Planning { job, req: PlanRequest { kind, t_c: t, stamp_c: stamp.clone(), purpose: Purpose::Rest { from_s } } });
                 if lockstep {
                     r.answer_from_s = t_js; // answer this state after the re-plan
                     break;
