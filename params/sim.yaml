@@ -68,6 +68,14 @@ cricket_sim:
       # under the ~5 mm a track sinks in).
       drop_covered_roller_contacts: true
       covered_roller_tolerance_m: 0.001
+      # Every leg joint has the range of urdf/cricket.urdf as a rapier joint limit. rapier
+      # 0.36 builds that limit's solver row in every step (one solve against the leg's
+      # multibody mass matrix, as for a contact row), but lets it push only in a step that
+      # starts with the joint outside its range: inside, its impulse bounds are [0, 0]
+      # (rapier3d unit_multibody_joint.rs, unit_joint_limit_constraint). true: the limit
+      # is handed to the solver only in such a step, so 16 rows that cannot act are not
+      # built; the motion is bit-for-bit the same (nodes/tests/sim_physics.rs).
+      prune_idle_limit_rows: true
       # Which motor (section motor.<kind> of params/motors.yaml) drives each joint kind.
       motor_of_joint_kind:
         shoulder_abduction: leg

@@ -310,3 +310,51 @@ fn a_roller_on_the_riser_keeps_its_contacts() {
     assert!([0, 1].iter().all(|l| on_riser.iter().any(|c| c.0 == Some(*l))), "both front rollers on the riser: {on_riser:?}");
     assert!(push > 10.0, "they carry the push: {push} N");
 }
+
+/// Leaving the idle limit rows out of the solver (`sim.prune_idle_limit_rows`) changes
+/// nothing. In range (rolling onto an h_t step while a knee swings) the motion is the same
+/// bit for bit. Driven into its upper stop, a knee goes past the stop by the same amount
+/// either way and is held there: the limit row is handed to the solver when it must act.
+#[test]
+fn idle_limit_rows_left_out_change_nothing() {
+    let rolling = |prune: bool| {
+        let mut s = spec(0.098);
+        s.sim.prune_idle_limit_rows = prune;
+        let mut w = World::new(&s).unwrap();
+        let q0 = w.joint_target("FL_knee").unwrap().position;
+        run(&mut w, 1500, |w, k| {
+            if k % 5 == 0 {
+                w.hold_joints();
+                w.set_belt_speed_all(0.25).unwrap();
+                let t = k as f64 * 0.002;
+                let target = JointTarget { position: q0 + 0.2 * (1.0 - (3.0 * t).cos()), velocity: 0.6 * (3.0 * t).sin(), acceleration: 1.8 * (3.0 * t).cos() };
+                w.set_joint_target("RL_knee", target).unwrap();
+            }
+        });
+        (w.body_state(), w.joint_states(), w.motor_states(), *w.energy())
+    };
+    assert_eq!(rolling(true), rolling(false));
+
+    let at_the_stop = |prune: bool| {
+        let mut s = spec_in_the_air();
+        s.sim.prune_idle_limit_rows = prune;
+        let mut w = World::new(&s).unwrap();
+        w.fix_root();
+        let (_, upper) = w.joint_limits("FL_knee").unwrap();
+        let mut q_max = f64::MIN;
+        // At the stop with a 2 rad/s velocity feed-forward: the PD keeps pushing outwards.
+        let push = JointTarget { position: upper, velocity: 2.0, acceleration: 0.0 };
+        run(&mut w, 1000, |w, _| {
+            w.set_joint_target("FL_knee", push).unwrap();
+            let q = w.joint_states().into_iter().find(|j| j.name == "FL_knee").unwrap().position;
+            q_max = q_max.max(q);
+        });
+        let q_end = w.joint_states().into_iter().find(|j| j.name == "FL_knee").unwrap().position;
+        (q_max - upper, q_end - upper)
+    };
+    let (pruned, full) = (at_the_stop(true), at_the_stop(false));
+    println!("past the knee's upper stop: pruned {pruned:?} rad, every row {full:?} rad");
+    assert_eq!(pruned, full);
+    assert!(pruned.0 > 0.0, "the knee reached its stop: {pruned:?}");
+    assert!(pruned.0 < 0.02 && pruned.1.abs() < 0.02, "the stop holds it: {pruned:?} rad past");
+}

@@ -82,6 +82,9 @@ pub struct SimParams {
     pub drop_covered_roller_contacts: bool,
     /// How far beyond the box's ends [m] a roller contact still counts as covered.
     pub covered_roller_tolerance_m: f64,
+    /// Give the solver a leg joint's limit row only in a step that starts with the joint
+    /// outside its range, the only steps in which rapier lets that row push (`World::step`).
+    pub prune_idle_limit_rows: bool,
     /// Motor kind (a section `motor.<kind>` of `params/motors.yaml`) of each joint kind:
     /// the joint-name suffix after `<leg>_` (e.g. `knee`, `track`).
     pub motor_of_joint_kind: BTreeMap<String, String>,

@@ -527,6 +527,23 @@ impl World {
         }
     }
 
+    /// Hands each leg joint's limit to the solver only if the joint starts this step outside
+    /// its range. rapier builds a limit row whenever the axis has a limit, but bounds its
+    /// impulse to [0, 0] unless `coords < min` or `max < coords` at the step's start
+    /// (rapier3d 0.36 `unit_joint_limit_constraint`): the same test on the same numbers
+    /// here leaves out only rows that cannot push. The limit values stay in the joint.
+    fn arm_violated_limits(&mut self) {
+        for j in &self.joints {
+            let Some((mb, link_id)) = self.multibodies.get_mut(j.mb_handle) else { continue };
+            let Some(link) = mb.link_mut(link_id) else { continue };
+            let q = link.joint.coords()[3];
+            let data = &mut link.joint.data;
+            let lim = data.limits[3];
+            let violated = q < lim.min || lim.max < q;
+            data.limit_axes.set(JointAxesMask::ANG_X, violated);
+        }
+    }
+
     /// Joint axis in the world (unit).
     fn joint_axis(&self, j: &LegJoint) -> Vector {
         let child = &self.bodies[j.child];
@@ -606,6 +623,9 @@ impl World {
         for h in &self.robot_bodies {
             let rb = &self.bodies[*h];
             self.before.push((*h, (rb.linvel(), rb.angvel(), rb.center_of_mass())));
+        }
+        if self.params.prune_idle_limit_rows {
+            self.arm_violated_limits();
         }
         let ip = self.integration;
         self.run_pipeline(&ip);
