@@ -171,44 +171,53 @@ macro_rules! ros_message {
     };
 }
 
+/// Calls macro `$m` with every message type of the crate, comma separated: the one list of
+/// them, used by [`all_types`] and by the test that checks each against its `.msg` file.
+#[macro_export]
+macro_rules! for_all_types {
+    ($m:ident) => {
+        $m!(
+            $crate::builtin_interfaces::Time,
+            $crate::builtin_interfaces::Duration,
+            $crate::std_msgs::Header,
+            $crate::std_msgs::Float64,
+            $crate::std_msgs::StringMsg,
+            $crate::std_msgs::MultiArrayDimension,
+            $crate::std_msgs::MultiArrayLayout,
+            $crate::std_msgs::Float64MultiArray,
+            $crate::geometry_msgs::Point,
+            $crate::geometry_msgs::Quaternion,
+            $crate::geometry_msgs::Pose,
+            $crate::geometry_msgs::PoseWithCovariance,
+            $crate::geometry_msgs::PoseStamped,
+            $crate::geometry_msgs::Vector3,
+            $crate::geometry_msgs::Twist,
+            $crate::geometry_msgs::TwistWithCovariance,
+            $crate::geometry_msgs::TwistStamped,
+            $crate::sensor_msgs::JointState,
+            $crate::nav_msgs::Odometry,
+            $crate::trajectory_msgs::JointTrajectoryPoint,
+            $crate::trajectory_msgs::JointTrajectory,
+            $crate::rosgraph_msgs::Clock,
+            $crate::rcl_interfaces::Log,
+            $crate::cricket::MotorStates,
+            $crate::cricket::EnergyState,
+            $crate::cricket::NegotiationEvent,
+            $crate::cricket::LocomotionMode,
+            $crate::cricket::GaitStatus,
+            $crate::cricket::GaitCommand,
+            $crate::cricket::StepDescription
+        )
+    };
+}
+
 /// Every message type of the crate, as `(type name, full definition)`: what a generic
 /// recorder needs to write schemas without knowing the Rust types.
 pub fn all_types() -> Vec<(&'static str, String)> {
     macro_rules! list {
         ($($t:ty),* $(,)?) => { vec![ $( (<$t>::TYPE_NAME, <$t>::full_definition()), )* ] };
     }
-    list!(
-        builtin_interfaces::Time,
-        builtin_interfaces::Duration,
-        std_msgs::Header,
-        std_msgs::Float64,
-        std_msgs::StringMsg,
-        std_msgs::MultiArrayDimension,
-        std_msgs::MultiArrayLayout,
-        std_msgs::Float64MultiArray,
-        geometry_msgs::Point,
-        geometry_msgs::Quaternion,
-        geometry_msgs::Pose,
-        geometry_msgs::PoseWithCovariance,
-        geometry_msgs::PoseStamped,
-        geometry_msgs::Vector3,
-        geometry_msgs::Twist,
-        geometry_msgs::TwistWithCovariance,
-        geometry_msgs::TwistStamped,
-        sensor_msgs::JointState,
-        nav_msgs::Odometry,
-        trajectory_msgs::JointTrajectoryPoint,
-        trajectory_msgs::JointTrajectory,
-        rosgraph_msgs::Clock,
-        rcl_interfaces::Log,
-        cricket::MotorStates,
-        cricket::EnergyState,
-        cricket::NegotiationEvent,
-        cricket::LocomotionMode,
-        cricket::GaitStatus,
-        cricket::GaitCommand,
-        cricket::StepDescription,
-    )
+    for_all_types!(list)
 }
 
 /// Full definition of a type by its name (`pkg/msg/Type` or `pkg/Type`), if the crate has it.

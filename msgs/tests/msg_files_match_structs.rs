@@ -34,41 +34,12 @@ macro_rules! check_all {
 
 #[test]
 fn every_struct_matches_its_msg_file() {
-    let names = check_all!(
-        builtin_interfaces::Time,
-        builtin_interfaces::Duration,
-        std_msgs::Header,
-        std_msgs::Float64,
-        std_msgs::StringMsg,
-        std_msgs::MultiArrayDimension,
-        std_msgs::MultiArrayLayout,
-        std_msgs::Float64MultiArray,
-        geometry_msgs::Point,
-        geometry_msgs::Quaternion,
-        geometry_msgs::Pose,
-        geometry_msgs::PoseWithCovariance,
-        geometry_msgs::PoseStamped,
-        geometry_msgs::Vector3,
-        geometry_msgs::Twist,
-        geometry_msgs::TwistWithCovariance,
-        geometry_msgs::TwistStamped,
-        sensor_msgs::JointState,
-        nav_msgs::Odometry,
-        trajectory_msgs::JointTrajectoryPoint,
-        trajectory_msgs::JointTrajectory,
-        rosgraph_msgs::Clock,
-        rcl_interfaces::Log,
-        cricket::MotorStates,
-        cricket::EnergyState,
-        cricket::NegotiationEvent,
-        cricket::LocomotionMode,
-        cricket::GaitStatus,
-        cricket::GaitCommand,
-        cricket::StepDescription,
-    );
-    // The list checked here is the list the crate exports for recorders.
-    let exported: Vec<&str> = all_types().into_iter().map(|(n, _)| n).collect();
-    assert_eq!(names, exported);
+    // The list the crate exports for recorders (`all_types`), each type named once.
+    let names = cricket_msgs::for_all_types!(check_all);
+    let mut unique = names.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!(unique.len(), names.len(), "a type listed twice: {names:?}");
 }
 
 #[test]
