@@ -93,21 +93,28 @@ impl WalkingLegParams {
         self.step_height_rw * self.wheel_radius_m
     }
 
+    /// One of the leg's two links as a chain link: a solid rod of the leg's link radius, its
+    /// joint at height `origin_z` [m] in the parent frame (axis +y, continuous), the rod
+    /// `length` [m] long along the unit vector `along` from its joint, of `mass` [kg].
+    pub fn rod(&self, joint: &str, link: &str, origin_z: f64, length: f64, mass: f64, along: Vector3<f64>) -> ChainLink {
+        ChainLink {
+            joint_name: joint.into(),
+            link_name: link.into(),
+            kind: JointKind::Continuous,
+            origin: Isometry3::translation(0.0, 0.0, origin_z),
+            axis: Unit::new_normalize(Vector3::y()),
+            mass,
+            com: along * (length / 2.0),
+            inertia: solid_cylinder_inertia(mass, self.link_radius_m, length, &along),
+        }
+    }
+
     /// The leg as a fixed-base chain (body fixed: the wheel stepping phase of Fig. 5-3b).
     /// Joints `hip`, `knee`, `wheel`; Table 5-2 gives no joint limits, so all are continuous.
     pub fn chain(&self) -> SerialChain {
         let down = -Vector3::z();
         let y = Unit::new_normalize(Vector3::y());
-        let rod = |joint: &str, link: &str, origin_z: f64, length: f64, mass: f64| ChainLink {
-            joint_name: joint.into(),
-            link_name: link.into(),
-            kind: JointKind::Continuous,
-            origin: Isometry3::translation(0.0, 0.0, origin_z),
-            axis: y,
-            mass,
-            com: down * (length / 2.0),
-            inertia: solid_cylinder_inertia(mass, self.link_radius_m, length, &down),
-        };
+        let rod = |joint: &str, link: &str, origin_z: f64, length: f64, mass: f64| self.rod(joint, link, origin_z, length, mass, down);
         let l1 = self.link1_length();
         let l2 = self.link2_length();
         let wheel = ChainLink {

@@ -23,7 +23,6 @@ use nalgebra::{Isometry3, Matrix3, Unit, Vector3};
 
 use super::ik::{self, LegAngles};
 use super::params::WalkingParams;
-use crate::chains::solid_cylinder_inertia;
 use crate::chains::walking_leg::WalkingLegParams;
 use crate::model::{ChainLink, JointKind, SerialChain};
 
@@ -88,16 +87,7 @@ pub fn body_chain(leg: &WalkingLegParams, body_mass: f64) -> SerialChain {
     let up = Vector3::z();
     let y = Unit::new_normalize(Vector3::y());
     let (l1, l2) = (leg.link1_length(), leg.link2_length());
-    let rod = |joint: &str, link: &str, origin_z: f64, length: f64, mass: f64| ChainLink {
-        joint_name: joint.into(),
-        link_name: link.into(),
-        kind: JointKind::Continuous,
-        origin: Isometry3::translation(0.0, 0.0, origin_z),
-        axis: y,
-        mass,
-        com: up * (length / 2.0),
-        inertia: solid_cylinder_inertia(mass, leg.link_radius_m, length, &up),
-    };
+    let rod = |joint: &str, link: &str, origin_z: f64, length: f64, mass: f64| leg.rod(joint, link, origin_z, length, mass, up);
     SerialChain {
         base_link: "wheel_on_step".into(),
         links: vec![
