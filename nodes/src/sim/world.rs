@@ -122,6 +122,22 @@ enum Owner {
     Robot { leg: Option<usize>, belt: Option<usize> },
 }
 
+/// One contact point of a robot collider in the last step ([`World::robot_contacts`]).
+struct RobotContact {
+    /// The robot's collider, its leg (None for the body) and track index if it is a belt.
+    collider: ColliderHandle,
+    leg: Option<usize>,
+    belt: Option<usize>,
+    /// What it touches.
+    other: Owner,
+    /// Contact normal out of the robot, world frame.
+    normal_out: Vector,
+    /// World contact point (on collider 1 of the pair) [m].
+    point: Vector,
+    /// Impulse on the robot over the step [N·s].
+    impulse: Vector,
+}
+
 pub struct World {
     params: SimParams,
     gravity: Vector,
@@ -634,60 +650,31 @@ impl World {
         let mut belt_impulse = [0.0f64; 4];
         let mut contacts = StepContacts::default();
         let mut dissipated = 0.0f64;
-        for pair in self.narrow_phase.contact_pairs() {
-            let PairContacts::Rigid(rigid) = &pair.contacts else { continue };
-            let (o1, o2) = (self.owners.get(&pair.collider1), self.owners.get(&pair.collider2));
-            let (robot_c, robot_owner, other, sign) = match (o1, o2) {
-                (Some(r @ Owner::Robot { .. }), Some(o)) => (pair.collider1, *r, *o, 1.0 as Real),
-                (Some(o), Some(r @ Owner::Robot { .. })) => (pair.collider2, *r, *o, -1.0 as Real),
-                _ => continue,
-            };
-            let Owner::Robot { leg, belt } = robot_owner else { continue };
-            let Some(rb_h) = self.colliders[robot_c].parent() else { continue };
+        for c in self.robot_contacts() {
+            let Some(rb_h) = self.colliders[c.collider].parent() else { continue };
             let rb = &self.bodies[rb_h];
-            let c1_pose = *self.colliders[pair.collider1].position();
-            let mut touching = false;
-            for m in rigid.solver_manifolds() {
-                let n = m.data.normal;
-                for pt in solved_points(m) {
-                    let d = &pt.data;
-                    if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
-                        continue;
+            let x = c.point;
+            // The belt's surface velocity at the point, over the step (its speed is held).
+            let belt_v = c.belt.map(|t| {
+                let b = self.hooks.belts[&c.collider];
+                let e = b.axis_world.cross(c.normal_out);
+                belt_impulse[t] += c.impulse.dot(e) as f64;
+                e * b.speed
+            });
+            let v = rb.velocity_at_point(x) + belt_v.unwrap_or(Vector::ZERO);
+            // The work of an impulse that takes a velocity from v⁻ to v⁺ is
+            // P·(v⁻ + v⁺)/2; v⁻ is taken at the start of the step.
+            let (lv, av, com) = self.before.iter().find(|b| b.0 == rb_h).expect("robot body").1;
+            let v0 = lv + av.cross(x - com) + belt_v.unwrap_or(Vector::ZERO);
+            dissipated -= 0.5 * (c.impulse.dot(v) as f64 + c.impulse.dot(v0) as f64);
+            match c.other {
+                Owner::Floor => contacts.robot_touches_floor = true,
+                Owner::Step => {
+                    if let Some(l) = c.leg {
+                        contacts.leg_touches_step[l] = true;
                     }
-                    touching = true;
-                    // Impulse on collider 1's body: λ_n along −n plus the friction impulse.
-                    let p1 = -n * d.impulse + d.warmstart_tangent_world;
-                    let p_robot = p1 * sign;
-                    let x = c1_pose.transform_point(pt.local_p1);
-                    let mut v = rb.velocity_at_point(x);
-                    if let Some(t) = belt {
-                        let b = self.hooks.belts[&robot_c];
-                        let n_out = n * sign;
-                        let e = b.axis_world.cross(n_out);
-                        v += e * b.speed;
-                        belt_impulse[t] += p_robot.dot(e) as f64;
-                    }
-                    // The work of an impulse that takes a velocity from v⁻ to v⁺ is
-                    // P·(v⁻ + v⁺)/2; v⁻ is taken at the start of the step.
-                    let (lv, av, c) = self.before.iter().find(|b| b.0 == rb_h).expect("robot body").1;
-                    let mut v0 = lv + av.cross(x - c);
-                    if belt.is_some() {
-                        let b = self.hooks.belts[&robot_c];
-                        v0 += b.axis_world.cross(n * sign) * b.speed;
-                    }
-                    dissipated -= 0.5 * (p_robot.dot(v) as f64 + p_robot.dot(v0) as f64);
                 }
-            }
-            if touching {
-                match other {
-                    Owner::Floor => contacts.robot_touches_floor = true,
-                    Owner::Step => {
-                        if let Some(l) = leg {
-                            contacts.leg_touches_step[l] = true;
-                        }
-                    }
-                    Owner::Robot { .. } => {}
-                }
+                Owner::Robot { .. } => {}
             }
         }
         self.ledger.contact_dissipation_j += dissipated;
@@ -959,28 +946,46 @@ impl World {
     /// Every robot contact of the last step, for diagnostics: (leg, is belt, touches the
     /// step (else the floor), world normal out of the robot, impulse on the robot [N·s]).
     pub fn contact_list(&self) -> Vec<(Option<usize>, bool, bool, [f64; 3], [f64; 3])> {
-        let mut out = vec![];
-        for pair in self.narrow_phase.contact_pairs() {
-            let PairContacts::Rigid(rigid) = &pair.contacts else { continue };
-            let (o1, o2) = (self.owners.get(&pair.collider1), self.owners.get(&pair.collider2));
-            let (robot_owner, other, sign) = match (o1, o2) {
-                (Some(r @ Owner::Robot { .. }), Some(o)) => (*r, *o, 1.0 as Real),
-                (Some(o), Some(r @ Owner::Robot { .. })) => (*r, *o, -1.0 as Real),
-                _ => continue,
+        self.robot_contacts()
+            .map(|c| (c.leg, c.belt.is_some(), c.other == Owner::Step, v3(c.normal_out), v3(c.impulse)))
+            .collect()
+    }
+
+    /// Every point at which a robot collider pushed on the terrain in the last step: the
+    /// points the solver used ([`solved_points`]) with an impulse, in the narrow phase's
+    /// order. The one reading of rapier's contact impulses, for the energy ledger and for
+    /// diagnostics.
+    fn robot_contacts(&self) -> impl Iterator<Item = RobotContact> + '_ {
+        self.narrow_phase.contact_pairs().flat_map(move |pair| {
+            let classified = match (&pair.contacts, self.owners.get(&pair.collider1), self.owners.get(&pair.collider2)) {
+                (PairContacts::Rigid(rigid), Some(Owner::Robot { leg, belt }), Some(o)) => Some((rigid, pair.collider1, *leg, *belt, *o, 1.0 as Real)),
+                (PairContacts::Rigid(rigid), Some(o), Some(Owner::Robot { leg, belt })) => Some((rigid, pair.collider2, *leg, *belt, *o, -1.0 as Real)),
+                _ => None,
             };
-            let Owner::Robot { leg, belt } = robot_owner else { continue };
-            for m in rigid.solver_manifolds() {
-                for pt in solved_points(m) {
-                    let d = &pt.data;
-                    if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
-                        continue;
-                    }
-                    let p1 = -m.data.normal * d.impulse + d.warmstart_tangent_world;
-                    out.push((leg, belt.is_some(), other == Owner::Step, v3(m.data.normal * sign), v3(p1 * sign)));
-                }
-            }
-        }
-        out
+            let c1_pose = *self.colliders[pair.collider1].position();
+            classified.into_iter().flat_map(move |(rigid, collider, leg, belt, other, sign)| {
+                rigid.solver_manifolds().iter().flat_map(move |m| {
+                    let n = m.data.normal;
+                    solved_points(m).filter_map(move |pt| {
+                        let d = &pt.data;
+                        if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
+                            return None;
+                        }
+                        // Impulse on collider 1's body: λ_n along −n plus the friction impulse.
+                        let p1 = -n * d.impulse + d.warmstart_tangent_world;
+                        Some(RobotContact {
+                            collider,
+                            leg,
+                            belt,
+                            other,
+                            normal_out: n * sign,
+                            point: c1_pose.transform_point(pt.local_p1),
+                            impulse: p1 * sign,
+                        })
+                    })
+                })
+            })
+        })
     }
 
     /// World pose of a URDF link's frame: position [m] and rotation (x, y, z, w).
