@@ -122,3 +122,28 @@ fn model_summary_shows_the_model_working() {
     let v: f64 = line.split_whitespace().nth(2).unwrap().parse().unwrap();
     assert!(v < 1e-9, "{line}");
 }
+
+/// A reader that stops before the output ends (`cricket ... | head -1`) ends the command
+/// quietly, as it ends any Unix tool (SIGPIPE), not with a panic. The reader here closes
+/// the pipe before the command writes: 3,000 forward-kinematics results are far more than
+/// the pipe buffer, so the write fails whatever the timing.
+#[test]
+fn a_reader_that_stops_early_ends_the_command_quietly() {
+    use std::io::Write;
+    use std::os::unix::process::ExitStatusExt;
+    use std::process::{Command, Stdio};
+    let input = Value::Array((0..3000).map(|_| json!({"q": {}})).collect()).to_string();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cricket"))
+        .args(["kinematics", "fk", "--leg", "FL", "--input", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.signal(), Some(libc::SIGPIPE), "{:?}: {stderr}", out.status);
+}

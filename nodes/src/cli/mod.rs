@@ -62,6 +62,14 @@ impl<E: std::fmt::Display> From<E> for CliError {
 pub type CliResult = Result<(), CliError>;
 
 pub fn main() -> ExitCode {
+    // A reader that stops early (`cricket sim bench --json | head -1`) ends the command the
+    // way it ends any Unix tool, by SIGPIPE, instead of a panic in `println!` (Rust ignores
+    // SIGPIPE by default). Safe here: the CLI's only pipes are its own standard streams (node
+    // processes get /dev/null and log files; DDS is UDP).
+    // SAFETY: called first thing in main, before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Params(a) => params::run(a),
