@@ -51,6 +51,18 @@ pub struct BoxSpan {
     pub reach: Real,
 }
 
+impl BoxSpan {
+    /// The span of the belt box among a track's colliders (its one cuboid; None if it has
+    /// none), its long axis the box's largest half extent, `tolerance` [m] beyond each end.
+    pub fn of_track(colliders: &ColliderSet, track: &[ColliderHandle], tolerance: Real) -> Option<BoxSpan> {
+        track.iter().find_map(|o| {
+            let he = colliders[*o].shape().as_cuboid()?.half_extents;
+            let axis = if he.x >= he.y && he.x >= he.z { 0 } else if he.y >= he.z { 1 } else { 2 };
+            Some(BoxSpan { belt_box: *o, axis, reach: he[axis] + tolerance })
+        })
+    }
+}
+
 /// The physics hook: sets `tangent_velocity` on every solver contact of a belt collider,
 /// and drops an end roller's contacts that the belt box covers ([`BoxSpan`]).
 #[derive(Debug, Default)]

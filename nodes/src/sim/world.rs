@@ -427,17 +427,10 @@ impl World {
                 owners.insert(c.handle, Owner::Robot { leg: leg.or(belt), belt });
                 if let Some(t) = belt {
                     colliders[c.handle].set_active_hooks(ActiveHooks::MODIFY_SOLVER_CONTACTS);
-                    let covered_by = if p.drop_covered_roller_contacts && colliders[c.handle].shape().as_cylinder().is_some() {
-                        tracks[t].colliders.iter().find_map(|o| {
-                            colliders[*o].shape().as_cuboid().map(|cb| {
-                                let he = cb.half_extents;
-                                let axis = if he.x >= he.y && he.x >= he.z { 0 } else if he.y >= he.z { 1 } else { 2 };
-                                BoxSpan { belt_box: *o, axis, reach: he[axis] + p.covered_roller_tolerance_m as Real }
-                            })
-                        })
-                    } else {
-                        None
-                    };
+                    let roller = colliders[c.handle].shape().as_cylinder().is_some();
+                    let covered_by = (p.drop_covered_roller_contacts && roller)
+                        .then(|| BoxSpan::of_track(&colliders, &tracks[t].colliders, p.covered_roller_tolerance_m as Real))
+                        .flatten();
                     hooks.belts.insert(c.handle, BeltSurface { track: t, axis_world: Vector::Z, speed: 0.0, covered_by });
                 }
             }
