@@ -260,10 +260,10 @@ fn dropping_covered_roller_contacts_keeps_the_physics() {
         run(&mut w, 500, |w, _| w.hold_joints());
         let (_, mass) = w.robot_com();
         let contacts = w.contact_list();
-        let support: f64 = contacts.iter().map(|c| c.4[2]).sum::<f64>() / s.sim.time_step_s;
+        let support: f64 = contacts.iter().map(|c| c.impulse_n_s[2]).sum::<f64>() / s.sim.time_step_s;
         let weight = mass * s.sim.gravity_m_s2;
         assert!((support - weight).abs() < 0.005 * weight, "drop {drop}: support {support} N, weight {weight} N");
-        assert!(contacts.iter().all(|c| c.1 && !c.2), "only belts on the floor");
+        assert!(contacts.iter().all(|c| c.belt && !c.on_step), "only belts on the floor");
         let x0 = w.body_state().position[0];
         let e0 = w.energy().drawn_j;
         run(&mut w, 1000, |w, k| {
@@ -298,8 +298,8 @@ fn a_roller_on_the_riser_keeps_its_contacts() {
             w.set_belt_speed_all(0.25).unwrap();
         }
     });
-    let on_riser: Vec<_> = w.contact_list().into_iter().filter(|c| c.1 && c.2 && c.3[0] > 0.9).collect();
-    let push: f64 = on_riser.iter().map(|c| -c.4[0]).sum::<f64>() / s.sim.time_step_s;
+    let on_riser: Vec<_> = w.contact_list().into_iter().filter(|c| c.belt && c.on_step && c.normal_out[0] > 0.9).collect();
+    let push: f64 = on_riser.iter().map(|c| -c.impulse_n_s[0]).sum::<f64>() / s.sim.time_step_s;
     // The rollers' surfaces are the robot's front-most points: they stop at the riser (a
     // dropped roller contact would let them pass into it until the box's end face met it,
     // one roller radius on).
@@ -307,7 +307,7 @@ fn a_roller_on_the_riser_keeps_its_contacts() {
     let (riser_x, _, _) = w.step_geometry();
     println!("{} belt contacts on the riser, pushing {push:.1} N; front-most point {:.4} m from the riser", on_riser.len(), front - riser_x);
     assert!(front - riser_x < 0.002, "the rollers stop at the riser: {} m past it", front - riser_x);
-    assert!([0, 1].iter().all(|l| on_riser.iter().any(|c| c.0 == Some(*l))), "both front rollers on the riser: {on_riser:?}");
+    assert!([0, 1].iter().all(|l| on_riser.iter().any(|c| c.leg == Some(*l))), "both front rollers on the riser: {on_riser:?}");
     assert!(push > 10.0, "they carry the push: {push} N");
 }
 

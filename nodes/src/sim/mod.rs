@@ -42,7 +42,7 @@ pub mod world;
 
 pub use config::SimParams;
 pub use control::JointTarget;
-pub use world::{BodyState, JointReading, MotorReading, SimNotice, World, WorldSpec};
+pub use world::{BodyState, ContactReading, JointReading, MotorReading, SimNotice, World, WorldSpec};
 
 /// A sim failure the user can act on, in one line.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -122,6 +122,21 @@ enum Owner {
     Robot { leg: Option<usize>, belt: Option<usize> },
 }
 
+/// A robot contact point of the last step, as [`World::contact_list`] reports it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactReading {
+    /// The leg of the robot's collider (None for the body).
+    pub leg: Option<usize>,
+    /// The collider is a track's belt.
+    pub belt: bool,
+    /// It touches the step (else the floor).
+    pub on_step: bool,
+    /// World contact normal out of the robot.
+    pub normal_out: [f64; 3],
+    /// Impulse on the robot over the step [N·s].
+    pub impulse_n_s: [f64; 3],
+}
+
 /// One contact point of a robot collider in the last step ([`World::robot_contacts`]).
 struct RobotContact {
     /// The robot's collider, its leg (None for the body) and track index if it is a belt.
@@ -936,11 +951,16 @@ impl World {
         Some((v3(child.position().transform_point(frame2.translation)), v3(axis)))
     }
 
-    /// Every robot contact of the last step, for diagnostics: (leg, is belt, touches the
-    /// step (else the floor), world normal out of the robot, impulse on the robot [N·s]).
-    pub fn contact_list(&self) -> Vec<(Option<usize>, bool, bool, [f64; 3], [f64; 3])> {
+    /// Every robot contact point of the last step, for diagnostics.
+    pub fn contact_list(&self) -> Vec<ContactReading> {
         self.robot_contacts()
-            .map(|c| (c.leg, c.belt.is_some(), c.other == Owner::Step, v3(c.normal_out), v3(c.impulse)))
+            .map(|c| ContactReading {
+                leg: c.leg,
+                belt: c.belt.is_some(),
+                on_step: c.other == Owner::Step,
+                normal_out: v3(c.normal_out),
+                impulse_n_s: v3(c.impulse),
+            })
             .collect()
     }
 
