@@ -341,15 +341,15 @@ fn idle_limit_rows_left_out_change_nothing() {
         let mut w = World::new(&s).unwrap();
         w.fix_root();
         let (_, upper) = w.joint_limits("FL_knee").unwrap();
+        let knee = |w: &World| w.joint_states().into_iter().find(|j| j.name == "FL_knee").unwrap().position;
         let mut q_max = f64::MIN;
         // At the stop with a 2 rad/s velocity feed-forward: the PD keeps pushing outwards.
         let push = JointTarget { position: upper, velocity: 2.0, acceleration: 0.0 };
         run(&mut w, 1000, |w, _| {
             w.set_joint_target("FL_knee", push).unwrap();
-            let q = w.joint_states().into_iter().find(|j| j.name == "FL_knee").unwrap().position;
-            q_max = q_max.max(q);
+            q_max = q_max.max(knee(w));
         });
-        let q_end = w.joint_states().into_iter().find(|j| j.name == "FL_knee").unwrap().position;
+        let q_end = knee(&w);
         (q_max - upper, q_end - upper)
     };
     let (pruned, full) = (at_the_stop(true), at_the_stop(false));

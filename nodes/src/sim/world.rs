@@ -137,6 +137,17 @@ pub struct ContactReading {
     pub impulse_n_s: [f64; 3],
 }
 
+/// The robot's side of a contact pair ([`World::robot_side`]).
+#[derive(Debug, Clone, Copy)]
+struct RobotSide {
+    collider: ColliderHandle,
+    leg: Option<usize>,
+    belt: Option<usize>,
+    other: Owner,
+    /// +1 if the robot's collider is the pair's collider 1, else -1.
+    sign: Real,
+}
+
 /// One contact point of a robot collider in the last step ([`World::robot_contacts`]).
 struct RobotContact {
     /// The robot's collider, its leg (None for the body) and track index if it is a belt.
@@ -560,9 +571,10 @@ impl World {
         for j in &self.joints {
             let Some((mb, link_id)) = self.multibodies.get_mut(j.mb_handle) else { continue };
             let Some(link) = mb.link_mut(link_id) else { continue };
-            let q = link.joint.coords()[3];
+            let axis = JointAxis::AngX as usize; // a revolute joint's one free axis
+            let q = link.joint.coords()[axis];
             let data = &mut link.joint.data;
-            let lim = data.limits[3];
+            let lim = data.limits[axis];
             let violated = q < lim.min || lim.max < q;
             data.limit_axes.set(JointAxesMask::ANG_X, violated);
         }
@@ -663,17 +675,20 @@ impl World {
             let rb = &self.bodies[rb_h];
             let x = c.point;
             // The belt's surface velocity at the point, over the step (its speed is held).
-            let belt_v = c.belt.map(|t| {
-                let b = self.hooks.belts[&c.collider];
-                let e = b.axis_world.cross(c.normal_out);
-                belt_impulse[t] += c.impulse.dot(e) as f64;
-                e * b.speed
-            });
-            let v = rb.velocity_at_point(x) + belt_v.unwrap_or(Vector::ZERO);
+            let belt_v = match c.belt {
+                Some(t) => {
+                    let b = self.hooks.belts[&c.collider];
+                    let e = b.axis_world.cross(c.normal_out);
+                    belt_impulse[t] += c.impulse.dot(e) as f64;
+                    e * b.speed
+                }
+                None => Vector::ZERO,
+            };
+            let v = rb.velocity_at_point(x) + belt_v;
             // The work of an impulse that takes a velocity from v⁻ to v⁺ is
             // P·(v⁻ + v⁺)/2; v⁻ is taken at the start of the step.
             let (lv, av, com) = self.before.iter().find(|b| b.0 == rb_h).expect("robot body").1;
-            let v0 = lv + av.cross(x - com) + belt_v.unwrap_or(Vector::ZERO);
+            let v0 = lv + av.cross(x - com) + belt_v;
             dissipated -= 0.5 * (c.impulse.dot(v) as f64 + c.impulse.dot(v0) as f64);
             match c.other {
                 Owner::Floor => contacts.robot_touches_floor = true,
@@ -969,36 +984,43 @@ impl World {
     /// order. The one reading of rapier's contact impulses, for the energy ledger and for
     /// diagnostics.
     fn robot_contacts(&self) -> impl Iterator<Item = RobotContact> + '_ {
-        self.narrow_phase.contact_pairs().flat_map(move |pair| {
-            let classified = match (&pair.contacts, self.owners.get(&pair.collider1), self.owners.get(&pair.collider2)) {
-                (PairContacts::Rigid(rigid), Some(Owner::Robot { leg, belt }), Some(o)) => Some((rigid, pair.collider1, *leg, *belt, *o, 1.0 as Real)),
-                (PairContacts::Rigid(rigid), Some(o), Some(Owner::Robot { leg, belt })) => Some((rigid, pair.collider2, *leg, *belt, *o, -1.0 as Real)),
-                _ => None,
-            };
+        self.narrow_phase.contact_pairs().filter_map(|pair| self.robot_side(pair)).flat_map(move |(pair, rigid, side)| {
             let c1_pose = *self.colliders[pair.collider1].position();
-            classified.into_iter().flat_map(move |(rigid, collider, leg, belt, other, sign)| {
-                rigid.solver_manifolds().iter().flat_map(move |m| {
-                    let n = m.data.normal;
-                    solved_points(m).filter_map(move |pt| {
-                        let d = &pt.data;
-                        if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
-                            return None;
-                        }
-                        // Impulse on collider 1's body: λ_n along −n plus the friction impulse.
-                        let p1 = -n * d.impulse + d.warmstart_tangent_world;
-                        Some(RobotContact {
-                            collider,
-                            leg,
-                            belt,
-                            other,
-                            normal_out: n * sign,
-                            point: c1_pose.transform_point(pt.local_p1),
-                            impulse: p1 * sign,
-                        })
+            rigid.solver_manifolds().iter().flat_map(move |m| {
+                let n = m.data.normal;
+                solved_points(m).filter_map(move |pt| {
+                    let d = &pt.data;
+                    if d.impulse == 0.0 && d.warmstart_tangent_world == Vector::ZERO {
+                        return None;
+                    }
+                    // Impulse on collider 1's body: λ_n along −n plus the friction impulse.
+                    let p1 = -n * d.impulse + d.warmstart_tangent_world;
+                    Some(RobotContact {
+                        collider: side.collider,
+                        leg: side.leg,
+                        belt: side.belt,
+                        other: side.other,
+                        normal_out: n * side.sign,
+                        point: c1_pose.transform_point(pt.local_p1),
+                        impulse: p1 * side.sign,
                     })
                 })
             })
         })
+    }
+
+    /// A rigid contact pair between a robot collider and something else, with the robot's
+    /// side of it (its collider, leg, belt, what it touches, and the sign that turns the
+    /// pair's quantities, given for collider 1, into the robot's); None for any other pair.
+    fn robot_side<'p>(&self, pair: &'p ContactPair) -> Option<(&'p ContactPair, &'p RigidPairContacts, RobotSide)> {
+        let PairContacts::Rigid(rigid) = &pair.contacts else { return None };
+        let side = |collider, owner: &Owner, other: &Owner, sign: Real| match owner {
+            Owner::Robot { leg, belt } => Some(RobotSide { collider, leg: *leg, belt: *belt, other: *other, sign }),
+            _ => None,
+        };
+        let (o1, o2) = (self.owners.get(&pair.collider1)?, self.owners.get(&pair.collider2)?);
+        let s = side(pair.collider1, o1, o2, 1.0).or_else(|| side(pair.collider2, o2, o1, -1.0))?;
+        Some((pair, rigid, s))
     }
 
     /// World pose of a URDF link's frame: position [m] and rotation (x, y, z, w).
