@@ -75,6 +75,11 @@ async fn energy_monitor() -> Result<(), RosError> {
     let log = node.log().clone();
     log.info(&format!("integrating {} into {} at {rate_hz} Hz", motors.topic(), out.topic()));
 
+    // Lockstep: an event applied after the motor state it precedes would move the window
+    // by a period; match the events' writer before the first motor state is answered.
+    if lockstep && !events.wait_for_publisher(&node).await {
+        return Ok(());
+    }
     let mut timer = node.clock().timer(Duration::from_secs_f64(1.0 / rate_hz));
     let mut event_since_last = false;
     loop {

@@ -249,6 +249,11 @@ async fn transition() -> Result<(), RosError> {
             }
         }
     } else {
+        // Events are not waited for by stamp (a period may have none): match their writer
+        // first, so none of them arrives after the periods it belongs before.
+        if !events.wait_for_publisher(&node).await {
+            return Ok(());
+        }
         // Received, not yet fed: (stamp, rank, input, terminal gait status).
         let mut pending: Vec<(f64, u8, Input, bool)> = vec![];
         let mut odoms: std::collections::VecDeque<(f64, f64)> = Default::default();

@@ -399,6 +399,30 @@ impl<T: RosMessage> Sub<T> {
         self.inner.get_publisher_count(&node.node)
     }
 
+    /// Waits until this subscription has matched a publisher on its own side (DDS
+    /// discovery done on the reader side too), polling every 10 ms; false if the node is
+    /// told to shut down first. Warns once if that takes over a second. A writer that has
+    /// matched the reader sends to it at once, but a message that reaches the reader before
+    /// the reader has matched that writer is only resent after the writer's next heartbeat:
+    /// a lockstep node whose decisions hang on a sparse topic (one that it does not wait
+    /// for by stamp) calls this before its first period, so such a message is neither late
+    /// nor out of order with the periodic ones.
+    pub async fn wait_for_publisher(&self, node: &RosNode) -> bool {
+        let t0 = std::time::Instant::now();
+        let mut warned = false;
+        while self.matched(node) == 0 {
+            if !warned && t0.elapsed() > Duration::from_secs(1) {
+                self.log.warn(&format!("waiting for a publisher of {}", self.topic));
+                warned = true;
+            }
+            tokio::select! {
+                _ = node.shutdown_requested() => return false,
+                _ = tokio::time::sleep(Duration::from_millis(10)) => {}
+            }
+        }
+        true
+    }
+
     /// Messages dropped because they did not decode.
     pub fn undecodable(&self) -> u64 {
         self.undecodable.load(Ordering::Relaxed)
