@@ -19,7 +19,8 @@
 //! one), after applying every event already received (the sim publishes a period's events
 //! before its motor state). What it publishes then depends only on the sim's data, never
 //! on arrival timing or a timer, and the transition node can wait for the state of a given
-//! period.
+//! period. Before the first motor state it waits until its `negotiation_events` reader has
+//! matched a writer, so no event comes after the motor states it precedes.
 //!
 //! Parameters: `params/energy_monitor.yaml`, resistances from `params/motors.yaml`.
 //! The logic is `locomotion::energy_monitor`; this file only wires it to topics.

@@ -32,7 +32,9 @@
 //! period, 10 ms, of decision latency), which keeps the monitor off the handshake's
 //! critical path while bounding how far it can lag (one period: no message is lost).
 //! Without the inputs within `lockstep_input_wait_s` of wall time it goes on with a
-//! warning (that run is not reproducible). The keepalive is off in lockstep.
+//! warning (that run is not reproducible). The keepalive is off in lockstep. Events are
+//! not waited for by stamp, so before its first period the node waits until its
+//! `negotiation_events` reader has matched a writer (`ros::Sub::wait_for_publisher`).
 //!
 //! Parameters: `params/transition.yaml` (section `transition`), `thresholds_file` (empty:
 //! `params/thresholds.yaml`), `lockstep`, `lockstep_input_wait_s`. The logic is
