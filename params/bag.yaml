@@ -7,9 +7,16 @@
       # writer that rosbag2_storage_mcap (Jazzy) uses, so our chunks match `ros2 bag record`.
       # It is also the memory bound of the recorder (one open chunk).
       chunk_size_bytes: 786432
-      # A chunk whose first message is this old (s) is closed and written out even if not
-      # full. Chosen so that a recorder killed with SIGKILL loses at most about 1 s of data.
-      max_chunk_age_s: 1.0
+      # What a recorder killed with SIGKILL (OOM killer, power cut) may lose: the open chunk,
+      # which the writer closes and hands to the OS before it holds more than max_loss_bytes
+      # of messages or its first message is older than max_loss_s less two check periods.
+      # 1 s or 1 MB, whichever comes first (issue 20); a chunk per second costs about
+      # 0.1 % of the file in indexes at the graph's rates.
+      max_loss_s: 1.0
+      max_loss_bytes: 1000000
+      # How often (s) the recorder asks the writer whether its open chunk has grown too old.
+      # 50 ms keeps the age rule within 0.1 s of max_loss_s at 20 wake-ups a second.
+      flush_check_period_s: 0.05
       # zstd: what rosbag2's MCAP plugin uses by default; every reader we test (rosbags,
       # mcap, ros2 bag) decodes it.
       compression: zstd

@@ -36,6 +36,9 @@ pub struct BagInfo {
     /// Problems, one line each: damage, missing metadata.yaml, disagreements between
     /// metadata.yaml and the data. Empty for a healthy bag.
     pub problems: Vec<String>,
+    /// Whether `cricket bag reindex` would make the bag whole: a file without its summary
+    /// and footer, or a `metadata.yaml` that is missing or disagrees with the data.
+    pub needs_reindex: bool,
     /// The topics as the files declare them (schema, QoS), for players.
     #[serde(skip)]
     pub records: Vec<std::sync::Arc<super::reader::TopicRecord>>,
@@ -93,6 +96,7 @@ impl BagInfo {
         if it.summary().orphan_messages > 0 {
             problems.push(format!("{} messages on undeclared channels were dropped", it.summary().orphan_messages));
         }
+        let problems_before_metadata = problems.len();
         if let Some(meta) = &bag.metadata {
             if meta.message_count != n {
                 problems.push(format!(
@@ -119,6 +123,8 @@ impl BagInfo {
             }
         }
         let summary = it.summary().clone();
+        let finished = summary.finished_files == summary.files && it.damage().is_empty();
+        let metadata_wrong = problems.len() > problems_before_metadata || (path.is_dir() && bag.metadata.is_none());
         Ok(BagInfo {
             files: bag
                 .mcap_files
@@ -133,8 +139,9 @@ impl BagInfo {
             messages: n,
             chunks: summary.chunks,
             topics,
-            finished: summary.finished_files == summary.files && it.damage().is_empty(),
+            finished,
             problems,
+            needs_reindex: !finished || metadata_wrong,
             records: it.topics().to_vec(),
         })
     }
@@ -185,6 +192,9 @@ impl std::fmt::Display for BagInfo {
             writeln!(f, "Status:            {} ({} complete chunks readable)", if self.finished { "problems" } else { "DAMAGED or UNFINISHED" }, self.chunks)?;
             for p in &self.problems {
                 writeln!(f, "  - {p}")?;
+            }
+            if self.needs_reindex {
+                writeln!(f, "  Run `cricket bag reindex <bag directory>` to rewrite it as a complete bag of what is readable.")?;
             }
         }
         Ok(())

@@ -14,12 +14,14 @@
 //! - [`reader`]: [`BagReader`] opens a bag directory or a lone `.mcap`, streams messages
 //!   chunk by chunk, and on a truncated or corrupted file stops at the damage and says what
 //!   is wrong and how much was readable ([`ReadDamage`]) instead of failing or panicking.
-//! - [`info`]: the summary `ros2 bag info` prints.
+//! - [`info`]: the summary `ros2 bag info` prints, and whether the bag needs a reindex.
+//! - [`reindex`]: rewrites a bag whose recorder died into a complete one (`ros2 bag reindex`).
 //! - [`qos`], [`metadata`]: the QoS and `metadata.yaml` formats.
 pub mod info;
 pub mod metadata;
 pub mod qos;
 pub mod reader;
+pub mod reindex;
 pub mod writer;
 #[cfg(test)]
 mod tests;
@@ -28,6 +30,7 @@ pub use info::BagInfo;
 pub use metadata::BagMetadata;
 pub use qos::BagQos;
 pub use reader::{BagMessage, BagReader, ReadDamage, TopicRecord};
+pub use reindex::{reindex, ReindexReport};
 pub use writer::{BagWriter, TopicSpec, WriterOptions};
 
 /// What can go wrong reading or writing a bag: one line each, for the `cricket` command.

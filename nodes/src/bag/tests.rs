@@ -12,7 +12,14 @@ fn tmp(name: &str) -> PathBuf {
 
 /// Small chunks so that a few thousand messages span many chunks.
 fn small_chunks() -> WriterOptions {
-    WriterOptions { chunk_size_bytes: 4096, max_chunk_age_s: 1.0e3, compression: "zstd".into(), compression_threads: 0 }
+    WriterOptions {
+        chunk_size_bytes: 4096,
+        max_loss_s: 1.0e3,
+        max_loss_bytes: 1 << 30,
+        flush_check_period_s: 0.05,
+        compression: "zstd".into(),
+        compression_threads: 0,
+    }
 }
 
 fn float64_topic() -> TopicSpec {
@@ -303,7 +310,8 @@ fn garbage_and_missing_inputs_give_errors_not_panics() {
 #[test]
 fn chunks_close_by_age_so_quiet_topics_reach_the_disk() {
     let dir = tmp("age");
-    let opts = WriterOptions { chunk_size_bytes: 1 << 20, max_chunk_age_s: 0.2, ..small_chunks() };
+    // Closed at 0.3 - 2 x 0.05 = 0.2 s.
+    let opts = WriterOptions { chunk_size_bytes: 1 << 20, max_loss_s: 0.3, ..small_chunks() };
     let mut w = BagWriter::create(&dir, &opts).unwrap();
     let e = w.add_topic(&float64_topic()).unwrap();
     // Five bursts of 10 messages, 0.25 s apart (wall clock): each burst's chunk is older than
@@ -342,13 +350,136 @@ fn writer_refuses_existing_output_conflicting_topics_and_bad_options() {
     w.finish().unwrap();
     let bad = WriterOptions { compression: "gzip".into(), ..small_chunks() };
     assert!(BagWriter::create(&tmp("bad"), &bad).err().unwrap().to_string().contains("gzip"));
-    let bad = WriterOptions { max_chunk_age_s: f64::NAN, ..small_chunks() };
-    assert!(BagWriter::create(&tmp("bad"), &bad).is_err());
+    for bad in [
+        WriterOptions { max_loss_s: f64::NAN, ..small_chunks() },
+        WriterOptions { max_loss_s: 0.1, flush_check_period_s: 0.05, ..small_chunks() },
+        WriterOptions { flush_check_period_s: 0.0, ..small_chunks() },
+        WriterOptions { max_loss_bytes: 0, ..small_chunks() },
+    ] {
+        assert!(BagWriter::create(&tmp("bad"), &bad).is_err(), "{bad:?}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn default_options_come_from_params_bag_yaml() {
     let o = WriterOptions::load_default().unwrap();
-    assert!(o.chunk_size_bytes > 0 && o.max_chunk_age_s > 0.0);
+    assert!(o.chunk_size_bytes > 0 && o.max_loss_s > 0.0);
+    // Issue 20: a SIGKILL loses at most 1 s or 1 MB.
+    assert!(o.max_loss_s <= 1.0 && o.chunk_byte_limit() <= 1_000_000, "{o:?}");
+}
+
+/// Every message of a file as (topic, sequence, log time, publish time, data).
+fn contents(path: &Path) -> Vec<(String, u32, u64, u64, Vec<u8>)> {
+    read_all(path).0.into_iter().map(|m| (m.topic.name.clone(), m.sequence, m.log_time_ns, m.publish_time_ns, m.data)).collect()
+}
+
+#[test]
+fn reindex_makes_a_killed_bag_complete_and_keeps_every_readable_message() {
+    let dir = tmp("reindex");
+    let (mut w, _) = write_sample(&dir, &small_chunks());
+    w.flush().unwrap();
+    let e = w.add_topic(&float64_topic()).unwrap();
+    for i in 0..5000u64 {
+        let t = T0 + 10_000_000_000 + i * 1_000_000;
+        w.write(e, t, t, &cdr_f64(-(i as f64))).unwrap();
+    }
+    let file = w.mcap_path().to_path_buf();
+    w.abandon_like_sigkill();
+    let before = contents(&dir);
+    let info = BagInfo::read(&dir).unwrap();
+    assert!(info.needs_reindex && !info.finished);
+    assert!(format!("{info}").contains("cricket bag reindex"));
+
+    let report = reindex(&dir, &WriterOptions::load_default().unwrap()).unwrap();
+    assert_eq!(report.files.len(), 1);
+    assert!(report.files[0].rewritten && !report.replaced_metadata, "{report:?}");
+    assert_eq!(report.messages as usize, before.len());
+    // The same messages, numbered as before, now in a complete file.
+    assert_eq!(contents(&dir), before);
+    let info = BagInfo::read(&dir).unwrap();
+    assert!(info.finished && !info.needs_reindex && info.problems.is_empty(), "{:?}", info.problems);
+    // The mcap crate's own summary reader: indexes and Statistics agree with the data.
+    let bytes = std::fs::read(&file).unwrap();
+    let s = mcap::read::Summary::read(&bytes).unwrap().expect("summary");
+    assert_eq!(s.stats.as_ref().unwrap().message_count as usize, before.len());
+    let indexed: u64 = chunk_extents(&bytes).iter().map(|c| c.2).sum();
+    assert_eq!(indexed as usize, before.len());
+    let meta = BagMetadata::read_dir(&dir).unwrap();
+    assert_eq!(meta.message_count as usize, before.len());
+    let energy = before.iter().filter(|m| m.0 == "/energy").count() as u64;
+    assert_eq!(meta.topics.iter().find(|t| t.name == "/energy").unwrap().message_count, energy);
+    assert_eq!(meta.files[0].path, file.file_name().unwrap().to_string_lossy());
+    // The damaged original is kept, byte for byte what the reader saw before.
+    let kept = dir.join(report.files[0].damaged_copy.as_ref().unwrap());
+    assert_eq!(contents(&kept), before);
+
+    // A complete bag is left as it is; only metadata.yaml is written again.
+    let again = reindex(&dir, &WriterOptions::load_default().unwrap()).unwrap();
+    assert!(!again.files[0].rewritten && again.replaced_metadata);
+    assert_eq!(std::fs::read(&file).unwrap(), bytes);
+    assert_eq!(BagMetadata::read_dir(&dir).unwrap(), meta);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn reindex_refuses_what_is_not_a_bag_directory() {
+    let dir = tmp("reindex_refuse");
+    std::fs::create_dir_all(&dir).unwrap();
+    assert!(matches!(reindex(&dir, &small_chunks()), Err(BagError::NotABag(_))));
+    let f = dir.join("x.mcap");
+    std::fs::write(&f, b"junk").unwrap();
+    assert!(reindex(&f, &small_chunks()).unwrap_err().to_string().contains("not a bag directory"));
+    // Garbage in a .mcap is damage: an empty but complete bag comes out, the junk is kept.
+    let r = reindex(&dir, &small_chunks()).unwrap();
+    assert_eq!(r.messages, 0);
+    assert_eq!(std::fs::read(dir.join("x.mcap.damaged")).unwrap(), b"junk");
+    assert!(BagInfo::read(&dir).unwrap().finished);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_kill_loses_at_most_max_loss_bytes_of_messages() {
+    let dir = tmp("loss_bytes");
+    let opts = WriterOptions { chunk_size_bytes: 1 << 20, max_loss_bytes: 10_000, ..small_chunks() };
+    let mut w = BagWriter::create(&dir, &opts).unwrap();
+    let e = w.add_topic(&float64_topic()).unwrap();
+    let n = 7_777u64;
+    for i in 0..n {
+        let t = T0 + i * 1_000_000;
+        w.write(e, t, t, &cdr_f64(i as f64)).unwrap();
+    }
+    w.abandon_like_sigkill();
+    reindex(&dir, &opts).unwrap();
+    let kept = contents(&dir);
+    // What is kept is the oldest messages, in order; what is lost fits in one open chunk.
+    assert!(kept.iter().enumerate().all(|(i, m)| m.2 == T0 + i as u64 * 1_000_000));
+    let record = 31 + cdr_f64(0.0).len() as u64;
+    let lost = n - kept.len() as u64;
+    assert!(lost > 0 && lost * record <= 10_000, "lost {lost} records of {record} bytes");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_kill_loses_at_most_max_loss_s_of_messages() {
+    let dir = tmp("loss_time");
+    // Chunks close 0.3 - 2 x 0.05 = 0.2 s after their first message.
+    let opts = WriterOptions { chunk_size_bytes: 1 << 30, max_loss_s: 0.3, ..small_chunks() };
+    let mut w = BagWriter::create(&dir, &opts).unwrap();
+    let e = w.add_topic(&float64_topic()).unwrap();
+    let mut written = Vec::new();
+    let t0 = std::time::Instant::now();
+    for i in 0..120u64 {
+        w.write(e, T0 + i, T0 + i, &cdr_f64(i as f64)).unwrap();
+        written.push(std::time::Instant::now());
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let killed = std::time::Instant::now();
+    w.abandon_like_sigkill();
+    reindex(&dir, &opts).unwrap();
+    let kept = contents(&dir).len();
+    assert!(kept > 0 && kept < written.len(), "{kept} of {}", written.len());
+    let oldest_lost = killed.duration_since(written[kept]).as_secs_f64();
+    assert!(oldest_lost <= 0.3, "lost a message written {oldest_lost:.3} s before the kill ({:.2} s run)", t0.elapsed().as_secs_f64());
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -3,6 +3,8 @@
 //! - `cricket bag record [-o DIR] [TOPICS... | --all]`: subscribes generically (raw CDR)
 //!   to the topics and writes a bag; SIGINT or SIGTERM finishes it properly.
 //! - `cricket bag info DIR [--json]`: what `ros2 bag info` prints, plus QoS and damage.
+//! - `cricket bag reindex DIR [--json]`: rewrites a bag whose recorder died (no summary,
+//!   no `metadata.yaml`) into a complete bag of every message that reached the disk.
 //! - `cricket bag play DIR [--rate R] [--topics ...] [--loop]`: republishes with the
 //!   recorded timing and publishes /clock (rosgraph_msgs/Clock) for `use_sim_time` nodes.
 //!
@@ -30,6 +32,21 @@ enum BagCommand {
     Info(InfoArgs),
     /// Replay a bag with its recorded timing, publishing /clock.
     Play(PlayArgs),
+    /// Rewrite a bag whose recorder died (SIGKILL, power cut) into a complete bag: summary,
+    /// chunk indexes and footer in each damaged .mcap, and a new metadata.yaml.
+    Reindex(ReindexArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ReindexArgs {
+    /// Bag directory.
+    bag: PathBuf,
+    /// Print JSON instead of a line per file.
+    #[arg(long)]
+    json: bool,
+    /// Parameter file for the writer (default: params/bag.yaml).
+    #[arg(long)]
+    params_file: Option<PathBuf>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -104,7 +121,35 @@ pub fn run(args: Args) -> CliResult {
         BagCommand::Info(a) => info(a),
         BagCommand::Record(a) => record::run(a),
         BagCommand::Play(a) => play::run(a),
+        BagCommand::Reindex(a) => reindex(a),
     }
+}
+
+fn reindex(a: ReindexArgs) -> CliResult {
+    let options = crate::bag::WriterOptions::from_params(&load_params(&a.params_file)?)?;
+    let report = crate::bag::reindex(&a.bag, &options)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    for f in &report.files {
+        match &f.damaged_copy {
+            Some(kept) => println!(
+                "{}: rewritten with {} messages (the damaged original is kept as {kept}: {})",
+                f.file,
+                f.messages,
+                f.damage.first().map(String::as_str).unwrap_or("damaged")
+            ),
+            None => println!("{}: complete, {} messages, left as it was", f.file, f.messages),
+        }
+    }
+    println!(
+        "{}: {} metadata.yaml with {} messages",
+        report.bag,
+        if report.replaced_metadata { "replaced" } else { "wrote" },
+        report.messages
+    );
+    Ok(())
 }
 
 fn info(a: InfoArgs) -> CliResult {

@@ -5,7 +5,8 @@
 //! subscription whose QoS matches all its publishers (reliable when they all are, so nothing
 //! is lost). Received samples go through a bounded queue to the bag writer, which closes
 //! chunks by size and age. SIGINT, SIGTERM or `--duration` finish the bag; a SIGKILL leaves
-//! it readable up to its last complete chunk.
+//! it readable up to its last complete chunk, which is at most `bag_writer.max_loss_s` and
+//! `max_loss_bytes` old (params/bag.yaml), and `cricket bag reindex` makes it whole.
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -213,6 +214,9 @@ async fn record(
     let mut warned: HashSet<String> = HashSet::new();
     let mut tasks = Vec::new();
     let mut tick = tokio::time::interval(Duration::from_secs_f64(rp.discovery_period_s));
+    // The writer's loss bound holds only if it is asked this often (see params/bag.yaml).
+    let mut flush_check = tokio::time::interval(wopts.flush_check_period());
+    flush_check.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     let started = Instant::now();
     let deadline = tokio::time::Instant::now() + Duration::from_secs_f64(duration.unwrap_or(1.0e9));
     let mut bytes = 0u64;
@@ -223,8 +227,8 @@ async fn record(
                 bytes += m.data.len() as u64;
                 writer.write(m.topic, m.log_ns, m.publish_ns, &m.data)?;
             }
+            _ = flush_check.tick() => writer.flush_if_stale()?,
             _ = tick.tick() => {
-                writer.flush_if_stale()?;
                 for (topic, Offered { type_name: ty, qos: offered, type_hash }) in discovered(&dp) {
                     if subscribed.contains_key(&topic) || (!all && !wanted.contains(&topic)) {
                         continue;
