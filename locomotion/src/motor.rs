@@ -62,6 +62,12 @@ impl MotorParams {
         self.gear_ratio * self.back_emf_v_s_per_rad
     }
 
+    /// Joint speed at which the back-EMF equals the voltage limit, U_max / (n K_emf) [rad/s]:
+    /// the fastest the motor turns the joint, unloaded.
+    pub fn no_load_speed(&self) -> f64 {
+        self.voltage_limit_v / self.joint_back_emf_constant()
+    }
+
     /// Largest joint torque the current limit allows [N·m].
     pub fn torque_limit(&self) -> f64 {
         self.joint_torque_constant() * self.current_limit_a

@@ -288,7 +288,7 @@ async fn sim_node() -> Result<(), RosError> {
                     log.warn(&format!("no command for {silent_s:.2} s: tracks stopped, joints holding"))
                 }
                 SimNotice::Watchdog(WatchdogChange::Resumed) => log.info("commands resumed"),
-                SimNotice::BadCommand(m) => log.warn(&m),
+                SimNotice::BadCommand(m) | SimNotice::Clamped(m) => log.warn(&m),
             }
         }
         let js = world.joint_states();

@@ -54,6 +54,9 @@ struct LegJoint {
     op: OperatingPoint,
     q: f64,
     qd: f64,
+    /// Whether the last target was clamped into the range (a burst of clamped commands is
+    /// warned about once, at its start).
+    clamping: bool,
 }
 
 /// A track: its belt colliders, sprocket axis and belt state.
@@ -72,6 +75,8 @@ struct Track {
     angle: f64,
     omega_target: f64,
     op: OperatingPoint,
+    /// Whether the last speed command was clamped to the no-load speed (as for a joint).
+    clamping: bool,
 }
 
 /// One joint's reading for /joint_states: position [rad], velocity [rad/s], effort [N·m].
@@ -111,6 +116,8 @@ pub enum SimNotice {
     Watchdog(WatchdogChange),
     /// A command was refused; the last safe target is kept.
     BadCommand(String),
+    /// A command was clamped into what the joint or motor can do (first of a burst).
+    Clamped(String),
 }
 
 /// What a collider belongs to, for contact bookkeeping.
@@ -371,6 +378,7 @@ impl World {
                 op: OperatingPoint::default(),
                 q: 0.0,
                 qd: 0.0,
+                clamping: false,
             });
         }
         // Order: by leg, then proximal to distal, as LEGS x LEG_JOINT_KINDS.
@@ -439,6 +447,7 @@ impl World {
                 omega: 0.0,
                 angle: 0.0,
                 omega_target: 0.0,
+                clamping: false,
                 op: OperatingPoint::default(),
             });
         }
@@ -752,6 +761,16 @@ impl World {
         }
         let mut t = target;
         t.position = t.position.clamp(j.lower, j.upper);
+        // Rounding at a limit is not a clamp worth a word.
+        let clamped = (t.position - target.position).abs() > 1e-9;
+        if clamped && !j.clamping {
+            self.notices.push(SimNotice::Clamped(format!(
+                "joint `{name}`: target {:.4} rad is outside its range [{:.4}, {:.4}] rad; clamped to {:.4} rad \
+                 (said once until a target is in range again)",
+                target.position, j.lower, j.upper, t.position
+            )));
+        }
+        j.clamping = clamped;
         j.target = t;
         if let Some(c) = self.watchdog.feed(now) {
             self.notices.push(SimNotice::Watchdog(c));
@@ -762,6 +781,7 @@ impl World {
     /// Set a track's sprocket speed target [rad/s] (positive drives forward).
     pub fn set_track_speed(&mut self, name: &str, omega: f64) -> Result<(), SimError> {
         let now = self.time_s;
+        let radius = self.sprocket_radius;
         let t = self
             .tracks
             .iter_mut()
@@ -772,7 +792,19 @@ impl World {
             self.notices.push(SimNotice::BadCommand(msg.clone()));
             return Err(SimError::Command(msg));
         }
-        t.omega_target = omega;
+        // The belt cannot run faster than its motor's no-load speed (params/motors.yaml).
+        let limit = t.motor.no_load_speed();
+        let clamped = omega.abs() > limit;
+        if clamped && !t.clamping {
+            self.notices.push(SimNotice::Clamped(format!(
+                "track `{name}`: speed {omega:.3} rad/s ({:.3} m/s of belt) is beyond its no-load speed {limit:.3} rad/s \
+                 ({:.3} m/s); clamped (said once until a command is within it again)",
+                omega * radius,
+                limit * radius
+            )));
+        }
+        t.clamping = clamped;
+        t.omega_target = omega.clamp(-limit, limit);
         if let Some(c) = self.watchdog.feed(now) {
             self.notices.push(SimNotice::Watchdog(c));
         }
