@@ -338,12 +338,126 @@ def test_sigkilled_recorder_leaves_a_bag_readable_to_its_last_chunk(tmp_path):
         node.destroy_node()
     assert not (out / "metadata.yaml").exists()
     expected = complete_chunk_messages(mcap_file(out).read_bytes())
-    assert expected >= 1000, "chunks close at least every max_chunk_age_s (1 s)"
+    assert expected >= 1000, "chunks close before their first message is bag_writer.max_loss_s (1 s) old"
     r = cricket("bag", "info", out, "--json")
     assert r.returncode == 0, r.stderr
     info = json.loads(r.stdout)
     assert info["messages"] == expected
     assert any("no metadata.yaml" in p for p in info["problems"])
+
+
+def big_state(i: int, width: int) -> JointState:
+    """A JointState of `width` joints (24 width bytes of arrays), stamped with its index."""
+    m = JointState()
+    m.header.stamp.sec, m.header.stamp.nanosec = i // 1000, (i % 1000) * 1_000_000
+    m.header.frame_id = "big"
+    m.name = []
+    m.position = [float(i)] * width
+    m.velocity = [0.5] * width
+    m.effort = [-0.5] * width
+    return m
+
+
+def stamp_index(m) -> int:
+    return m.header.stamp.sec * 1000 + m.header.stamp.nanosec // 1_000_000
+
+
+def test_sigkill_at_a_random_moment_loses_at_most_the_bound_and_reindex_makes_it_whole(tmp_path):
+    """Issue 20: a recorder killed with SIGKILL at a random moment loses at most
+    bag_writer.max_loss_s or max_loss_bytes of messages (params/bag.yaml), counted against
+    what an rclpy subscriber received over the same interval; after `cricket bag reindex`
+    the standard `mcap` reader and `rosbags` read the whole bag and agree with metadata.yaml.
+    Two streams: 200 Hz small joint states (the time bound acts) and 40 Hz states of
+    48 KB (about 2 MB/s: the byte bound acts)."""
+    import yaml
+    writer = yaml.safe_load((ROOT / "params" / "bag.yaml").read_text())["/**"]["ros__parameters"]["bag_writer"]
+    max_loss_s, max_loss_bytes = writer["max_loss_s"], writer["max_loss_bytes"]
+    rng = random.Random()
+    kill_after = rng.uniform(2.0, 6.0)
+    out = tmp_path / "killed"
+    rec = start_recorder(out, "/joint_states", "/big")
+    node = rclpy.create_node("bag_test_sigkill")
+    qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+    small = node.create_publisher(JointState, "/joint_states", qos)
+    big = node.create_publisher(JointState, "/big", qos)
+    received = {"/joint_states": {}, "/big": {}}  # index -> (receive time, CDR bytes)
+    from rclpy.serialization import serialize_message
+
+    def listen(topic):
+        def cb(m):
+            received[topic][stamp_index(m)] = (time.monotonic(), len(serialize_message(m)))
+        return cb
+
+    node.create_subscription(JointState, "/joint_states", listen("/joint_states"), qos)
+    node.create_subscription(JointState, "/big", listen("/big"), qos)
+    try:
+        assert spin_until(node, lambda: small.get_subscription_count() >= 2 and big.get_subscription_count() >= 2, 20.0), \
+            "recorder never subscribed"
+        spin_until(node, lambda: False, 0.5)
+        t0 = time.monotonic()
+        killed_at = None
+        i = 0
+        while time.monotonic() - t0 < kill_after + 1.0:
+            small.publish(joint_state(i))
+            if i % 5 == 0:
+                big.publish(big_state(i, 2000))
+            i += 1
+            if killed_at is None and time.monotonic() - t0 >= kill_after:
+                rec.send_signal(signal.SIGKILL)
+                killed_at = time.monotonic()
+            target = t0 + i / 200.0
+            while time.monotonic() < target:
+                rclpy.spin_once(node, timeout_sec=max(0.0, target - time.monotonic()))
+        spin_until(node, lambda: False, 0.5)
+    finally:
+        if rec.poll() is None:
+            rec.send_signal(signal.SIGKILL)
+        rec.communicate(timeout=30)
+        node.destroy_node()
+    assert not (out / "metadata.yaml").exists()
+
+    r = cricket("bag", "info", out, "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["needs_reindex"]
+    r = cricket("bag", "reindex", out, "--json")
+    assert r.returncode == 0, r.stderr
+    report = json.loads(r.stdout)
+    assert report["files"][0]["rewritten"], report
+
+    # Both standard readers read the reindexed bag through, and agree with metadata.yaml.
+    in_mcap = {"/joint_states": set(), "/big": set()}
+    with open(mcap_file(out), "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        summary = reader.get_summary()
+        assert summary is not None and summary.chunk_indexes and summary.statistics is not None
+        for _, channel, _, msg in reader.iter_decoded_messages():
+            in_mcap[channel.topic].add(stamp_index(msg))
+    in_rosbags = {"/joint_states": set(), "/big": set()}
+    with Reader(out) as rb:
+        meta_counts = {c.topic: c.msgcount for c in rb.connections}
+        for conn, _, raw in rb.messages():
+            in_rosbags[conn.topic].add(stamp_index(TYPESTORE.deserialize_cdr(raw, conn.msgtype)))
+    assert in_mcap == in_rosbags
+    assert meta_counts == {t: len(v) for t, v in in_mcap.items()}
+    assert summary.statistics.message_count == report["messages"] == sum(meta_counts.values())
+
+    # Lost: received by rclpy after the recorder's first message and before the kill, but not
+    # in the bag. Each is younger than max_loss_s at the kill, and together within max_loss_bytes.
+    lost, lost_bytes, oldest = 0, 0, 0.0
+    for topic, got in received.items():
+        kept = in_mcap[topic]
+        assert kept, f"nothing of {topic} in the bag"
+        assert kept <= set(got), f"{topic}: the bag has messages rclpy never saw"
+        first = min(kept)
+        for k, (t, size) in got.items():
+            if k >= first and t <= killed_at and k not in kept:
+                lost += 1
+                lost_bytes += size
+                oldest = max(oldest, killed_at - t)
+    print(f"\nSIGKILL {kill_after:.2f} s into the run: kept {report['messages']} messages, lost {lost} "
+          f"({lost_bytes} bytes), the oldest lost received {oldest:.3f} s before the kill")
+    assert oldest <= max_loss_s, f"lost a message received {oldest:.3f} s before the kill"
+    assert lost_bytes <= max_loss_bytes, lost_bytes
 
 
 ENERGY_FIELDS = ("trigger", "negotiation", "whole_window_open", "whole_window_start", "whole_energy_j",
