@@ -123,6 +123,11 @@ pub struct LaunchArgs {
     /// Threshold table (default: params/thresholds.yaml).
     #[arg(long)]
     thresholds: Option<PathBuf>,
+    /// Start a node that exits (killed, crashed) again, as `ros2 launch` does with
+    /// `respawn=True`: the energy monitor, gait and transition nodes. The sim is not
+    /// restarted (a new world would start the run over); its exit still stops the graph.
+    #[arg(long)]
+    respawn: bool,
 }
 
 /// `negotiate.*` of `params/transition.yaml` (node `/cricket_negotiate`).
@@ -197,6 +202,8 @@ pub fn private_domain() -> Result<crate::ros::DomainClaim, CliError> {
 /// Child processes, named, stopped on drop (SIGTERM, then SIGKILL after the grace time).
 pub struct Supervisor {
     children: Vec<(String, Child)>,
+    /// How each child was started (program, arguments, environment), to start it again.
+    commands: Vec<(String, PathBuf, Vec<String>, Vec<(String, String)>)>,
     log_dir: PathBuf,
     grace: Duration,
 }
@@ -205,7 +212,7 @@ impl Supervisor {
     pub fn new(log_dir: PathBuf, grace: Duration) -> Result<Self, CliError> {
         std::fs::create_dir_all(&log_dir)
             .map_err(|e| CliError(format!("cannot create log directory {}: {e}", log_dir.display())))?;
-        Ok(Self { children: vec![], log_dir, grace })
+        Ok(Self { children: vec![], commands: vec![], log_dir, grace })
     }
 
     pub fn log_dir(&self) -> &Path {
@@ -218,7 +225,18 @@ impl Supervisor {
 
     /// Start `program args` as child `name` with `env`, its output to `<log_dir>/<name>.log`.
     pub fn spawn(&mut self, name: &str, program: &Path, args: &[String], env: &[(&str, String)]) -> Result<(), CliError> {
-        let log = File::create(self.log_path(name))
+        self.commands.retain(|c| c.0 != name);
+        self.commands.push((
+            name.to_string(),
+            program.to_path_buf(),
+            args.to_vec(),
+            env.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
+        ));
+        // Appended to, so a restarted child's log follows its predecessor's.
+        let log = File::options()
+            .create(true)
+            .append(true)
+            .open(self.log_path(name))
             .map_err(|e| CliError(format!("cannot create {}: {e}", self.log_path(name).display())))?;
         let log2 = log.try_clone().map_err(|e| CliError(e.to_string()))?;
         let mut cmd = Command::new(program);
@@ -243,6 +261,18 @@ impl Supervisor {
             })?;
         self.children.push((name.to_string(), child));
         Ok(())
+    }
+
+    /// Start child `name` again as it was first started (its log goes on in the same file).
+    pub fn respawn(&mut self, name: &str) -> Result<(), CliError> {
+        let (_, program, args, env) = self
+            .commands
+            .iter()
+            .find(|c| c.0 == name)
+            .cloned()
+            .ok_or_else(|| CliError(format!("no child named {name} was ever started")))?;
+        let env: Vec<(&str, String)> = env.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+        self.spawn(name, &program, &args, &env)
     }
 
     /// The first child that has exited, with its status (and it is forgotten).
@@ -579,6 +609,7 @@ async fn watch(
     sup: &mut Supervisor,
     p: &NegotiateParams,
     run_to_end: bool,
+    respawn: bool,
     mut sim_start: impl FnMut(&mut Supervisor) -> Result<(), CliError>,
 ) -> Result<(Outcome, Observed), CliError> {
     // Wall-clock logging: the sim time comes from the energy states' stamps (one per control
@@ -651,6 +682,12 @@ async fn watch(
                     seen.energy.push(EnergyPoint { t_s: t, e_rw_j: e.whole_energy_j, e_rr_j: e.rear_energy_j, total_j: e.total_energy_j });
                     newest = Some(t);
                 }
+                // A live graph (`launch`) has no summary or plot to draw from the history,
+                // and runs for hours: only the newest state is kept (the soak measured
+                // 92 KiB a minute of growth when every one was).
+                if !run_to_end && seen.energy.len() > 1 {
+                    seen.energy.drain(..seen.energy.len() - 1);
+                }
                 if let Some(t) = newest {
                     seen.sim_time_s = t;
                     if run_to_end && seen.sim_time_s > p.sim_time_limit_s {
@@ -672,6 +709,13 @@ async fn watch(
                     break Outcome::Succeeded;
                 }
                 if let Some((name, status)) = sup.poll_exited() {
+                    // The sim is the world: a new one would start the run over, so it is never
+                    // restarted.
+                    if respawn && name != "cricket_sim" {
+                        eprintln!("cricket launch: {name} exited with {status}; starting it again (--respawn)");
+                        sup.respawn(&name)?;
+                        continue;
+                    }
                     let last = sup.last_log_line(&name).map(|l| format!(" (its last words: {l})")).unwrap_or_default();
                     let msg = format!("{name} exited with {status} during the run{last}");
                     // Safe state: stop the tracks (the sim's watchdog holds the joints when
@@ -822,7 +866,7 @@ pub fn run(a: Args) -> CliResult {
     if lockstep {
         start_sim(&mut sup, &s, domain, &s.params.sim_args, &recorded)?;
     }
-    let result = rt.block_on(watch(&mut sup, &s.params, true, |sup| {
+    let result = rt.block_on(watch(&mut sup, &s.params, true, false, |sup| {
         if lockstep { Ok(()) } else { start_sim(sup, &s, domain, &s.params.sim_args, &recorded) }
     }));
     // Stop the nodes first (the recorder last, so it gets everything), then report.
@@ -912,7 +956,7 @@ pub fn launch(a: LaunchArgs) -> CliResult {
         log_dir.display()
     );
     let rt = runtime()?;
-    let result = rt.block_on(watch(&mut sup, &s.params, false, |sup| start_sim(sup, &s, domain, &sim_extra, &|_: &str| false)));
+    let result = rt.block_on(watch(&mut sup, &s.params, false, a.respawn, |sup| start_sim(sup, &s, domain, &sim_extra, &|_: &str| false)));
     sup.stop_all();
     rt.shutdown_timeout(Duration::from_millis(200));
     let (outcome, _) = result?;

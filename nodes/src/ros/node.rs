@@ -134,6 +134,9 @@ pub struct RosNode {
     clock: NodeClock,
     log: Logger,
     shutdown: watch::Receiver<bool>,
+    /// Messages each publisher has sent, by topic: logged when the node stops, so a soak or
+    /// loss test can hold what subscribers got against what was sent.
+    published: Vec<(String, Arc<AtomicU64>)>,
 }
 
 impl RosNode {
@@ -209,7 +212,7 @@ impl RosNode {
         let (shutdown_tx, shutdown) = watch::channel(false);
         tasks.push(tokio::spawn(super::shutdown::wait_for_signals(shutdown_tx, log.clone())));
 
-        let mut me = RosNode { tasks, node, context, args, params, clock, log, shutdown };
+        let mut me = RosNode { tasks, node, context, args, params, clock, log, shutdown, published: Vec::new() };
         if let Some(tx) = clock_feed {
             let sub = me.subscription::<Clock>("/clock", qos::clock_subscription())?;
             me.tasks.push(tokio::spawn(async move {
@@ -296,7 +299,9 @@ impl RosNode {
             .node
             .create_publisher::<T>(&t, Some(q))
             .map_err(|e| RosError::Dds(format!("publisher {full}: {e:?}")))?;
-        Ok(Pub { inner: p, topic: full, log: self.log.clone() })
+        let sent = Arc::new(AtomicU64::new(0));
+        self.published.push((full.clone(), sent.clone()));
+        Ok(Pub { inner: p, topic: full, log: self.log.clone(), sent })
     }
 
     pub fn subscription<T: RosMessage>(&mut self, topic: &str, q: QosProfile) -> Result<Sub<T>, RosError> {
@@ -309,8 +314,18 @@ impl RosNode {
     }
 }
 
+impl RosNode {
+    /// `published: /a 120, /b 3` (messages sent on each topic so far, in creation order).
+    pub fn published_summary(&self) -> String {
+        let parts: Vec<String> =
+            self.published.iter().map(|(t, n)| format!("{t} {}", n.load(Ordering::Relaxed))).collect();
+        format!("published: {}", if parts.is_empty() { "nothing".to_string() } else { parts.join(", ") })
+    }
+}
+
 impl Drop for RosNode {
     fn drop(&mut self) {
+        self.log.info(&self.published_summary());
         self.node.stop_spinner();
         for t in &self.tasks {
             t.abort();
@@ -323,17 +338,28 @@ pub struct Pub<T: RosMessage> {
     inner: ros2_client::Publisher<T>,
     topic: String,
     log: Logger,
+    sent: Arc<AtomicU64>,
 }
 
 impl<T: RosMessage> Pub<T> {
     pub fn publish(&self, msg: T) {
-        if let Err(e) = self.inner.publish(msg) {
-            self.log.warn_throttled(
-                &format!("pub {}", self.topic),
-                Duration::from_secs(5),
-                &format!("cannot publish on {}: {e:?}", self.topic),
-            );
+        match self.inner.publish(msg) {
+            Ok(()) => {
+                self.sent.fetch_add(1, Ordering::Relaxed);
+            }
+            Err(e) => {
+                self.log.warn_throttled(
+                    &format!("pub {}", self.topic),
+                    Duration::from_secs(5),
+                    &format!("cannot publish on {}: {e:?}", self.topic),
+                );
+            }
         }
+    }
+
+    /// Messages sent so far.
+    pub fn sent(&self) -> u64 {
+        self.sent.load(Ordering::Relaxed)
     }
     pub fn topic(&self) -> &str {
         &self.topic
