@@ -13,6 +13,8 @@
 //! - [`control`]: joint targets from a plan, and the gait state / margin measured back.
 //! - [`walk`]: walking a plan with its one closed-loop point (the rest re-planned from the
 //!   measured state before phase 2's last rear pair).
+//! - [`run`]: a walk under supervision, the gait node's and the calibration's shared rules
+//!   (targets, measured margin, fail, done, re-plan).
 pub mod climbing;
 pub mod control;
 pub mod leg;
@@ -20,6 +22,7 @@ pub mod params;
 pub mod plan;
 pub mod planner;
 pub mod robot;
+pub mod run;
 pub mod statics;
 pub mod terrain;
 pub mod walk;
@@ -28,6 +31,7 @@ pub use climbing::{plan_rear_body, plan_whole_body, plan_whole_body_rest, rear_b
 pub use params::GaitParams;
 pub use plan::{GaitKind, GaitSample, Plan};
 pub use robot::{BodyPose, GaitRobot, GaitState};
+pub use run::{GaitRun, Verdict};
 pub use terrain::Step;
 pub use walk::Walk;
 

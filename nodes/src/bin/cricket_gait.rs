@@ -17,11 +17,11 @@
 //! On START the whole gait is planned from the measured state before anything moves
 //! (`locomotion::gait`): a plan that cannot be made (step too high for the legs, no body
 //! pose keeping the safety margin, bad start) is reported FAILED with the reason and the
-//! robot does not move. A whole-body gait is walked as a `locomotion::gait::Walk`: at the
-//! start of phase 2's last rear pair it holds and its rest is planned again from the
-//! measured state (the robot slides a few mm on its tracks while walking), as in
-//! `cricket calibrate`; a rest that cannot be planned stops the gait (FAILED). A measured
-//! margin below zero while walking stops the gait (FAILED).
+//! robot does not move. A gait is walked as a `locomotion::gait::GaitRun`, by the rules
+//! `cricket calibrate` follows too: at the start of phase 2's last rear pair of a
+//! whole-body gait it holds and its rest is planned again from the measured state (the
+//! robot slides a few mm on its tracks while walking); a rest that cannot be planned stops
+//! the gait (FAILED), and so does a measured margin below zero.
 //! Planning (seconds) runs beside the node's loop, so an ABORT (FAILED "aborted", the plan
 //! is dropped), a new START or SIGTERM is heard while it plans.
 //!
@@ -54,7 +54,7 @@ use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::gait::control::{self, Measured};
-use locomotion::gait::{GaitError, GaitKind, GaitParams, GaitRobot, Plan, Step, Walk, plan_rear_body, plan_whole_body};
+use locomotion::gait::{GaitError, GaitKind, GaitParams, GaitRobot, GaitRun, Plan, Step, Verdict, plan_rear_body, plan_whole_body};
 use locomotion::params::ParamValue;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 
@@ -63,9 +63,8 @@ fn main() -> std::process::ExitCode {
 }
 
 struct Running {
-    walk: Walk,
+    run: GaitRun,
     t0: f64,
-    min_margin: f64,
     /// Lockstep: joint states stamped before this are not answered [s].
     answer_from_s: f64,
 }
@@ -264,14 +263,14 @@ async fn gait_node() -> Result<(), RosError> {
                         kind.name(), plan.duration_s, plan.segments.len(), plan.min_margin_m
                     ));
                     let t = from_s.unwrap_or_else(|| node.clock().now().as_secs() - r.t0);
-                    r.walk.go_on(t, plan);
+                    r.run.go_on(t, plan);
                 }
                 (Err(e), Some((r, _))) => {
                     log.warn(&format!("{} gait stopped: the rest could not be planned: {e}", kind.name()));
                     // Phase and progress of the point the walk held at.
-                    let held = r.walk.first().replan_at_s.and_then(|tr| r.walk.sample(&robot, tr).ok());
+                    let held = r.run.walk().first().replan_at_s.and_then(|tr| r.run.walk().sample(&robot, tr).ok());
                     let (phase, progress) = held.map_or(("", 0.0), |s| (s.phase, s.progress));
-                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, phase, progress, 0.0, r.min_margin, format!("the rest could not be planned: {e}")));
+                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, phase, progress, 0.0, r.run.min_margin_m(), format!("the rest could not be planned: {e}")));
                     running = None;
                 }
                 (_, None) => {}
@@ -291,7 +290,7 @@ async fn gait_node() -> Result<(), RosError> {
                     // Real time: the gait's time starts now that it is planned (planning
                     // takes seconds; starting at the command would skip into the plan).
                     let t0 = if lockstep { t_c } else { node.clock().now().as_secs() };
-                    running = Some((Running { walk: Walk::new(plan), t0, min_margin: f64::INFINITY, answer_from_s: t_c + 1e-9 }, kind));
+                    running = Some((Running { run: GaitRun::new(plan, lookahead), t0, answer_from_s: t_c + 1e-9 }, kind));
                 }
                 Err(e) => {
                     log.warn(&format!("{} gait refused: {e}", kind.name()));
@@ -314,7 +313,7 @@ async fn gait_node() -> Result<(), RosError> {
             if c.command == GaitCommand::ABORT {
                 if let Some((r, g)) = running.take() {
                     drop_rest(&mut planning);
-                    status_pub.publish(status(stamp_c, gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, "aborted".into()));
+                    status_pub.publish(status(stamp_c, gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), "aborted".into()));
                 } else if let Some(p) = planning.take() {
                     // The planner thread finishes on its own; its plan is never used.
                     p.job.abort();
@@ -402,23 +401,21 @@ async fn gait_node() -> Result<(), RosError> {
             let t_js = stamp_js.as_secs();
             r.answer_from_s = t_js + 1e-9;
             let (stamp, t) = if lockstep { (stamp_js, t_js - r.t0) } else { (node.clock().now(), node.clock().now().as_secs() - r.t0) };
-            // The walk's re-plan point (`locomotion::gait::Walk`): plan the rest from this
+            // The walk's re-plan point (`locomotion::gait::GaitRun`): plan the rest from this
             // measured state beside the loop. Lockstep: this joint state is answered once
             // the rest is planned; real time: the walk holds meanwhile.
-            if r.walk.replan_due(t + lookahead) && planning.is_none() {
+            if r.run.replan_due(t) && planning.is_none() {
                 let Some(b) = b else {
                     r.answer_from_s = t_js; // no body pose yet: this state is answered later
                     break;
                 };
-                let (robot_p, params_p, first) = (Arc::clone(&robot), params, r.walk.first().clone());
+                let (robot_p, params_p, first) = (Arc::clone(&robot), params, r.run.walk().first().clone());
                 let measured_joints = joints_of(&js);
                 let job = tokio::task::spawn_blocking(move || {
-                    let robot = &*robot_p;
-                    control::measured_state(robot, &Measured { joints: &measured_joints, body: b })
-                        .and_then(|now| Walk::plan_rest(&first, robot, &params_p, now))
+                    locomotion::gait::run::plan_rest(&first, &robot_p, &params_p, &Measured { joints: &measured_joints, body: b })
                         .map_err(|e: GaitError| e.to_string())
                 });
-                let from_s = if lockstep { Some(t + lookahead) } else { None };
+                let from_s = if lockstep { Some(r.run.acting_time(t)) } else { None };
                 planning = Some(Planning { job, req: PlanRequest { kind, t_c: t, stamp_c: stamp.clone(), purpose: Purpose::Rest { from_s } } });
                 if lockstep {
                     r.answer_from_s = t_js; // answer this state after the re-plan
@@ -427,16 +424,18 @@ async fn gait_node() -> Result<(), RosError> {
             }
             // The targets are the plan at the time they act (a pipelined sim applies them
             // one period later); the margin is checked for the stance of the measured time.
-            let sample = match r.walk.sample(&robot, t + lookahead) {
-                Ok(s) => s,
+            let js_joints = joints_of(&js);
+            let measured = b.map(|b| Measured { joints: &js_joints, body: b });
+            let a = match r.run.answer(&robot, t, measured.as_ref()) {
+                Ok(a) => a,
                 Err(e) => {
-                    status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.min_margin, e.to_string()));
+                    status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), e.to_string()));
                     running = None;
                     drop_rest(&mut planning);
                     break;
                 }
             };
-            let (pos, vel, acc) = control::targets(&sample);
+            let (pos, vel, acc) = control::targets(&a.sample);
             targets_pub.publish(JointTrajectory {
                 header: Header::new(stamp.clone(), "base_link"),
                 joint_names: names.clone(),
@@ -448,22 +447,12 @@ async fn gait_node() -> Result<(), RosError> {
                     time_from_start: RosDuration::default(),
                 }],
             });
-            let js_joints = joints_of(&js);
-            let stance = if lookahead > 0.0 { r.walk.sample(&robot, t).map_or(sample.stance, |s| s.stance) } else { sample.stance };
-            let margin = match b {
-                Some(b) => control::measured_margin(&robot, &Measured { joints: &js_joints, body: b }, &stance, &r.walk.first().step)
-                    .unwrap_or(f64::NEG_INFINITY),
-                None => f64::NEG_INFINITY,
+            let (state, message) = match a.verdict {
+                Verdict::Running => (GaitStatus::STATE_RUNNING, String::new()),
+                Verdict::Done => (GaitStatus::STATE_DONE, String::new()),
+                Verdict::Failed(why) => (GaitStatus::STATE_FAILED, why),
             };
-            r.min_margin = r.min_margin.min(margin);
-            let (state, message) = if margin < 0.0 {
-                (GaitStatus::STATE_FAILED, format!("measured stability margin {margin:.3} m < 0 in phase {}: stopped", sample.phase))
-            } else if t + lookahead >= r.walk.duration_s() && !r.walk.replan_due(t + lookahead) {
-                (GaitStatus::STATE_DONE, String::new())
-            } else {
-                (GaitStatus::STATE_RUNNING, String::new())
-            };
-            status_pub.publish(status(stamp, gait_code(kind), state, sample.phase, sample.progress, margin, r.min_margin, message));
+            status_pub.publish(status(stamp, gait_code(kind), state, a.sample.phase, a.sample.progress, a.margin_m, r.run.min_margin_m(), message));
             if state != GaitStatus::STATE_RUNNING {
                 running = None;
                 drop_rest(&mut planning);

@@ -19,7 +19,8 @@ use std::path::PathBuf;
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use locomotion::gait::control::{self, Measured};
-use locomotion::gait::{GaitParams, GaitRobot, GaitState, Step, Walk, plan_whole_body};
+use locomotion::gait::run::{GaitRun, Verdict};
+use locomotion::gait::{GaitParams, GaitRobot, GaitState, Step, plan_whole_body};
 use locomotion::thresholds::{GaitEntry, ThresholdTable};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use serde::Serialize;
@@ -99,50 +100,47 @@ pub struct Driven {
     pub min_margin: f64,
 }
 
-/// Walk `walk` in `w` from now, one control period at a time (lockstep: this process
-/// steps the world), with the gait node's code (the rest planned again at the walk's
-/// re-plan point, [`Walk`]), then hold the last targets for `calibration_hold_s`. Inner
-/// `Err`: the robot tipped (measured margin < 0), or the rest could not be planned.
-pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, walk: &mut Walk, step: &Step) -> Result<Result<Driven, String>, CliError> {
+/// Walk `run` in `w` from now, one control period at a time (lockstep: this process
+/// steps the world), by the rules the gait node follows ([`GaitRun`]: the rest planned
+/// again at the walk's re-plan point, a measured margin below zero stops it), then hold the
+/// last targets for `calibration_hold_s`. Inner `Err`: the robot tipped, or the rest could
+/// not be planned.
+pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut GaitRun) -> Result<Result<Driven, String>, CliError> {
     let dt = w.params().time_step_s;
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
     let names = control::joint_names(robot);
     let t0 = w.time_s();
     let e0 = w.energy().drawn_j;
     let mut e_rear = None;
-    let mut min_margin = f64::INFINITY;
-    while w.time_s() - t0 < walk.duration_s() + params.calibration_hold_s {
+    while w.time_s() - t0 < run.walk().duration_s() + params.calibration_hold_s {
         let t = w.time_s() - t0;
         if w.steps() % every == 0 {
-            if walk.replan_due(t) {
-                let (j, b) = measured(w);
-                let rest = control::measured_state(robot, &Measured { joints: &j, body: b })
-                    .and_then(|now| Walk::plan_rest(walk.first(), robot, params, now));
-                match rest {
-                    Ok(rest) => walk.go_on(t, rest),
+            let (j, b) = measured(w);
+            let now = Measured { joints: &j, body: b };
+            if run.replan_due(t) {
+                match run.plan_rest(robot, params, &now) {
+                    Ok(rest) => run.go_on(t, rest),
                     Err(e) => return Ok(Err(format!("the rest of the gait could not be planned at {t:.2} s: {e}"))),
                 }
             }
-            let s = walk.sample(robot, t)?;
-            let (p, v, a) = control::targets(&s);
+            let a = run.answer(robot, t, Some(&now))?;
+            if let Verdict::Failed(why) = &a.verdict {
+                return Ok(Err(format!("{why} at {t:.2} s")));
+            }
+            let (p, v, acc) = control::targets(&a.sample);
+            let moving = t < run.walk().duration_s();
             for (i, n) in names.iter().enumerate() {
-                let (vel, acc) = if t < walk.duration_s() { (v[i], a[i]) } else { (0.0, 0.0) };
+                let (vel, acc) = if moving { (v[i], acc[i]) } else { (0.0, 0.0) };
                 w.set_joint_target(n, crate::sim::JointTarget { position: p[i], velocity: vel, acceleration: acc })?;
             }
             w.set_belt_speed_all(0.0)?;
-            let (j, b) = measured(w);
-            let m = control::measured_margin(robot, &Measured { joints: &j, body: b }, &s.stance, step)?;
-            min_margin = min_margin.min(m);
-            if m < 0.0 {
-                return Ok(Err(format!("tipping: measured margin {m:.3} m in phase {} at {t:.2} s", s.phase)));
-            }
-            if e_rear.is_none() && t >= walk.rear_start_s() {
+            if e_rear.is_none() && t >= run.walk().rear_start_s() {
                 e_rear = Some(w.energy().drawn_j);
             }
         }
         w.step();
     }
-    Ok(Ok(Driven { e0, e_rear, min_margin }))
+    Ok(Ok(Driven { e0, e_rear, min_margin: run.min_margin_m() }))
 }
 
 /// Roll the robot of a fresh world up to the step (front tip rollers `start_gap_m` before
@@ -189,8 +187,8 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         Ok(p) => p,
         Err(e) => return Ok(failed(h, format!("plan refused: {e}"), w.time_s())),
     };
-    let mut walk = Walk::new(plan);
-    let d = match drive(&mut w, robot, params, &mut walk, &step)? {
+    let mut run = GaitRun::new(plan, 0.0);
+    let d = match drive(&mut w, robot, params, &mut run)? {
         Ok(d) => d,
         Err(why) => return Ok(failed(h, why, w.time_s())),
     };
@@ -215,11 +213,11 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         ok: true,
         message: String::new(),
         whole_energy_j: e1 - e0,
-        whole_duration_s: walk.duration_s(),
+        whole_duration_s: run.walk().duration_s(),
         rear_energy_j: e1 - e_rear.unwrap_or(e0),
-        rear_duration_s: walk.duration_s() - walk.rear_start_s(),
+        rear_duration_s: run.walk().duration_s() - run.walk().rear_start_s(),
         min_margin_m: min_margin,
-        planned_min_margin_m: walk.planned_min_margin_m(),
+        planned_min_margin_m: run.walk().planned_min_margin_m(),
         sim_time_s: w.time_s(),
     })
 }
@@ -327,7 +325,7 @@ mod tests {
             pl.body_then_swing("1a", leg, t, false).unwrap();
         }
         let plan = pl.into_plan(GaitKind::WholeBody, f64::INFINITY);
-        let d = drive(&mut w, &robot, &params, &mut Walk::new(plan), &step).unwrap().unwrap();
+        let d = drive(&mut w, &robot, &params, &mut GaitRun::new(plan, 0.0)).unwrap().unwrap();
         assert!(d.min_margin > 0.0, "measured margin {}", d.min_margin);
         let (j, b) = measured(&w);
         let s = control::measured_state(&robot, &Measured { joints: &j, body: b }).unwrap();
