@@ -366,31 +366,58 @@ impl ThresholdTable {
     /// `header` (comment lines, without `#`) on top. `cricket calibrate` writes it this way;
     /// [`ThresholdTable::from_yaml_str`] reads it back identically.
     pub fn to_yaml(&self, header: &str) -> String {
-        fn list(v: impl Iterator<Item = f64>) -> String {
-            // `{:?}` prints the shortest text that reads back to the same f64.
-            let items: Vec<String> = v.map(|x| format!("{x:?}")).collect();
-            format!("[{}]", items.join(", "))
+        #[derive(serde::Serialize)]
+        struct File<'a> {
+            #[serde(rename = "/**")]
+            all: Node<'a>,
         }
-        let mut out = String::new();
-        for line in header.lines() {
-            out.push_str(&format!("# {line}\n"));
+        #[derive(serde::Serialize)]
+        struct Node<'a> {
+            #[serde(rename = "ros__parameters")]
+            ros_parameters: Params<'a>,
         }
-        let rear = |f: fn(&GaitEntry) -> f64| list(self.rear.iter().map(|g| g.as_ref().map_or(0.0, f)));
-        out.push_str("/**:\n  ros__parameters:\n    thresholds:\n");
-        out.push_str(&format!("      method: {}\n", serde_json::to_string(&self.method).expect("string")));
-        out.push_str(&format!("      heights_m: {}\n", list(self.heights_m.iter().copied())));
-        let whole = |f: fn(&GaitEntry) -> f64| list(self.whole.iter().map(|g| g.as_ref().map_or(0.0, f)));
-        out.push_str(&format!("      whole_body_energy_j: {}\n", whole(|g| g.energy_j)));
-        out.push_str(&format!("      whole_body_duration_s: {}\n", whole(|g| g.duration_s)));
-        out.push_str(&format!("      whole_body_min_margin_m: {}\n", whole(|g| g.min_margin_m)));
-        out.push_str(&format!("      rear_body_energy_j: {}\n", rear(|g| g.energy_j)));
-        out.push_str(&format!("      rear_body_duration_s: {}\n", rear(|g| g.duration_s)));
-        out.push_str(&format!("      rear_body_min_margin_m: {}\n", rear(|g| g.min_margin_m)));
-        let applies = |c: &[Option<GaitEntry>]| c.iter().map(|g| if g.is_some() { "true" } else { "false" }).collect::<Vec<_>>().join(", ");
-        out.push_str(&format!("      rear_body_applies: [{}]\n", applies(&self.rear)));
-        out.push_str(&format!("      whole_body_applies: [{}]\n", applies(&self.whole)));
-        let notes: Vec<String> = self.notes.iter().map(|t| serde_json::to_string(t).expect("string")).collect();
-        out.push_str(&format!("      notes: [{}]\n", notes.join(", ")));
+        #[derive(serde::Serialize)]
+        struct Params<'a> {
+            thresholds: Columns<'a>,
+        }
+        // The column order of the module doc; a refused height is 0 with `applies` false.
+        #[derive(serde::Serialize)]
+        struct Columns<'a> {
+            method: &'a str,
+            heights_m: &'a [f64],
+            whole_body_energy_j: Vec<f64>,
+            whole_body_duration_s: Vec<f64>,
+            whole_body_min_margin_m: Vec<f64>,
+            rear_body_energy_j: Vec<f64>,
+            rear_body_duration_s: Vec<f64>,
+            rear_body_min_margin_m: Vec<f64>,
+            rear_body_applies: Vec<bool>,
+            whole_body_applies: Vec<bool>,
+            notes: &'a [String],
+        }
+        let col = |c: &[Option<GaitEntry>], f: fn(&GaitEntry) -> f64| c.iter().map(|g| g.as_ref().map_or(0.0, f)).collect();
+        let file = File {
+            all: Node {
+                ros_parameters: Params {
+                    thresholds: Columns {
+                        method: &self.method,
+                        heights_m: &self.heights_m,
+                        whole_body_energy_j: col(&self.whole, |g| g.energy_j),
+                        whole_body_duration_s: col(&self.whole, |g| g.duration_s),
+                        whole_body_min_margin_m: col(&self.whole, |g| g.min_margin_m),
+                        rear_body_energy_j: col(&self.rear, |g| g.energy_j),
+                        rear_body_duration_s: col(&self.rear, |g| g.duration_s),
+                        rear_body_min_margin_m: col(&self.rear, |g| g.min_margin_m),
+                        rear_body_applies: self.rear.iter().map(Option::is_some).collect(),
+                        whole_body_applies: self.whole.iter().map(Option::is_some).collect(),
+                        notes: &self.notes,
+                    },
+                },
+            },
+        };
+        let mut out: String = header.lines().map(|l| format!("# {l}\n")).collect();
+        // Plain data (numbers, strings, bools) always serializes.
+        out.push_str(&serde_yaml_ng::to_string(&file).unwrap_or_default());
         out
     }
 }
