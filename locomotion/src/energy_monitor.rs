@@ -171,8 +171,9 @@ pub struct EnergyMonitor {
     whole: Option<Window>,
     rear: Option<Window>,
     dropped: u64,
-    /// Scratch for per-sample powers, reused so a sample allocates nothing.
-    scratch: Vec<f64>,
+    /// The message index of each known motor, refilled by every sample (so a good sample
+    /// allocates nothing once the history has reached its length).
+    index: Vec<usize>,
 }
 
 impl EnergyMonitor {
@@ -198,7 +199,7 @@ impl EnergyMonitor {
             whole: None,
             rear: None,
             dropped: 0,
-            scratch: Vec::new(),
+            index: Vec::new(),
         })
     }
 
@@ -212,7 +213,8 @@ impl EnergyMonitor {
             .unwrap_or(self.cfg.default_resistance_ohm)
     }
 
-    fn validate(&self, s: &MotorSample) -> Result<Vec<usize>, Rejected> {
+    /// Checks a sample and writes into `idx` the message index of each known motor.
+    fn validate(&self, s: &MotorSample, idx: &mut Vec<usize>) -> Result<(), Rejected> {
         let n = s.names.len();
         if n == 0 {
             return Err(Rejected::Empty);
@@ -248,29 +250,33 @@ impl EnergyMonitor {
             return Err(Rejected::StampNotIncreasing { stamp_s: s.stamp_s, last_s });
         }
         // Index of each known motor in the message (the first message fixes the set).
+        idx.clear();
         if self.motors.is_empty() {
-            return Ok((0..n).collect());
+            idx.extend(0..n);
+            return Ok(());
         }
-        let idx: Option<Vec<usize>> =
-            self.motors.iter().map(|m| s.names.iter().position(|x| *x == m.name)).collect();
-        match idx {
-            Some(idx) if n == self.motors.len() => Ok(idx),
-            _ => Err(Rejected::MotorSetChanged {
-                expected: self.motors.iter().map(|m| m.name.clone()).collect(),
-                got: s.names.to_vec(),
-            }),
+        for m in &self.motors {
+            match s.names.iter().position(|x| *x == m.name) {
+                Some(k) if n == self.motors.len() => idx.push(k),
+                _ => {
+                    return Err(Rejected::MotorSetChanged {
+                        expected: self.motors.iter().map(|m| m.name.clone()).collect(),
+                        got: s.names.to_vec(),
+                    });
+                }
+            }
         }
+        Ok(())
     }
 
     /// Integrate one motor-state message.
     pub fn add_sample(&mut self, s: &MotorSample) -> Result<Accepted, Rejected> {
-        let idx = match self.validate(s) {
-            Ok(i) => i,
-            Err(e) => {
-                self.dropped += 1;
-                return Err(e);
-            }
-        };
+        let mut idx = std::mem::take(&mut self.index);
+        if let Err(e) = self.validate(s, &mut idx) {
+            self.index = idx;
+            self.dropped += 1;
+            return Err(e);
+        }
         if self.motors.is_empty() {
             self.motors = s
                 .names
@@ -279,7 +285,6 @@ impl EnergyMonitor {
                 .collect();
         }
         let gap_s = self.history.back().map(|&(t, _, _)| s.stamp_s - t).filter(|&dt| dt > self.cfg.max_gap_s);
-        self.scratch.clear();
         let mut total_p = 0.0;
         let mut total_e = 0.0;
         for (m, &k) in self.motors.iter_mut().zip(&idx) {
@@ -294,6 +299,7 @@ impl EnergyMonitor {
         {
             self.history.pop_front();
         }
+        self.index = idx;
         self.settle();
         Ok(Accepted { gap_s })
     }
