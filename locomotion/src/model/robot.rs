@@ -82,6 +82,14 @@ impl Inertial {
         }
     }
 
+    /// A URDF `<inertial>` in its link's frame (its origin's pose applied), unchecked: the
+    /// checks of a whole robot are [`RobotModel`]'s.
+    pub fn of_urdf(i: &urdf_rs::Inertial) -> Inertial {
+        let t = &i.inertia;
+        let tensor = Matrix3::new(t.ixx, t.ixy, t.ixz, t.ixy, t.iyy, t.iyz, t.ixz, t.iyz, t.izz);
+        Inertial { mass: i.mass.value, com: Vector3::zeros(), inertia: tensor }.transformed(&pose_of(&i.origin))
+    }
+
     /// Two rigidly joined bodies as one (both in the same frame): masses add, the centre of
     /// mass is the weighted mean, inertias move to it by the parallel-axis theorem.
     pub fn combined(&self, other: &Inertial) -> Inertial {
@@ -183,7 +191,8 @@ pub struct RobotModel {
     joint_index: HashMap<String, usize>,
 }
 
-fn pose_of(p: &urdf_rs::Pose) -> Isometry3<f64> {
+/// A URDF pose (xyz, then roll-pitch-yaw about fixed axes) as an isometry.
+pub fn pose_of(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = p.xyz.0;
     let [r, pi, ya] = p.rpy.0;
     Isometry3::from_parts(
@@ -234,8 +243,7 @@ fn inertial_of(link: &urdf_rs::Link) -> Result<Inertial, ModelError> {
             )));
         }
     }
-    let frame = pose_of(&i.origin);
-    Ok(Inertial { mass: m, com: Vector3::zeros(), inertia: tensor }.transformed(&frame))
+    Ok(Inertial::of_urdf(i))
 }
 
 impl RobotModel {
