@@ -204,9 +204,9 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
         let tips = robot.tips_world(&pl.state);
         if k % 2 == 0 {
             // The last rear stride may be short: it ends at the limit. A full stride that
-            // would leave less than a quarter stride is stretched to the limit instead: a
-            // rest re-planned after a few mm of slide (`Walk`) would otherwise add a pair of
-            // 1-2 cm strides (h_t: 13 mm, 12 s) where the first plan had stopped 7 mm short.
+            // would leave less than a quarter stride is stretched to the limit instead, so a
+            // rest re-planned after a few mm of slide (`Walk`) adds no pair of 1-2 cm strides
+            // (docs/gait-tuning.md).
             let remaining = rear_limit - tips[RL].x.max(tips[RR].x);
             let dx = if remaining < 1.25 * sr { remaining } else { sr };
             if dx < 0.1 * sr {
@@ -216,7 +216,7 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
             // planned again at half the length (once): a rear lift must keep the centre of
             // gravity ahead of the support diagonal from the other rear track to the
             // opposite front one, and a shorter stride of the first rear leg leaves that
-            // diagonal further back for the second (2 h_t: the RR lift of 2a).
+            // diagonal further back for the second.
             let saved = (pl.state, pl.t, pl.segments.len());
             let pair = |pl: &mut Planner, dx: f64| -> Result<(), GaitError> {
                 for leg in [RL, RR] {

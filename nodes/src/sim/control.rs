@@ -55,12 +55,11 @@ pub fn joint_drive(
 /// whenever the motor is not at a limit.
 ///
 /// Why not the usual explicit loop (τ from the speed error, belt speed from the contact
-/// reaction one step later): with the belt sticking to the ground, four tracks on one
-/// body form a loop whose differential mode the solver makes infinitely stiff, and the
-/// explicit update chatters at ±μN per track (measured here: ±50 N on flat ground, and
-/// 90 J of slip dissipation in a 5 s run). Solving the speed loop with this step's load
-/// keeps the belts consistent; only at a motor limit the belt speed falls back to the
-/// explicit momentum balance, which is then bounded by the motor's torque.
+/// reaction one step later): with the belts sticking to the ground, four tracks on one body
+/// form a loop the solver makes infinitely stiff, and that update chatters at ±μN per track
+/// (measured: docs/gait-tuning.md). Solved with this step's load the belts stay consistent;
+/// only at a motor limit the belt speed falls back to the explicit momentum balance, then
+/// bounded by the motor's torque.
 pub fn track_drive(
     motor: &MotorParams,
     inertia: f64,
