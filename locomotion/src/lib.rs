@@ -8,6 +8,8 @@
 //! - [`params`]: ROS 2 parameter files, read without ROS.
 //! - [`motor`]: DC motor, driver limits and drawn energy (eq. 4.3-4.7, 6.1-6.3).
 //! - [`model`]: the immutable robot model built once from the URDF, and serial chains.
+//! - [`lockstep`]: the lockstep protocol of the node graph, told once, and the transition
+//!   node's input scheduler.
 pub mod chains;
 pub mod decision;
 pub mod dynamics;
@@ -15,6 +17,7 @@ pub mod energy_map;
 pub mod energy_monitor;
 pub mod gait;
 pub mod kinematics;
+pub mod lockstep;
 pub mod model;
 pub mod motor;
 pub mod ode;

@@ -13,14 +13,10 @@
 //! with `use_sim_time` the periodic publishing and the stamps of the energy state follow
 //! /clock (nothing periodic is published before the first /clock).
 //!
-//! With `lockstep:=true` (the lockstep graph of `cricket negotiate`) the monitor is part of
-//! the handshake instead: it answers every motor state with one energy state stamped with
-//! that motor state's stamp (`TRIGGER_EVENT` when an event was applied since the previous
-//! one), after applying every event already received (the sim publishes a period's events
-//! before its motor state). What it publishes then depends only on the sim's data, never
-//! on arrival timing or a timer, and the transition node can wait for the state of a given
-//! period. Before the first motor state it waits until its `negotiation_events` reader has
-//! matched a writer, so no event comes after the motor states it precedes.
+//! With `lockstep:=true` the monitor takes its part in the lockstep protocol
+//! (`locomotion::lockstep`): it answers every motor state with one energy state of that
+//! stamp (`TRIGGER_EVENT` when an event was applied since the previous one), after applying
+//! every event already received, and matches the events writer before the first one.
 //!
 //! Parameters: `params/energy_monitor.yaml`, resistances from `params/motors.yaml`.
 //! The logic is `locomotion::energy_monitor`; this file only wires it to topics.

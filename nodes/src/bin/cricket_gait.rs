@@ -25,19 +25,14 @@
 //! Planning (seconds) runs beside the node's loop, so an ABORT (FAILED "aborted", the plan
 //! is dropped), a new START or SIGTERM is heard while it plans.
 //!
-//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the gait node
-//! acts only on stamps, never on arrival order or its clock. A START stamped t (the period
-//! the transition node decided in) is planned from the joint state and odometry stamped t
-//! (it waits for them); the gait's time is the joint states' stamps minus t. Every joint
-//! state stamped after t (once the odometry of the same stamp is in) is answered with its
-//! joint targets, then the gait status, both stamped with the joint state's stamp, until
-//! the DONE or FAILED status (inclusive); a refused plan is answered with FAILED stamped t.
-//! The transition node closes each period of the sim after that status (with a `cmd_vel`
-//! of 0 while walking), so the gait sends no `cmd_vel` in lockstep.
-//!
-//! With `lockstep_lookahead_s` L > 0 (a pipelined lockstep sim, whose answer to the state
-//! of t acts from t + L), the targets answering the state of t are the plan at t + L, so
-//! the joints follow the plan on time; the margin check stays at the measured time.
+//! Lockstep (`lockstep:=true`): the gait node's part of the lockstep protocol
+//! (`locomotion::lockstep`). A START stamped t is planned from the joint state and odometry
+//! stamped t (it waits for them), and the gait's time is the joint states' stamps minus t.
+//! Every later joint state (once the odometry of its stamp is in) is answered with its joint
+//! targets, then the gait status, both of its stamp, up to DONE or FAILED; a refused plan
+//! is answered with FAILED stamped t. The transition node closes the periods, so the gait
+//! sends no `cmd_vel` in lockstep. With `lockstep_lookahead_s` L > 0 (a pipelined sim) the
+//! targets answering the state of t are the plan at t + L (`GaitRun`).
 //!
 //! Parameters: `gait_params_file` (empty: `params/gait.yaml`), `urdf_path` (empty:
 //! `urdf/cricket.urdf`), `lockstep` (default false), `lockstep_lookahead_s` (default 0).

@@ -16,29 +16,16 @@
 //!   velocity/acceleration arrays mean 0).
 //!
 //! Modes: real time at `real_time_rate` (default 1.0), commands applied as they arrive; or
-//! `lockstep:=true`, the handshake that makes two runs with the same inputs give identical
-//! outputs:
-//! 1. before the first period the sim waits until the peers named in `lockstep_peers`
-//!    (`"topic=N"`: that publisher has N matched subscriptions, or that subscription N
-//!    matched publishers) are matched, then `lockstep_settle_s` more, so no reader of the
-//!    graph misses the first state (a reliable volatile writer drops what it wrote before
-//!    matching);
-//! 2. each period it publishes the events of the period first, then motor states, joint
-//!    states, odometry and /clock, all stamped with the period's sim time;
-//! 3. it advances only when a `cmd_vel` answers that state (one controller closes each
-//!    period: the transition node of `cricket negotiate`, after the gait node's joint
-//!    targets of the period while it walks); joint targets are applied when they arrive
-//!    and every command still queued is taken before stepping. Without an answer
-//!    within `lockstep_wait_s` of wall time it warns and advances (the watchdog, on sim
-//!    time, then stops the tracks): a run where that happened is not reproducible.
-//!
-//! With `lockstep_pipelined:=true` the answer to the state of t_k drives the period
-//! [t_{k+1}, t_{k+2}] instead of [t_k, t_{k+1}]: the sim steps [t_k, t_{k+1}] (on the
-//! answer to t_{k-1}) while the controllers compute, so stepping and the DDS round trip
-//! overlap instead of adding up. It is a one-control-period (10 ms) actuation delay, the
-//! usual computation delay of a discrete controller, still deterministic; the gait node
-//! compensates it exactly (`lockstep_lookahead_s`: its targets are the plan at the time
-//! they act). The first period runs on the initial commands (tracks still, joints home).
+//! `lockstep:=true`, the sim's part of the lockstep protocol (`locomotion::lockstep`): it
+//! waits for the peers of `lockstep_peers` (`"topic=N"`: that publisher has N matched
+//! subscriptions, or that subscription N matched publishers) and `lockstep_settle_s`,
+//! publishes each period's events first and /clock last, and steps only on the `cmd_vel`
+//! answering the period (joint targets are applied when they arrive; every command still
+//! queued is taken before stepping), or after `lockstep_wait_s` of wall time with a warning
+//! (the watchdog, on sim time, then stops the tracks). With `lockstep_pipelined:=true` the
+//! answer to t_k drives the period after, so stepping and the DDS round trip overlap (a
+//! one-period actuation delay the gait node compensates). The first period runs on the
+//! initial commands (tracks still, joints home).
 //!
 //! Parameters: every `sim.*` of `params/sim.yaml`, `motor.*` of `params/motors.yaml` and
 //! `robot.track_height_m` of `params/robot.yaml`, overridable with `-p`, plus `lockstep`,

@@ -17,24 +17,11 @@
 //!   drives the tracks then);
 //! - out `gait_command` (cricket_msgs/msg/GaitCommand, reliable): START one gait cycle.
 //!
-//! Lockstep (`lockstep:=true`, the lockstep graph of `cricket negotiate`): the node closes
-//! every control period of the sim and acts on stamps only, never on arrival order, its
-//! clock or a wall-clock timer, so two runs give the same modes at the same sim times.
-//! Each odometry message (period k, stamp t_k) is handled once the energy state of
-//! t_{k-1} is in (the monitor answers every motor state) and, while the gait node walks,
-//! its status of t_k (the gait answers every joint state after its START). The machine is
-//! then fed, in stamp order (events, gait status, energy on equal stamps), every event and
-//! gait status stamped up to t_k and every energy state stamped up to t_{k-1}, each at its
-//! own stamp, then the odometry at t_k; then exactly one `cmd_vel` answers period k (0
-//! while walking: the tracks stand still in the gait's stance; the gait node's joint
-//! targets of the period are at the sim before it, as the gait sends them before its
-//! status). The energy rule thus acts on the energy of the period before (one control
-//! period, 10 ms, of decision latency), which keeps the monitor off the handshake's
-//! critical path while bounding how far it can lag (one period: no message is lost).
-//! Without the inputs within `lockstep_input_wait_s` of wall time it goes on with a
-//! warning (that run is not reproducible). The keepalive is off in lockstep. Events are
-//! not waited for by stamp, so before its first period the node waits until its
-//! `negotiation_events` reader has matched a writer (`ros::Sub::wait_for_publisher`).
+//! Lockstep (`lockstep:=true`): the node closes every control period of the sim by the
+//! lockstep protocol (`locomotion::lockstep`, whose `Scheduler` holds its inputs): each
+//! odometry message gets exactly one `cmd_vel` (0 while walking) once the energy state of
+//! the period before and, while the gait walks, its status of the period are in, or after
+//! `lockstep_input_wait_s` of wall time with a warning. The keepalive is off in lockstep.
 //!
 //! Parameters: `params/transition.yaml` (section `transition`), `thresholds_file` (empty:
 //! `params/thresholds.yaml`), `lockstep`, `lockstep_input_wait_s`. The logic is
@@ -47,6 +34,7 @@ use cricket_msgs::std_msgs::Header;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::params::ParamValue;
 use locomotion::thresholds::ThresholdTable;
+use locomotion::lockstep::Scheduler;
 use locomotion::transition::{
     EnergySample, Gait, GaitState, Input, Mode, ModeReport, NegotiationEvent as Ev, TransitionMachine, TransitionParams,
 };
@@ -88,10 +76,6 @@ fn mode_msg(r: &ModeReport) -> LocomotionMode {
     }
 }
 
-/// Kinds of lockstep inputs, in the order they are fed on equal stamps.
-const RANK_EVENT: u8 = 0;
-const RANK_GAIT: u8 = 1;
-const RANK_ENERGY: u8 = 2;
 
 fn gait_input(g: &GaitStatus) -> (Input, bool) {
     let gait = match g.gait {
@@ -256,88 +240,40 @@ async fn transition() -> Result<(), RosError> {
         if !events.wait_for_publisher(&node).await {
             return Ok(());
         }
-        // Received, not yet fed: (stamp, rank, input, terminal gait status).
-        let mut pending: Vec<(f64, u8, Input, bool)> = vec![];
-        let mut odoms: std::collections::VecDeque<(f64, f64)> = Default::default();
-        let mut step_in: Option<Input> = None;
-        let mut step_seen = false;
-        let mut newest_energy = f64::NEG_INFINITY;
-        let mut newest_gait = f64::NEG_INFINITY;
-        let mut prev_odom: Option<f64> = None;
-        // The gait node answers every joint state after its START (stamped with the period
-        // it was sent in) until its DONE/FAILED status.
-        let mut gait_walks = false;
+        let mut inputs = Scheduler::new();
         let mut waiting_since: Option<std::time::Instant> = None;
         loop {
             let deadline = waiting_since.map(|w| w + input_wait);
             tokio::select! {
                 biased;
                 _ = node.shutdown_requested() => break,
-                s = step.recv() => {
-                    step_in = Some(Input::Step { height_m: s.height_m, riser_x_m: s.riser_x_m });
-                    step_seen = true;
-                }
+                s = step.recv() => inputs.step(Input::Step { height_m: s.height_m, riser_x_m: s.riser_x_m }),
                 e = events.recv() => match event_input(&e) {
-                    Ok(i) => pending.push((e.header.stamp.as_secs(), RANK_EVENT, i, false)),
+                    Ok(i) => inputs.event(e.header.stamp.as_secs(), i),
                     Err(other) => log.warn(&format!("ignored a negotiation event with unknown code {other}")),
                 },
                 g = gait_status.recv() => {
-                    let t = g.header.stamp.as_secs();
                     let (i, terminal) = gait_input(&g);
-                    newest_gait = newest_gait.max(t);
-                    pending.push((t, RANK_GAIT, i, terminal));
+                    inputs.gait(g.header.stamp.as_secs(), i, terminal);
                 }
-                e = energy.recv() => {
-                    let t = e.header.stamp.as_secs();
-                    newest_energy = newest_energy.max(t);
-                    pending.push((t, RANK_ENERGY, energy_input(&e), false));
-                }
-                o = odom.recv() => odoms.push_back((o.header.stamp.as_secs(), o.pose.pose.position.x)),
+                e = energy.recv() => inputs.energy(e.header.stamp.as_secs(), energy_input(&e)),
+                o = odom.recv() => inputs.odometry(o.header.stamp.as_secs(), o.pose.pose.position.x),
                 _ = tokio::time::sleep_until(deadline.unwrap_or_else(std::time::Instant::now).into()), if deadline.is_some() => {}
             }
-            while let Some(&(t_k, x_k)) = odoms.front() {
-                let terminal_in = pending.iter().any(|p| p.3);
-                let ready = step_seen
-                    && prev_odom.is_none_or(|prev| newest_energy >= prev)
-                    && (!gait_walks || newest_gait >= t_k || terminal_in);
-                if !ready {
+            while inputs.has_period() {
+                if !inputs.ready() {
                     let since = *waiting_since.get_or_insert_with(std::time::Instant::now);
                     if since.elapsed() < input_wait {
                         break;
                     }
                     log.warn(&format!(
-                        "lockstep: the inputs of the period before {t_k:.3} s did not come within {input_wait:?}; going on (this run is not reproducible)"
+                        "lockstep: the inputs of a period did not come within {input_wait:?}; going on (this run is not reproducible)"
                     ));
                 }
                 waiting_since = None;
-                odoms.pop_front();
-                if let Some(s) = step_in.take() {
-                    feed(&mut machine, t_k, t_k, s);
-                }
-                // Events and gait status up to t_k; energy up to the previous period.
-                let cutoff = |rank: u8| if rank == RANK_ENERGY { prev_odom.unwrap_or(f64::NEG_INFINITY) } else { t_k };
-                let mut due: Vec<(f64, u8, Input, bool)> = vec![];
-                let mut rest = vec![];
-                for p in pending.drain(..) {
-                    if p.0 <= cutoff(p.1) { due.push(p) } else { rest.push(p) }
-                }
-                pending = rest;
-                due.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                for (t, _, input, terminal) in due {
-                    if terminal {
-                        // The gait's last answer: it does not answer the next periods.
-                        gait_walks = false;
-                    }
-                    if feed(&mut machine, t, t_k, input).1 {
-                        gait_walks = true;
-                    }
-                }
-                if feed(&mut machine, t_k, t_k, Input::Odometry { x_m: x_k }).1 {
-                    gait_walks = true;
-                }
+                inputs.close_period(|t, t_k, input| feed(&mut machine, t, t_k, input).1);
                 // Close the period: the track speed, 0 while walking.
                 send_speed(machine.track_speed_m_per_s().unwrap_or(0.0));
-                prev_odom = Some(t_k);
             }
         }
     }

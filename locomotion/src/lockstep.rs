@@ -1,0 +1,228 @@
+//! The lockstep protocol of `cricket negotiate`, and the transition node's input scheduler.
+//!
+//! # The protocol
+//! In lockstep the graph is deterministic: every node acts on stamps only, never on arrival
+//! order, its own clock or a wall-clock timer, so two runs with the same inputs give the
+//! same outputs.
+//! 1. Before its first period the sim waits until every peer it names (`lockstep_peers`:
+//!    publishers and subscriptions of its topics) has matched, so no reader misses its first
+//!    state.
+//! 2. Each control period k the sim publishes, stamped t_k, the period's negotiation events
+//!    first, then motor states, joint states, odometry and /clock.
+//! 3. The energy monitor answers every motor state with an energy state of the same stamp.
+//!    While a gait walks, the gait node answers every joint state after its START with the
+//!    joint targets and then the gait status of that stamp.
+//! 4. The transition node closes period k with exactly one `cmd_vel`, once it holds the
+//!    inputs that period needs ([`Scheduler`]): the energy state of t_{k-1} (one period of
+//!    decision latency keeps the monitor off the critical path) and, while the gait walks,
+//!    its status of t_k. The sim steps only on that answer (`lockstep_pipelined`: the
+//!    answer to t_k drives the period after, a one-period actuation delay the gait node
+//!    compensates with `lockstep_lookahead_s`).
+//! 5. A node that lacks a period's inputs for its wall-clock wait (`lockstep_wait_s`,
+//!    `lockstep_input_wait_s`) warns and goes on; that run is not reproducible.
+//!
+//! Events are sparse and not waited for by stamp, so the transition node and the energy
+//! monitor match the events writer before their first period.
+use std::collections::VecDeque;
+
+use crate::transition::Input;
+
+/// Order of inputs with equal stamps: events, then gait status, then energy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Rank {
+    Event,
+    Gait,
+    Energy,
+}
+
+/// The transition node's lockstep inputs, held until the period they belong to can be
+/// closed (protocol step 4).
+#[derive(Debug, Default)]
+pub struct Scheduler {
+    /// Received, not yet due: (stamp, rank, input, a terminal gait status).
+    pending: Vec<(f64, Rank, Input, bool)>,
+    odometry: VecDeque<(f64, f64)>,
+    step: Option<Input>,
+    step_seen: bool,
+    newest_energy_s: Option<f64>,
+    newest_gait_s: Option<f64>,
+    previous_s: Option<f64>,
+    /// The gait node answers every period after a START until its DONE/FAILED status.
+    gait_walks: bool,
+}
+
+impl Scheduler {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The step description (latched; fed before the first period after it).
+    pub fn step(&mut self, input: Input) {
+        self.step = Some(input);
+        self.step_seen = true;
+    }
+
+    pub fn event(&mut self, t_s: f64, input: Input) {
+        self.pending.push((t_s, Rank::Event, input, false));
+    }
+
+    /// A gait status; `terminal`: DONE or FAILED (the gait's last answer).
+    pub fn gait(&mut self, t_s: f64, input: Input, terminal: bool) {
+        self.newest_gait_s = Some(self.newest_gait_s.map_or(t_s, |t| t.max(t_s)));
+        self.pending.push((t_s, Rank::Gait, input, terminal));
+    }
+
+    pub fn energy(&mut self, t_s: f64, input: Input) {
+        self.newest_energy_s = Some(self.newest_energy_s.map_or(t_s, |t| t.max(t_s)));
+        self.pending.push((t_s, Rank::Energy, input, false));
+    }
+
+    pub fn odometry(&mut self, t_s: f64, x_m: f64) {
+        self.odometry.push_back((t_s, x_m));
+    }
+
+    /// The transition machine asked the gait node to start: it answers every period from now
+    /// until its terminal status.
+    pub fn gait_started(&mut self) {
+        self.gait_walks = true;
+    }
+
+    /// Whether an odometry message waits for its period to be closed.
+    pub fn has_period(&self) -> bool {
+        !self.odometry.is_empty()
+    }
+
+    /// Whether the oldest waiting period has every input it needs.
+    pub fn ready(&self) -> bool {
+        let Some(&(t_k, _)) = self.odometry.front() else { return false };
+        let terminal_in = self.pending.iter().any(|p| p.3);
+        self.step_seen
+            && self.previous_s.is_none_or(|prev| self.newest_energy_s.is_some_and(|e| e >= prev))
+            && (!self.gait_walks || self.newest_gait_s.is_some_and(|g| g >= t_k) || terminal_in)
+    }
+
+    /// Closes the oldest waiting period, whether or not [`Scheduler::ready`] (the node's
+    /// wall-clock wait decides when to go on without its inputs): feeds `feed(t_s, t_k, input)`
+    /// the step description (first period only), the events and gait status stamped up to
+    /// t_k and the energy states up to t_{k-1}, each at its own stamp, in stamp order
+    /// (events, gait status, energy on equal stamps), then the period's odometry at t_k.
+    /// `feed` returns whether the input made the machine start a gait. Returns t_k.
+    pub fn close_period(&mut self, mut feed: impl FnMut(f64, f64, Input) -> bool) -> Option<f64> {
+        let (t_k, x_k) = self.odometry.pop_front()?;
+        if let Some(s) = self.step.take() {
+            feed(t_k, t_k, s);
+        }
+        let energy_upto = self.previous_s.unwrap_or(f64::NEG_INFINITY);
+        let (mut due, rest): (Vec<_>, Vec<_>) =
+            self.pending.drain(..).partition(|p| p.0 <= if p.1 == Rank::Energy { energy_upto } else { t_k });
+        self.pending = rest;
+        due.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        for (t_s, _, input, terminal) in due {
+            if terminal {
+                // The gait's last answer: it does not answer the next periods.
+                self.gait_walks = false;
+            }
+            if feed(t_s, t_k, input) {
+                self.gait_walks = true;
+            }
+        }
+        if feed(t_k, t_k, Input::Odometry { x_m: x_k }) {
+            self.gait_walks = true;
+        }
+        self.previous_s = Some(t_k);
+        Some(t_k)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::transition::{EnergySample, GaitState, NegotiationEvent};
+
+    fn energy(e: f64) -> Input {
+        Input::Energy(EnergySample { whole_open: true, e_rw_j: e, rear_open: false, e_rr_j: 0.0 })
+    }
+    fn gait(done: bool) -> Input {
+        let state = if done { GaitState::Done } else { GaitState::Running { progress: 0.5 } };
+        Input::Gait { gait: None, state }
+    }
+    fn step() -> Input {
+        Input::Step { height_m: 0.098, riser_x_m: 1.0 }
+    }
+    /// Closes a period, returning what was fed; `start`: the fed input that starts a gait.
+    fn close(s: &mut Scheduler, start: impl Fn(&Input) -> bool) -> Vec<(f64, Input)> {
+        let mut fed = vec![];
+        s.close_period(|t, _, i| {
+            let started = start(&i);
+            fed.push((t, i));
+            started
+        })
+        .unwrap();
+        fed
+    }
+    fn none(_: &Input) -> bool {
+        false
+    }
+
+    #[test]
+    fn a_period_waits_for_the_step_and_the_energy_of_the_period_before() {
+        let mut s = Scheduler::new();
+        s.odometry(0.0, 0.0);
+        assert!(s.has_period() && !s.ready(), "no step description yet");
+        s.step(step());
+        assert!(s.ready(), "the first period needs no energy");
+        assert_eq!(close(&mut s, none), vec![(0.0, step()), (0.0, Input::Odometry { x_m: 0.0 })]);
+        s.odometry(0.01, 0.001);
+        assert!(!s.ready(), "needs the energy of 0.00");
+        s.energy(0.01, energy(2.0)); // early: the energy of this very period
+        assert!(s.ready());
+        s.energy(0.0, energy(1.0));
+        // The energy of t_k waits for the next period: one period of decision latency.
+        assert_eq!(close(&mut s, none), vec![(0.0, energy(1.0)), (0.01, Input::Odometry { x_m: 0.001 })]);
+        s.odometry(0.02, 0.002);
+        assert_eq!(close(&mut s, none)[0], (0.01, energy(2.0)));
+    }
+
+    #[test]
+    fn equal_stamps_feed_events_then_gait_then_energy_and_a_walking_gait_is_waited_for() {
+        let mut s = Scheduler::new();
+        s.step(step());
+        s.odometry(0.0, 0.0);
+        // The period's odometry makes the machine start a gait: it is waited for from now.
+        close(&mut s, |i| matches!(i, Input::Odometry { .. }));
+        s.odometry(0.01, 0.0);
+        s.energy(0.0, energy(1.0));
+        assert!(!s.ready(), "a walking gait's status of the period is needed");
+        s.gait(0.01, gait(false), false);
+        s.event(0.0, Input::Event(NegotiationEvent::FrontReached));
+        assert!(s.ready());
+        let fed = close(&mut s, none);
+        let stamps: Vec<f64> = fed.iter().map(|f| f.0).collect();
+        assert_eq!(stamps, vec![0.0, 0.0, 0.01, 0.01]);
+        assert!(matches!(fed[0].1, Input::Event(_)) && matches!(fed[1].1, Input::Energy(_)));
+        assert_eq!(fed[2].1, gait(false));
+        // The terminal status ends the gait's answers: the next period needs none.
+        s.odometry(0.02, 0.0);
+        s.energy(0.01, energy(2.0));
+        s.gait(0.02, gait(true), true);
+        close(&mut s, none);
+        s.odometry(0.03, 0.0);
+        s.energy(0.02, energy(3.0));
+        assert!(s.ready(), "no gait status needed after DONE");
+    }
+
+    #[test]
+    fn a_period_can_be_closed_unready_and_nothing_is_lost() {
+        let mut s = Scheduler::new();
+        s.step(step());
+        s.odometry(0.0, 0.0);
+        close(&mut s, none);
+        s.odometry(0.01, 0.0);
+        assert!(!s.ready());
+        assert_eq!(close(&mut s, none), vec![(0.01, Input::Odometry { x_m: 0.0 })], "nothing was due");
+        s.energy(0.0, energy(1.0)); // late: fed with the next period, at its own stamp
+        s.odometry(0.02, 0.0);
+        assert_eq!(close(&mut s, none)[0], (0.0, energy(1.0)));
+        assert!(s.close_period(|_, _, _| false).is_none());
+    }
+}
