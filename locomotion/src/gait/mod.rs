@@ -66,3 +66,13 @@ pub enum GaitError {
     #[error("trajectory: {0}")]
     Trajectory(TrajectoryError),
 }
+
+/// The robot, the parameters and the whole-body plan for an h_t step 1 m ahead, from the
+/// shipped URDF and `params/gait.yaml` (the tests' common start).
+#[cfg(test)]
+pub(crate) fn ht_plan() -> (GaitRobot, GaitParams, Plan) {
+    let robot = GaitRobot::load_default().unwrap();
+    let params = GaitParams::load_default().unwrap();
+    let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
+    (robot, params, plan)
+}

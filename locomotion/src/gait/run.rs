@@ -119,7 +119,6 @@ mod tests {
     use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
     use super::*;
-    use crate::gait::{Step, plan_whole_body, whole_body_start};
 
     /// The state a plan is in at `t`, as joint states and odometry would report it.
     fn as_measured(robot: &GaitRobot, s: &GaitSample) -> (HashMap<String, f64>, Isometry3<f64>) {
@@ -130,10 +129,7 @@ mod tests {
 
     #[test]
     fn a_run_answers_with_the_plan_fails_on_a_negative_margin_re_plans_once_and_ends_done() {
-        let robot = GaitRobot::load_default().unwrap();
-        let params = GaitParams::load_default().unwrap();
-        let step = Step::new(0.098, 1.0).unwrap();
-        let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), step).unwrap();
+        let (robot, params, plan) = crate::gait::ht_plan();
         let tr = plan.replan_at_s.unwrap();
         let mut run = GaitRun::new(plan.clone(), 0.0);
         assert_eq!(run.min_margin_m(), f64::INFINITY);
@@ -181,9 +177,7 @@ mod tests {
 
     #[test]
     fn with_a_lookahead_the_targets_lead_and_the_re_plan_comes_early_by_it() {
-        let robot = GaitRobot::load_default().unwrap();
-        let params = GaitParams::load_default().unwrap();
-        let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
+        let (robot, _, plan) = crate::gait::ht_plan();
         let tr = plan.replan_at_s.unwrap();
         let l = 0.01;
         let mut run = GaitRun::new(plan, l);

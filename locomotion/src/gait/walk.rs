@@ -112,14 +112,10 @@ impl Walk {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gait::{Step, plan_whole_body, whole_body_start};
 
     #[test]
     fn the_rest_re_planned_from_the_planned_state_is_the_plan_and_a_slide_is_absorbed() {
-        let robot = GaitRobot::load_default().unwrap();
-        let params = GaitParams::load_default().unwrap();
-        let step = Step::new(0.098, 1.0).unwrap();
-        let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), step).unwrap();
+        let (robot, params, plan) = crate::gait::ht_plan();
         let tr = plan.replan_at_s.expect("a whole-body plan has a re-plan point");
         assert!(tr > 0.0 && tr < plan.rear_start_s, "re-plan at {tr} s, phase 3 at {} s", plan.rear_start_s);
         let k = plan.segments.iter().position(|s| s.start_s >= tr - 1e-9).unwrap();
@@ -154,7 +150,7 @@ mod tests {
         // a long push: 7.6 mm by phase 3): walked open loop, the rear tracks' ankle rollers
         // would end inside the terrain clearance to the riser (h_t stops them 7.7 mm short
         // of its limit); the re-planned rest stops them short of it again.
-        let limit = step.riser_x_m - robot.roller_radius_m - params.terrain_clearance_m;
+        let limit = plan.step.riser_x_m - robot.roller_radius_m - params.terrain_clearance_m;
         let ankles = |s: &GaitState| {
             let iso = s.body.isometry();
             [2, 3].map(|i| (iso * robot.legs[i].frames(&s.q[i]).ankle()).x)
