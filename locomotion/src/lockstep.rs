@@ -66,9 +66,13 @@ impl Scheduler {
         self.pending.push((t_s, Rank::Event, input, false));
     }
 
-    /// A gait status; `terminal`: DONE or FAILED (the gait's last answer).
+    /// A gait status; `terminal`: DONE or FAILED (the gait's last answer). Only a status of
+    /// a gait answers a period: an idle one (the gait node's greeting, stamped by its own
+    /// clock, off the sim's time line) is fed at its stamp but waited for by nobody.
     pub fn gait(&mut self, t_s: f64, input: Input, terminal: bool) {
-        self.newest_gait_s = Some(self.newest_gait_s.map_or(t_s, |t| t.max(t_s)));
+        if matches!(input, Input::Gait { gait: Some(_), .. }) {
+            self.newest_gait_s = Some(self.newest_gait_s.map_or(t_s, |t| t.max(t_s)));
+        }
         self.pending.push((t_s, Rank::Gait, input, terminal));
     }
 
@@ -137,14 +141,14 @@ impl Scheduler {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::transition::{EnergySample, GaitState, NegotiationEvent};
+    use crate::transition::{EnergySample, Gait, GaitState, NegotiationEvent};
 
     fn energy(e: f64) -> Input {
         Input::Energy(EnergySample { whole_open: true, e_rw_j: e, rear_open: false, e_rr_j: 0.0 })
     }
     fn gait(done: bool) -> Input {
         let state = if done { GaitState::Done } else { GaitState::Running { progress: 0.5 } };
-        Input::Gait { gait: None, state }
+        Input::Gait { gait: Some(Gait::WholeBody), state }
     }
     fn step() -> Input {
         Input::Step { height_m: 0.098, riser_x_m: 1.0 }
@@ -209,6 +213,23 @@ mod tests {
         s.odometry(0.03, 0.0);
         s.energy(0.02, energy(3.0));
         assert!(s.ready(), "no gait status needed after DONE");
+    }
+
+    #[test]
+    fn an_idle_status_stamped_off_the_sim_time_line_does_not_answer_for_a_walking_gait() {
+        // The gait node greets with an idle status stamped by its wall clock (1.8e9 s): were
+        // it counted, no period would wait for the walking gait's answers (the sim ran on
+        // while a 2 h_t gait was planned, on a loaded machine, and the gait never started).
+        let mut s = Scheduler::new();
+        s.step(step());
+        s.gait(1.8e9, Input::Gait { gait: None, state: GaitState::Idle }, false);
+        s.odometry(0.0, 0.0);
+        close(&mut s, |i| matches!(i, Input::Odometry { .. }));
+        s.odometry(0.01, 0.0);
+        s.energy(0.0, energy(1.0));
+        assert!(!s.ready(), "the walking gait's status of 0.01 is still to come");
+        s.gait(0.01, gait(false), false);
+        assert!(s.ready());
     }
 
     #[test]
