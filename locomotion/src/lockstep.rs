@@ -167,6 +167,15 @@ mod tests {
     fn none(_: &Input) -> bool {
         false
     }
+    /// The first period closed with the machine starting a gait, the second waiting with
+    /// the energy of the first in.
+    fn walking(s: &mut Scheduler) {
+        s.step(step());
+        s.odometry(0.0, 0.0);
+        close(s, |i| matches!(i, Input::Odometry { .. }));
+        s.odometry(0.01, 0.0);
+        s.energy(0.0, energy(1.0));
+    }
 
     #[test]
     fn a_period_waits_for_the_step_and_the_energy_of_the_period_before() {
@@ -190,12 +199,8 @@ mod tests {
     #[test]
     fn equal_stamps_feed_events_then_gait_then_energy_and_a_walking_gait_is_waited_for() {
         let mut s = Scheduler::new();
-        s.step(step());
-        s.odometry(0.0, 0.0);
-        // The period's odometry makes the machine start a gait: it is waited for from now.
-        close(&mut s, |i| matches!(i, Input::Odometry { .. }));
-        s.odometry(0.01, 0.0);
-        s.energy(0.0, energy(1.0));
+        // The first period's odometry makes the machine start a gait: it is waited for now.
+        walking(&mut s);
         assert!(!s.ready(), "a walking gait's status of the period is needed");
         s.gait(0.01, gait(false), false);
         s.event(0.0, Input::Event(NegotiationEvent::FrontReached));
@@ -221,12 +226,8 @@ mod tests {
         // it counted, no period would wait for the walking gait's answers (the sim ran on
         // while a 2 h_t gait was planned, on a loaded machine, and the gait never started).
         let mut s = Scheduler::new();
-        s.step(step());
         s.gait(1.8e9, Input::Gait { gait: None, state: GaitState::Idle }, false);
-        s.odometry(0.0, 0.0);
-        close(&mut s, |i| matches!(i, Input::Odometry { .. }));
-        s.odometry(0.01, 0.0);
-        s.energy(0.0, energy(1.0));
+        walking(&mut s);
         assert!(!s.ready(), "the walking gait's status of 0.01 is still to come");
         s.gait(0.01, gait(false), false);
         assert!(s.ready());

@@ -438,48 +438,47 @@ fn reindex_refuses_what_is_not_a_bag_directory() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Writes `n` Float64 (log time T0 + i * `dt_ns`) with `opts`, calling `between` after each,
+/// kills the writer as SIGKILL would, reindexes, and returns the wall time of each write,
+/// the kill's, and the log times kept.
+fn kill_after(name: &str, opts: &WriterOptions, n: u64, dt_ns: u64, between: impl Fn()) -> (Vec<std::time::Instant>, std::time::Instant, Vec<u64>) {
+    let dir = tmp(name);
+    let mut w = BagWriter::create(&dir, opts).unwrap();
+    let e = w.add_topic(&float64_topic()).unwrap();
+    let mut written = Vec::new();
+    for i in 0..n {
+        let t = T0 + i * dt_ns;
+        w.write(e, t, t, &cdr_f64(i as f64)).unwrap();
+        written.push(std::time::Instant::now());
+        between();
+    }
+    let killed = std::time::Instant::now();
+    w.abandon_like_sigkill();
+    reindex(&dir, opts).unwrap();
+    let kept = contents(&dir).iter().map(|m| m.2).collect();
+    std::fs::remove_dir_all(&dir).unwrap();
+    (written, killed, kept)
+}
+
 #[test]
 fn a_kill_loses_at_most_max_loss_bytes_of_messages() {
-    let dir = tmp("loss_bytes");
     let opts = WriterOptions { chunk_size_bytes: 1 << 20, max_loss_bytes: 10_000, ..small_chunks() };
-    let mut w = BagWriter::create(&dir, &opts).unwrap();
-    let e = w.add_topic(&float64_topic()).unwrap();
     let n = 7_777u64;
-    for i in 0..n {
-        let t = T0 + i * 1_000_000;
-        w.write(e, t, t, &cdr_f64(i as f64)).unwrap();
-    }
-    w.abandon_like_sigkill();
-    reindex(&dir, &opts).unwrap();
-    let kept = contents(&dir);
+    let (_, _, kept) = kill_after("loss_bytes", &opts, n, 1_000_000, || {});
     // What is kept is the oldest messages, in order; what is lost fits in one open chunk.
-    assert!(kept.iter().enumerate().all(|(i, m)| m.2 == T0 + i as u64 * 1_000_000));
+    assert!(kept.iter().enumerate().all(|(i, t)| *t == T0 + i as u64 * 1_000_000));
     let record = 31 + cdr_f64(0.0).len() as u64;
     let lost = n - kept.len() as u64;
     assert!(lost > 0 && lost * record <= 10_000, "lost {lost} records of {record} bytes");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn a_kill_loses_at_most_max_loss_s_of_messages() {
-    let dir = tmp("loss_time");
     // Chunks close 0.3 - 2 x 0.05 = 0.2 s after their first message.
     let opts = WriterOptions { chunk_size_bytes: 1 << 30, max_loss_s: 0.3, ..small_chunks() };
-    let mut w = BagWriter::create(&dir, &opts).unwrap();
-    let e = w.add_topic(&float64_topic()).unwrap();
-    let mut written = Vec::new();
-    let t0 = std::time::Instant::now();
-    for i in 0..120u64 {
-        w.write(e, T0 + i, T0 + i, &cdr_f64(i as f64)).unwrap();
-        written.push(std::time::Instant::now());
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
-    let killed = std::time::Instant::now();
-    w.abandon_like_sigkill();
-    reindex(&dir, &opts).unwrap();
-    let kept = contents(&dir).len();
+    let (written, killed, kept) = kill_after("loss_time", &opts, 120, 1, || std::thread::sleep(std::time::Duration::from_millis(10)));
+    let kept = kept.len();
     assert!(kept > 0 && kept < written.len(), "{kept} of {}", written.len());
     let oldest_lost = killed.duration_since(written[kept]).as_secs_f64();
-    assert!(oldest_lost <= 0.3, "lost a message written {oldest_lost:.3} s before the kill ({:.2} s run)", t0.elapsed().as_secs_f64());
-    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(oldest_lost <= 0.3, "lost a message written {oldest_lost:.3} s before the kill");
 }
