@@ -10,8 +10,7 @@
       # What a recorder killed with SIGKILL (OOM killer, power cut) may lose: the open chunk,
       # which the writer closes and hands to the OS before it holds more than max_loss_bytes
       # of messages or its first message is older than max_loss_s less two check periods.
-      # 1 s or 1 MB, whichever comes first (issue 20); a chunk per second costs about
-      # 0.1 % of the file in indexes at the graph's rates.
+      # 1 s or 1 MB, whichever comes first (issue 20).
       max_loss_s: 1.0
       max_loss_bytes: 1000000
       # How often (s) the recorder asks the writer whether its open chunk has grown too old.

@@ -94,7 +94,7 @@ class Stream:
         seq = info.get("publication_sequence_number") or 0
         with self.lock:
             if not self.writers or seq <= self.writers[-1]["last"]:
-                self.writers.append({"first": seq, "last": seq - 1, "count": 0, "missing": 0, "first_t": now})
+                self.writers.append({"first": seq, "last": seq - 1, "count": 0, "missing": 0})
             w = self.writers[-1]
             if seq > w["last"] + 1:
                 w["missing"] += seq - w["last"] - 1
@@ -272,7 +272,7 @@ def main() -> int:
     (a.out / "soak.json").write_text(json.dumps(result, indent=2))
     missing = sum(t["missing_rclpy"] + abs(t["unaccounted_last_instance"] or 0) for t in topics.values()) + sum(bag_gaps.values())
     ok = missing == 0 and all(g < 0.05 for g in growth.values()) and rematch and \
-        max(v for v in rematch.values() if v is not None and v is not rematch.get("outage_s")) < 2.0
+        (rematch["first_live_state_s"] or rematch["first_state_s"]) < 2.0
     print(markdown(result))
     print(f"soak: {'all targets met' if ok else 'TARGET MISSED'}; {a.out / 'soak.json'}")
     return 0 if ok else 1

@@ -223,8 +223,7 @@ mod tests {
     #[test]
     fn an_idle_status_stamped_off_the_sim_time_line_does_not_answer_for_a_walking_gait() {
         // The gait node greets with an idle status stamped by its wall clock (1.8e9 s): were
-        // it counted, no period would wait for the walking gait's answers (the sim ran on
-        // while a 2 h_t gait was planned, on a loaded machine, and the gait never started).
+        // it counted, no period would wait for the walking gait's answers.
         let mut s = Scheduler::new();
         s.gait(1.8e9, Input::Gait { gait: None, state: GaitState::Idle }, false);
         walking(&mut s);

@@ -199,11 +199,20 @@ pub fn private_domain() -> Result<crate::ros::DomainClaim, CliError> {
     crate::ros::claim_private_domain(100, 229).map_err(|e| CliError(e.to_string()))
 }
 
+/// A child's program, arguments and environment.
+#[derive(Debug, Clone)]
+struct ChildCommand {
+    name: String,
+    program: PathBuf,
+    args: Vec<String>,
+    env: Vec<(String, String)>,
+}
+
 /// Child processes, named, stopped on drop (SIGTERM, then SIGKILL after the grace time).
 pub struct Supervisor {
     children: Vec<(String, Child)>,
-    /// How each child was started (program, arguments, environment), to start it again.
-    commands: Vec<(String, PathBuf, Vec<String>, Vec<(String, String)>)>,
+    /// How each child was started, to start it again.
+    commands: Vec<ChildCommand>,
     log_dir: PathBuf,
     grace: Duration,
 }
@@ -225,13 +234,13 @@ impl Supervisor {
 
     /// Start `program args` as child `name` with `env`, its output to `<log_dir>/<name>.log`.
     pub fn spawn(&mut self, name: &str, program: &Path, args: &[String], env: &[(&str, String)]) -> Result<(), CliError> {
-        self.commands.retain(|c| c.0 != name);
-        self.commands.push((
-            name.to_string(),
-            program.to_path_buf(),
-            args.to_vec(),
-            env.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
-        ));
+        self.commands.retain(|c| c.name != name);
+        self.commands.push(ChildCommand {
+            name: name.to_string(),
+            program: program.to_path_buf(),
+            args: args.to_vec(),
+            env: env.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
+        });
         // Appended to, so a restarted child's log follows its predecessor's.
         let log = File::options()
             .create(true)
@@ -265,14 +274,14 @@ impl Supervisor {
 
     /// Start child `name` again as it was first started (its log goes on in the same file).
     pub fn respawn(&mut self, name: &str) -> Result<(), CliError> {
-        let (_, program, args, env) = self
+        let c = self
             .commands
             .iter()
-            .find(|c| c.0 == name)
+            .find(|c| c.name == name)
             .cloned()
             .ok_or_else(|| CliError(format!("no child named {name} was ever started")))?;
-        let env: Vec<(&str, String)> = env.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
-        self.spawn(name, &program, &args, &env)
+        let env: Vec<(&str, String)> = c.env.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+        self.spawn(name, &c.program, &c.args, &env)
     }
 
     /// The first child that has exited, with its status (and it is forgotten).
@@ -683,8 +692,7 @@ async fn watch(
                     newest = Some(t);
                 }
                 // A live graph (`launch`) has no summary or plot to draw from the history,
-                // and runs for hours: only the newest state is kept (the soak measured
-                // 92 KiB a minute of growth when every one was).
+                // and runs for hours: only the newest state is kept.
                 if !run_to_end && seen.energy.len() > 1 {
                     seen.energy.drain(..seen.energy.len() - 1);
                 }

@@ -357,10 +357,6 @@ impl<T: RosMessage> Pub<T> {
         }
     }
 
-    /// Messages sent so far.
-    pub fn sent(&self) -> u64 {
-        self.sent.load(Ordering::Relaxed)
-    }
     pub fn topic(&self) -> &str {
         &self.topic
     }
