@@ -2,7 +2,8 @@
 //! of Cricket (16 leg joints + 4 tracks) integrated by eq. 6.2, with both windows open.
 //! The node must keep up with 500 Hz (2 ms control step, thesis 9.1) with a wide margin.
 use criterion::{Criterion, criterion_group, criterion_main};
-use locomotion::energy_monitor::{EnergyMonitor, Event, MonitorConfig, MotorSample};
+use locomotion::energy_monitor::{EnergyMonitor, MonitorConfig, MotorSample};
+use locomotion::negotiation::NegotiationEvent;
 
 fn bench(c: &mut Criterion) {
     let names: Vec<String> = ["FL", "FR", "RL", "RR"]
@@ -18,8 +19,8 @@ fn bench(c: &mut Criterion) {
         event_lookback_s: 2.0,
     };
     let mut m = EnergyMonitor::new(cfg).unwrap();
-    m.event(Event::FrontReached, 0.0);
-    m.event(Event::RearReached, 0.0);
+    m.event(NegotiationEvent::FrontReached, 0.0);
+    m.event(NegotiationEvent::RearReached, 0.0);
     let mut t = 0.0;
     c.bench_function("energy_monitor add_sample 20 motors + snapshot", |b| {
         b.iter(|| {

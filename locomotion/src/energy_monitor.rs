@@ -25,6 +25,7 @@
 use std::collections::VecDeque;
 
 use crate::motor::{EnergyIntegrator, drawn_power_from_measurement};
+use crate::negotiation::NegotiationEvent;
 
 /// Configuration, from `params/energy_monitor.yaml` and the motor files.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,15 +83,6 @@ pub enum Rejected {
 pub struct Accepted {
     /// Time since the previous sample when it exceeded `max_gap_s` [s].
     pub gap_s: Option<f64>,
-}
-
-/// A negotiation milestone (cricket_msgs/NegotiationEvent).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Event {
-    FrontReached,
-    RearReached,
-    Finished,
-    Reset,
 }
 
 /// What an event did.
@@ -342,13 +334,13 @@ impl EnergyMonitor {
     }
 
     /// Apply a negotiation event stamped `stamp_s` [s].
-    pub fn event(&mut self, ev: Event, stamp_s: f64) -> EventOutcome {
+    pub fn event(&mut self, ev: NegotiationEvent, stamp_s: f64) -> EventOutcome {
         if !stamp_s.is_finite() {
             return EventOutcome::Ignored(format!("event stamp {stamp_s} is not finite"));
         }
         let fresh = |t: f64| Window { start_s: t, ..Default::default() };
         let outcome = match ev {
-            Event::FrontReached => match self.whole {
+            NegotiationEvent::FrontReached => match self.whole {
                 Some(w) if w.open() => EventOutcome::Ignored("front legs already reached the step".into()),
                 _ => {
                     self.negotiation += 1;
@@ -357,7 +349,7 @@ impl EnergyMonitor {
                     EventOutcome::WholeOpened { negotiation: self.negotiation }
                 }
             },
-            Event::RearReached => match (self.whole, self.rear) {
+            NegotiationEvent::RearReached => match (self.whole, self.rear) {
                 (Some(w), _) if !w.open() => EventOutcome::Ignored("the negotiation is already finished".into()),
                 (None, _) => EventOutcome::Ignored("rear legs reached the step before the front legs".into()),
                 (_, Some(_)) => EventOutcome::Ignored("rear legs already reached the step".into()),
@@ -369,7 +361,7 @@ impl EnergyMonitor {
                     EventOutcome::RearOpened
                 }
             },
-            Event::Finished => match self.whole {
+            NegotiationEvent::Finished => match self.whole {
                 Some(w) if w.open() => {
                     if stamp_s < w.start_s {
                         EventOutcome::Ignored(format!("finish at {stamp_s} s is before the start at {} s", w.start_s))
@@ -384,7 +376,7 @@ impl EnergyMonitor {
                 }
                 _ => EventOutcome::Ignored("no negotiation is open".into()),
             },
-            Event::Reset => {
+            NegotiationEvent::Reset => {
                 self.whole = None;
                 self.rear = None;
                 EventOutcome::Reset
@@ -476,7 +468,7 @@ mod tests {
             let i = 1.0 + 0.5 * (3.0 * t).sin();
             add(&mut m, t, [i * r, 0.0], [i, 0.0]).unwrap();
             // Events arrive a little after the sample past their stamp.
-            for (k, (ev, at)) in [(Event::FrontReached, front), (Event::RearReached, rear), (Event::Finished, finish)]
+            for (k, (ev, at)) in [(NegotiationEvent::FrontReached, front), (NegotiationEvent::RearReached, rear), (NegotiationEvent::Finished, finish)]
                 .into_iter()
                 .enumerate()
             {
@@ -506,7 +498,7 @@ mod tests {
         for late in [false, true] {
             let mut m = EnergyMonitor::new(cfg()).unwrap();
             if !late {
-                m.event(Event::FrontReached, 0.0105);
+                m.event(NegotiationEvent::FrontReached, 0.0105);
             }
             for k in 0..=20 {
                 let t = k as f64 * 0.002;
@@ -514,7 +506,7 @@ mod tests {
                 let i = t.sqrt();
                 add(&mut m, t, [i * 2.0, 0.0], [i, 0.0]).unwrap();
                 if late && k == 15 {
-                    m.event(Event::FrontReached, 0.0105);
+                    m.event(NegotiationEvent::FrontReached, 0.0105);
                 }
             }
             let s = m.snapshot();
@@ -527,20 +519,20 @@ mod tests {
     #[test]
     fn next_negotiation_starts_from_zero_and_reset_clears() {
         let mut m = EnergyMonitor::new(cfg()).unwrap();
-        assert_eq!(m.event(Event::FrontReached, 0.0), EventOutcome::WholeOpened { negotiation: 1 });
+        assert_eq!(m.event(NegotiationEvent::FrontReached, 0.0), EventOutcome::WholeOpened { negotiation: 1 });
         for k in 0..=10 {
             add(&mut m, k as f64 * 0.1, [2.0, 0.0], [1.0, 0.0]).unwrap();
         }
-        assert_eq!(m.event(Event::Finished, 0.5), EventOutcome::Closed);
+        assert_eq!(m.event(NegotiationEvent::Finished, 0.5), EventOutcome::Closed);
         assert!((m.snapshot().whole.energy_j - 1.0).abs() < 1e-12); // 2 W for 0.5 s
-        assert!(matches!(m.event(Event::Finished, 0.6), EventOutcome::Ignored(_)));
-        assert!(matches!(m.event(Event::RearReached, 0.6), EventOutcome::Ignored(_)));
-        assert_eq!(m.event(Event::FrontReached, 1.0), EventOutcome::WholeOpened { negotiation: 2 });
+        assert!(matches!(m.event(NegotiationEvent::Finished, 0.6), EventOutcome::Ignored(_)));
+        assert!(matches!(m.event(NegotiationEvent::RearReached, 0.6), EventOutcome::Ignored(_)));
+        assert_eq!(m.event(NegotiationEvent::FrontReached, 1.0), EventOutcome::WholeOpened { negotiation: 2 });
         let s = m.snapshot();
         assert_eq!((s.negotiation, s.whole.energy_j, s.rear.started), (2, 0.0, false));
         add(&mut m, 1.2, [2.0, 0.0], [1.0, 0.0]).unwrap();
         assert!((m.snapshot().whole.energy_j - 0.4).abs() < 1e-12);
-        assert_eq!(m.event(Event::Reset, 1.2), EventOutcome::Reset);
+        assert_eq!(m.event(NegotiationEvent::Reset, 1.2), EventOutcome::Reset);
         let s = m.snapshot();
         assert!(!s.whole.started && s.whole.energy_j == 0.0);
         assert!((s.total_energy_j - 2.4).abs() < 1e-12, "total is kept: {}", s.total_energy_j);

@@ -8,6 +8,7 @@
 //! - [`params`]: ROS 2 parameter files, read without ROS.
 //! - [`motor`]: DC motor, driver limits and drawn energy (eq. 4.3-4.7, 6.1-6.3).
 //! - [`model`]: the immutable robot model built once from the URDF, and serial chains.
+//! - [`negotiation`]: the one vocabulary of a negotiation (gaits, milestones) every part uses.
 //! - [`lockstep`]: the lockstep protocol of the node graph, told once, and the transition
 //!   node's input scheduler.
 pub mod chains;
@@ -20,6 +21,7 @@ pub mod kinematics;
 pub mod lockstep;
 pub mod model;
 pub mod motor;
+pub mod negotiation;
 pub mod ode;
 pub mod parallel;
 pub mod params;

@@ -141,7 +141,8 @@ impl Scheduler {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::transition::{EnergySample, Gait, GaitState, NegotiationEvent};
+    use crate::negotiation::{Gait, NegotiationEvent};
+    use crate::transition::{EnergySample, GaitState};
 
     fn energy(e: f64) -> Input {
         Input::Energy(EnergySample { whole_open: true, e_rw_j: e, rear_open: false, e_rr_j: 0.0 })

@@ -28,6 +28,7 @@
 use serde::Deserialize;
 
 use crate::decision::{Decision, Threshold, decide};
+use crate::negotiation::{Gait, NegotiationEvent};
 use crate::params::{ParamError, ParamSet};
 use crate::thresholds::{ThresholdError, ThresholdTable, Thresholds};
 
@@ -41,24 +42,6 @@ fn fires(measured_j: f64, threshold_j: f64) -> bool {
     )
 }
 
-/// A climbing gait of chapter 8.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Gait {
-    /// Whole-body climbing (8.2).
-    WholeBody,
-    /// Rear-body climbing (8.3): front legs and body already on the step.
-    RearBody,
-}
-
-impl Gait {
-    pub fn name(&self) -> &'static str {
-        match self {
-            Gait::WholeBody => "whole_body",
-            Gait::RearBody => "rear_body",
-        }
-    }
-}
-
 /// Which criterion of Fig. 9-2 fired.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Trigger {
@@ -69,6 +52,8 @@ pub enum Trigger {
 }
 
 impl Trigger {
+    pub const ALL: [Trigger; 2] = [Trigger::WholeBody, Trigger::RearBody];
+
     pub fn name(&self) -> &'static str {
         match self {
             Trigger::WholeBody => "whole_body",
@@ -93,7 +78,32 @@ pub enum StopReason {
     External(String),
 }
 
+/// The kind of a [`StopReason`], without its message: what a program reading the mode
+/// branches on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopKind {
+    CannotNegotiate,
+    GaitFailed,
+    Stalled,
+    Timeout,
+    External,
+}
+
+impl StopKind {
+    pub const ALL: [StopKind; 5] =
+        [StopKind::CannotNegotiate, StopKind::GaitFailed, StopKind::Stalled, StopKind::Timeout, StopKind::External];
+}
+
 impl StopReason {
+    pub fn kind(&self) -> StopKind {
+        match self {
+            StopReason::CannotNegotiate(_) => StopKind::CannotNegotiate,
+            StopReason::GaitFailed(_) => StopKind::GaitFailed,
+            StopReason::Stalled(_) => StopKind::Stalled,
+            StopReason::Timeout(_) => StopKind::Timeout,
+            StopReason::External(_) => StopKind::External,
+        }
+    }
     pub fn describe(&self) -> String {
         match self {
             StopReason::CannotNegotiate(m) => format!("cannot negotiate: {m}"),
@@ -115,13 +125,44 @@ pub enum Mode {
     Stopped(StopReason),
 }
 
-impl Mode {
-    pub fn name(&self) -> &'static str {
+/// The kind of a [`Mode`], without its gait or stop reason.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModeKind {
+    Rolling,
+    Preparing,
+    Walking,
+    Stopped,
+}
+
+impl ModeKind {
+    pub const ALL: [ModeKind; 4] = [ModeKind::Rolling, ModeKind::Preparing, ModeKind::Walking, ModeKind::Stopped];
+
+    pub fn name(self) -> &'static str {
         match self {
-            Mode::Rolling => "rolling",
-            Mode::Preparing(_) => "preparing",
-            Mode::Walking(_) => "walking",
-            Mode::Stopped(_) => "stopped",
+            ModeKind::Rolling => "rolling",
+            ModeKind::Preparing => "preparing",
+            ModeKind::Walking => "walking",
+            ModeKind::Stopped => "stopped",
+        }
+    }
+}
+
+impl Mode {
+    pub fn kind(&self) -> ModeKind {
+        match self {
+            Mode::Rolling => ModeKind::Rolling,
+            Mode::Preparing(_) => ModeKind::Preparing,
+            Mode::Walking(_) => ModeKind::Walking,
+            Mode::Stopped(_) => ModeKind::Stopped,
+        }
+    }
+    pub fn name(&self) -> &'static str {
+        self.kind().name()
+    }
+    pub fn stop_kind(&self) -> Option<StopKind> {
+        match self {
+            Mode::Stopped(r) => Some(r.kind()),
+            _ => None,
         }
     }
     pub fn gait(&self) -> Option<Gait> {
@@ -143,15 +184,6 @@ pub struct EnergySample {
     pub rear_open: bool,
     /// E_Rr [J].
     pub e_rr_j: f64,
-}
-
-/// Negotiation milestones (thesis 9.1), as the sim or perception reports them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum NegotiationEvent {
-    FrontReached,
-    RearReached,
-    Finished,
-    Reset,
 }
 
 /// What the gait node reports about the gait it runs.

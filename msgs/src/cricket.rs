@@ -64,6 +64,8 @@ ros_message! {
         pub header: Header,
         pub mode: u8,
         pub gait: u8,
+        pub trigger: u8,
+        pub stop_kind: u8,
         pub reason: String,
         pub e_rw_j: f64,
         pub e_rr_j: f64,
@@ -79,6 +81,15 @@ ros_message! {
         GAIT_NONE: u8 = 0,
         GAIT_WHOLE_BODY: u8 = 1,
         GAIT_REAR_BODY: u8 = 2,
+        TRIGGER_NONE: u8 = 0,
+        TRIGGER_WHOLE_BODY: u8 = 1,
+        TRIGGER_REAR_BODY: u8 = 2,
+        STOP_NONE: u8 = 0,
+        STOP_CANNOT_NEGOTIATE: u8 = 1,
+        STOP_GAIT_FAILED: u8 = 2,
+        STOP_STALLED: u8 = 3,
+        STOP_TIMEOUT: u8 = 4,
+        STOP_EXTERNAL: u8 = 5,
     }
 }
 

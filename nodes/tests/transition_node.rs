@@ -1,7 +1,8 @@
 //! The real `cricket_transition` binary over DDS, fed synthetic inputs by this test: a
 //! 2 h_t step, the rear-body window crossing T_rb, backing up by odometry, the gait node's
 //! answer. Checks the latched mode sequence with its numbers, the track commands in each
-//! mode and the gait request (Fig. 9-2 through the node, not just the library).
+//! mode and the gait request (Fig. 9-2 through the node, not just the library), and the
+//! typed trigger and stop kind on every mode message.
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -70,6 +71,7 @@ fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
         let within = Duration::from_secs(20);
         let first = tokio::time::timeout(within, modes.recv()).await.expect("initial mode (latched)");
         assert_eq!(first.mode, LocomotionMode::ROLLING);
+        assert_eq!((first.trigger, first.stop_kind), (LocomotionMode::TRIGGER_NONE, LocomotionMode::STOP_NONE), "{first:?}");
         // Let every writer of ours match the node's readers.
         tokio::time::sleep(Duration::from_millis(1500)).await;
         let h = Header::default();
@@ -105,6 +107,7 @@ fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
         assert_eq!((prep.e_rr_j, prep.e_rw_j, prep.step_height_m), (401.0, 520.0, 0.196));
         assert!((prep.t_rb_j - 400.0).abs() < 1e-9 && (prep.t_wb_j - (800.0 + 100.0 / 3.0)).abs() < 1e-9, "{prep:?}");
         assert!(prep.reason.contains("E_Rr 401.0 J > T_rb 400.0 J"), "{}", prep.reason);
+        assert_eq!((prep.trigger, prep.stop_kind), (LocomotionMode::TRIGGER_REAR_BODY, LocomotionMode::STOP_NONE), "{prep:?}");
         // Back up: the node commands a negative speed until 0.1 m are covered.
         let mut backing = None;
         let mut request = None;
@@ -132,6 +135,7 @@ fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
         assert!(0.5 - x.get() >= 0.01 - 1e-9, "backed up at least preparation_distance_m");
         let walk = tokio::time::timeout(within, modes.recv()).await.expect("walking");
         assert_eq!(walk.mode, LocomotionMode::WALKING);
+        assert_eq!(walk.trigger, LocomotionMode::TRIGGER_REAR_BODY, "the trigger is kept while walking");
         let status = |state: u8| GaitStatus { gait: LocomotionMode::GAIT_REAR_BODY, state, progress: 0.5, ..Default::default() };
         gait.publish(status(GaitStatus::STATE_RUNNING));
         // Mid-gait: huge energies change nothing.
@@ -141,6 +145,7 @@ fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
         let back = tokio::time::timeout(within, modes.recv()).await.expect("rolling again");
         assert_eq!(back.mode, LocomotionMode::ROLLING, "{back:?}");
         assert!(back.reason.contains("gait cycle done"), "{}", back.reason);
+        assert_eq!((back.trigger, back.stop_kind), (LocomotionMode::TRIGGER_REAR_BODY, LocomotionMode::STOP_NONE), "{back:?}");
     });
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -641,7 +641,7 @@ def test_play_loop_starts_again_until_interrupted(tmp_path):
     assert got[: 100] == [float(i % 50) for i in range(100)]
 
 
-MODE_FIELDS = ("mode", "gait", "reason", "e_rw_j", "e_rr_j", "t_wb_j", "t_rb_j", "step_height_m")
+MODE_FIELDS = ("mode", "gait", "trigger", "stop_kind", "reason", "e_rw_j", "e_rr_j", "t_wb_j", "t_rb_j", "step_height_m")
 
 
 def test_replay_into_a_fresh_transition_node_reproduces_its_mode_messages(ros, start_node, domain, tmp_path):
@@ -705,6 +705,9 @@ def test_replay_into_a_fresh_transition_node_reproduces_its_mode_messages(ros, s
     key = lambda m: tuple(getattr(m, f) for f in MODE_FIELDS)  # noqa: E731
     assert [m.mode for m in recorded][:2] == [msgs.LocomotionMode.ROLLING, msgs.LocomotionMode.PREPARING], \
         [key(m) for m in recorded]
+    # E_Rr reaches T_rb(0.2 m) = 10 J long before E_Rw nears 500 J: the typed trigger says so.
+    L = msgs.LocomotionMode
+    assert [(m.trigger, m.stop_kind) for m in recorded[:2]] == [(L.TRIGGER_NONE, L.STOP_NONE), (L.TRIGGER_REAR_BODY, L.STOP_NONE)]
 
     got = []
     n.create_subscription(msgs.LocomotionMode, "/locomotion_mode", got.append, latched)

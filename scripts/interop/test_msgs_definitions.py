@@ -57,3 +57,22 @@ def test_rclpy_types_have_the_msg_fields(path):
     cls = getattr(importlib.import_module("cricket_msgs.msg"), path.stem)
     got = list(cls.get_fields_and_field_types().items())
     assert got == msg_fields(path.read_text(), "cricket_msgs")
+
+
+def msg_constants(text):
+    """{NAME: value} of a .msg's integer constants."""
+    out = {}
+    for line in text.splitlines():
+        m = re.match(r"^\s*u?int\d+\s+(\w+)\s*=\s*(-?\d+)", line.split("#")[0])
+        if m:
+            out[m.group(1)] = int(m.group(2))
+    return out
+
+
+@pytest.mark.parametrize("path", OUR_FILES, ids=lambda p: p.stem)
+def test_rclpy_types_have_the_msg_constants(path):
+    """The codes a program branches on (LocomotionMode.TRIGGER_*, STOP_*, ...) are rclpy's too."""
+    cls = getattr(importlib.import_module("cricket_msgs.msg"), path.stem)
+    want = msg_constants(path.read_text())
+    assert want or path.stem in ("MotorStates", "StepDescription"), "no constants parsed"
+    assert {name: getattr(cls, name, None) for name in want} == want

@@ -24,9 +24,11 @@
 
 use nalgebra::Point3;
 
+use crate::negotiation::Gait;
+
 use super::GaitError;
 use super::params::GaitParams;
-use super::plan::{GaitKind, Plan};
+use super::plan::Plan;
 use super::planner::Planner;
 use super::robot::{GaitRobot, GaitState};
 use super::terrain::Step;
@@ -113,7 +115,7 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
     let last_rear_pair_s = phases_one_two(&mut pl)?;
     let rear_start_s = pl.t;
     phase_three(&mut pl)?;
-    let mut plan = pl.into_plan(GaitKind::WholeBody, rear_start_s);
+    let mut plan = pl.into_plan(Gait::WholeBody, rear_start_s);
     plan.replan_at_s = last_rear_pair_s;
     Ok(plan)
 }
@@ -137,7 +139,7 @@ pub fn plan_whole_body_rest(robot: &GaitRobot, params: &GaitParams, start: GaitS
     phase_two(&mut pl, first)?;
     let rear_start_s = pl.t;
     phase_three(&mut pl)?;
-    Ok(pl.into_plan(GaitKind::WholeBody, rear_start_s))
+    Ok(pl.into_plan(Gait::WholeBody, rear_start_s))
 }
 
 /// The sub-phases of phase 2 in their order (thesis 8.2, Fig. 8-7 to 8-11).
@@ -346,7 +348,7 @@ pub fn plan_rear_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, 
     check_start(robot, &start, &step, true)?;
     let mut pl = Planner::new(robot, params, step, start);
     phase_three(&mut pl)?;
-    Ok(pl.into_plan(GaitKind::RearBody, 0.0))
+    Ok(pl.into_plan(Gait::RearBody, 0.0))
 }
 
 /// The whole-body start of calibration: home pose, level, the front tip rollers
@@ -379,7 +381,7 @@ mod tests {
             let t = Point3::new(step.riser_x_m + params.front_landing_past_riser_m, p.y, step.height_m + r);
             pl.body_then_swing("1a", leg, t, false).unwrap();
         }
-        pl.into_plan(GaitKind::WholeBody, 0.0)
+        pl.into_plan(Gait::WholeBody, 0.0)
     }
 
     #[test]
@@ -565,7 +567,7 @@ mod tests {
             assert!(!pl.state.level[i] && pl.state.stance[i]);
         }
         rear_lifts(&mut pl, true).unwrap();
-        let plan = pl.into_plan(GaitKind::WholeBody, 0.0);
+        let plan = pl.into_plan(Gait::WholeBody, 0.0);
         assert!(plan.segments.len() > n12 + 4);
         assert!(plan.segments.iter().all(|s| s.min_margin_m >= params.safety_margin_m));
         // Second method for the margin along phase 3: the URDF model's whole-tree centre of

@@ -10,28 +10,13 @@
 
 use nalgebra::Point3;
 
+use crate::negotiation::Gait;
 use crate::trajectory::{JointState, Quintic};
 
 use super::GaitError;
 use super::leg::LegAngles;
 use super::robot::{BodyPose, GaitRobot, GaitState};
 use super::terrain::Step;
-
-/// Which climbing gait (thesis 8.2, 8.3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum GaitKind {
-    WholeBody,
-    RearBody,
-}
-
-impl GaitKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            GaitKind::WholeBody => "whole-body",
-            GaitKind::RearBody => "rear-body",
-        }
-    }
-}
 
 /// What a segment does.
 #[derive(Debug, Clone, PartialEq)]
@@ -76,7 +61,7 @@ pub struct GaitSample {
 /// A validated gait.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
-    pub gait: GaitKind,
+    pub gait: Gait,
     pub step: Step,
     pub segments: Vec<Segment>,
     pub duration_s: f64,

@@ -541,7 +541,7 @@ impl<'a> Planner<'a> {
     }
 
     /// The plan of the moves built so far.
-    pub fn into_plan(self, gait: super::plan::GaitKind, rear_start_s: f64) -> super::plan::Plan {
+    pub fn into_plan(self, gait: crate::negotiation::Gait, rear_start_s: f64) -> super::plan::Plan {
         let min_margin = self.segments.iter().map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
         super::plan::Plan { gait, step: self.step, segments: self.segments, duration_s: self.t, min_margin_m: min_margin, rear_start_s, replan_at_s: None }
     }

@@ -23,10 +23,12 @@
 use std::time::Duration;
 
 use cricket_msgs::builtin_interfaces::Time;
-use cricket_msgs::cricket::{EnergyState, MotorStates, NegotiationEvent};
+use cricket_msgs::cricket::{EnergyState, MotorStates, NegotiationEvent as EventMsg};
 use cricket_msgs::std_msgs::Header;
+use cricket_nodes::ros::codes::WireCode;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
-use locomotion::energy_monitor::{EnergyMonitor, Event, EventOutcome, MonitorConfig, MotorSample, Snapshot};
+use locomotion::energy_monitor::{EnergyMonitor, EventOutcome, MonitorConfig, MotorSample, Snapshot};
+use locomotion::negotiation::NegotiationEvent;
 use ros2_client::qos::History;
 
 fn main() -> std::process::ExitCode {
@@ -64,7 +66,7 @@ async fn energy_monitor() -> Result<(), RosError> {
 
     let motor_qos = ros2_client::QosProfile { history: History::KeepLast { depth: 200 }, ..qos::reliable() };
     let motors = node.subscription::<MotorStates>("motor_states", motor_qos)?;
-    let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
+    let events = node.subscription::<EventMsg>("negotiation_events", qos::reliable())?;
     let lockstep = node.params().bool("lockstep")?;
     let depth = node.params().integer("energy_state_depth")? as usize;
     let out_qos = ros2_client::QosProfile { history: History::KeepLast { depth }, ..qos::reliable() };
@@ -85,15 +87,9 @@ async fn energy_monitor() -> Result<(), RosError> {
             biased;
             _ = node.shutdown_requested() => break,
             e = events.recv() => {
-                let ev = match e.event {
-                    NegotiationEvent::FRONT_REACHED => Event::FrontReached,
-                    NegotiationEvent::REAR_REACHED => Event::RearReached,
-                    NegotiationEvent::FINISHED => Event::Finished,
-                    NegotiationEvent::RESET => Event::Reset,
-                    other => {
-                        log.warn(&format!("ignored a negotiation event with unknown code {other}"));
-                        continue;
-                    }
+                let Some(ev) = NegotiationEvent::from_code(e.event) else {
+                    log.warn(&format!("ignored a negotiation event with unknown code {}", e.event));
+                    continue;
                 };
                 let t = e.header.stamp.as_secs();
                 match monitor.event(ev, t) {

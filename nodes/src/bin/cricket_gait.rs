@@ -47,9 +47,11 @@ use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::sensor_msgs::JointState;
 use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
+use cricket_nodes::ros::codes::WireCode;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::gait::control::{self, Measured};
-use locomotion::gait::{GaitError, GaitKind, GaitParams, GaitRobot, GaitRun, Plan, Step, Verdict, plan_rear_body, plan_whole_body};
+use locomotion::gait::{GaitError, GaitParams, GaitRobot, GaitRun, Plan, Step, Verdict, plan_rear_body, plan_whole_body};
+use locomotion::negotiation::Gait;
 use locomotion::params::ParamValue;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 
@@ -72,7 +74,7 @@ struct Planning {
 
 /// What a plan being made is for.
 struct PlanRequest {
-    kind: GaitKind,
+    kind: Gait,
     /// The START's (or the re-plan point's) time [s] and stamp (lockstep: its header; real
     /// time: when it came).
     t_c: f64,
@@ -119,13 +121,6 @@ fn pose_of(o: &Odometry) -> Isometry3<f64> {
     let p = &o.pose.pose.position;
     let q = &o.pose.pose.orientation;
     Isometry3::from_parts(Translation3::new(p.x, p.y, p.z), UnitQuaternion::from_quaternion(Quaternion::new(q.w, q.x, q.y, q.z)))
-}
-
-fn gait_code(g: GaitKind) -> u8 {
-    match g {
-        GaitKind::WholeBody => LocomotionMode::GAIT_WHOLE_BODY,
-        GaitKind::RearBody => LocomotionMode::GAIT_REAR_BODY,
-    }
 }
 
 async fn gait_node() -> Result<(), RosError> {
@@ -176,7 +171,7 @@ async fn gait_node() -> Result<(), RosError> {
     let mut odom_hist: VecDeque<(f64, Isometry3<f64>)> = VecDeque::new();
     let mut pending_start: Option<GaitCommand> = None;
     let mut step_msg: Option<StepDescription> = None;
-    let mut running: Option<(Running, GaitKind)> = None;
+    let mut running: Option<(Running, Gait)> = None;
     let mut planning: Option<Planning> = None;
     let status = |stamp: Time, gait: u8, state: u8, phase: &str, progress: f64, m: f64, min: f64, message: String| GaitStatus {
         header: Header::new(stamp, "base_link"),
@@ -265,7 +260,7 @@ async fn gait_node() -> Result<(), RosError> {
                     // Phase and progress of the point the walk held at.
                     let held = r.run.walk().first().replan_at_s.and_then(|tr| r.run.walk().sample(&robot, tr).ok());
                     let (phase, progress) = held.map_or(("", 0.0), |s| (s.phase, s.progress));
-                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, phase, progress, 0.0, r.run.min_margin_m(), format!("the rest could not be planned: {e}")));
+                    status_pub.publish(status(stamp_c, kind.code(), GaitStatus::STATE_FAILED, phase, progress, 0.0, r.run.min_margin_m(), format!("the rest could not be planned: {e}")));
                     running = None;
                 }
                 (_, None) => {}
@@ -289,7 +284,7 @@ async fn gait_node() -> Result<(), RosError> {
                 }
                 Err(e) => {
                     log.warn(&format!("{} gait refused: {e}", kind.name()));
-                    status_pub.publish(status(stamp_c, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, e));
+                    status_pub.publish(status(stamp_c, kind.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, e));
                 }
             }
         }
@@ -308,11 +303,11 @@ async fn gait_node() -> Result<(), RosError> {
             if c.command == GaitCommand::ABORT {
                 if let Some((r, g)) = running.take() {
                     drop_rest(&mut planning);
-                    status_pub.publish(status(stamp_c, gait_code(g), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), "aborted".into()));
+                    status_pub.publish(status(stamp_c, g.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), "aborted".into()));
                 } else if let Some(p) = planning.take() {
                     // The planner thread finishes on its own; its plan is never used.
                     p.job.abort();
-                    status_pub.publish(status(stamp_c, gait_code(p.req.kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, "aborted".into()));
+                    status_pub.publish(status(stamp_c, p.req.kind.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, "aborted".into()));
                 }
                 continue;
             }
@@ -325,18 +320,14 @@ async fn gait_node() -> Result<(), RosError> {
             let refuse = |gait: u8, why: String| {
                 status_pub.publish(status(stamp_c.clone(), gait, GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, why));
             };
-            let kind = match c.gait {
-                LocomotionMode::GAIT_WHOLE_BODY => GaitKind::WholeBody,
-                LocomotionMode::GAIT_REAR_BODY => GaitKind::RearBody,
-                other => {
-                    let why = format!("unknown gait code {other}");
-                    log.warn(&format!("gait command refused: {why}"));
-                    refuse(other, why);
-                    continue;
-                }
+            let Some(kind) = Gait::from_code(c.gait) else {
+                let why = format!("unknown gait code {}", c.gait);
+                log.warn(&format!("gait command refused: {why}"));
+                refuse(c.gait, why);
+                continue;
             };
             let (Some(sj), Some(b)) = (start_joints, start_body) else {
-                refuse(gait_code(kind), "no joint state or odometry yet".into());
+                refuse(kind.code(), "no joint state or odometry yet".into());
                 continue;
             };
             let riser = match &step_msg {
@@ -361,8 +352,8 @@ async fn gait_node() -> Result<(), RosError> {
                             }
                         }
                         match kind {
-                            GaitKind::WholeBody => plan_whole_body(robot, &params_p, start, step),
-                            GaitKind::RearBody => plan_rear_body(robot, &params_p, start, step),
+                            Gait::WholeBody => plan_whole_body(robot, &params_p, start, step),
+                            Gait::RearBody => plan_rear_body(robot, &params_p, start, step),
                         }
                     })
                     .map_err(|e: GaitError| e.to_string())
@@ -424,7 +415,7 @@ async fn gait_node() -> Result<(), RosError> {
             let a = match r.run.answer(&robot, t, measured.as_ref()) {
                 Ok(a) => a,
                 Err(e) => {
-                    status_pub.publish(status(stamp, gait_code(kind), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), e.to_string()));
+                    status_pub.publish(status(stamp, kind.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), e.to_string()));
                     running = None;
                     drop_rest(&mut planning);
                     break;
@@ -447,7 +438,7 @@ async fn gait_node() -> Result<(), RosError> {
                 Verdict::Done => (GaitStatus::STATE_DONE, String::new()),
                 Verdict::Failed(why) => (GaitStatus::STATE_FAILED, why),
             };
-            status_pub.publish(status(stamp, gait_code(kind), state, a.sample.phase, a.sample.progress, a.margin_m, r.run.min_margin_m(), message));
+            status_pub.publish(status(stamp, kind.code(), state, a.sample.phase, a.sample.progress, a.margin_m, r.run.min_margin_m(), message));
             if state != GaitStatus::STATE_RUNNING {
                 running = None;
                 drop_rest(&mut planning);

@@ -41,8 +41,9 @@ use cricket_msgs::rosgraph_msgs::Clock;
 use cricket_msgs::sensor_msgs::JointState;
 use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::JointTrajectory;
+use cricket_nodes::ros::codes::WireCode;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, ParamType, RosError, RosNode, qos};
-use cricket_nodes::sim::events::NegotiationEvent;
+use cricket_nodes::sim::events::detected;
 use cricket_nodes::sim::load::{default_param_sets, default_urdf_path, spec_from};
 use cricket_nodes::sim::watchdog::WatchdogChange;
 use cricket_nodes::sim::{JointTarget, SimNotice, World};
@@ -98,14 +99,6 @@ fn declarations() -> Result<Vec<ParamDecl>, RosError> {
 
 fn stamp(t: f64) -> Time {
     Time::from_secs(t).unwrap_or_default()
-}
-
-fn event_code(e: NegotiationEvent) -> u8 {
-    match e {
-        NegotiationEvent::FrontTracksTouchStep => EventMsg::FRONT_REACHED,
-        NegotiationEvent::RearTracksTouchStep => EventMsg::REAR_REACHED,
-        NegotiationEvent::OnTop => EventMsg::FINISHED,
-    }
 }
 
 /// Apply one joint-target message; bad entries are refused with a warning each.
@@ -264,11 +257,11 @@ async fn sim_node() -> Result<(), RosError> {
         for n in world.drain_notices() {
             match n {
                 SimNotice::Negotiation { event, time_s } => {
-                    log.info(&format!("{} at {time_s:.3} s", event.name()));
+                    log.info(&format!("{} at {time_s:.3} s", detected(event)));
                     ev_pub.publish(EventMsg {
                         header: Header::new(stamp(time_s), "odom"),
-                        event: event_code(event),
-                        detail: event.name().into(),
+                        event: event.code(),
+                        detail: detected(event).into(),
                     });
                 }
                 SimNotice::Watchdog(WatchdogChange::Tripped { silent_s }) => {

@@ -9,7 +9,7 @@
 //! - in  `gait_status` (cricket_msgs/msg/GaitStatus, reliable);
 //! - in  `odom` (nav_msgs/msg/Odometry, reliable): body x along the path;
 //! - out `locomotion_mode` (cricket_msgs/msg/LocomotionMode, latched): on every switch,
-//!   with the reason and the numbers behind it;
+//!   with the trigger and stop kind as codes, the reason in words and the numbers behind it;
 //! - out `cmd_vel` (geometry_msgs/msg/Twist, reliable): `linear.x` the track (belt) speed
 //!   [m/s] while rolling, preparing or stopped (0), sent on every odometry message (one
 //!   answer per control period, for the sim's lockstep), on every switch, and again after
@@ -27,28 +27,20 @@
 //! `params/thresholds.yaml`), `lockstep`, `lockstep_input_wait_s`. The logic is
 //! `locomotion::transition`; this file only wires it.
 use cricket_msgs::builtin_interfaces::Time;
-use cricket_msgs::cricket::{EnergyState, GaitCommand, GaitStatus, LocomotionMode, NegotiationEvent, StepDescription};
+use cricket_msgs::cricket::{EnergyState, GaitCommand, GaitStatus, LocomotionMode, NegotiationEvent as EventMsg, StepDescription};
 use cricket_msgs::geometry_msgs::Twist;
 use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::std_msgs::Header;
+use cricket_nodes::ros::codes::{OptionalCode, WireCode};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
+use locomotion::lockstep::Scheduler;
+use locomotion::negotiation::{Gait, NegotiationEvent};
 use locomotion::params::ParamValue;
 use locomotion::thresholds::ThresholdTable;
-use locomotion::lockstep::Scheduler;
-use locomotion::transition::{
-    EnergySample, Gait, GaitState, Input, Mode, ModeReport, NegotiationEvent as Ev, TransitionMachine, TransitionParams,
-};
+use locomotion::transition::{EnergySample, GaitState, Input, ModeReport, StopKind, TransitionMachine, TransitionParams, Trigger};
 
 fn main() -> std::process::ExitCode {
     ros::run(transition)
-}
-
-fn gait_code(g: Option<Gait>) -> u8 {
-    match g {
-        None => LocomotionMode::GAIT_NONE,
-        Some(Gait::WholeBody) => LocomotionMode::GAIT_WHOLE_BODY,
-        Some(Gait::RearBody) => LocomotionMode::GAIT_REAR_BODY,
-    }
 }
 
 fn stamp(t_s: f64) -> Time {
@@ -58,13 +50,10 @@ fn stamp(t_s: f64) -> Time {
 fn mode_msg(r: &ModeReport) -> LocomotionMode {
     LocomotionMode {
         header: Header::new(stamp(r.t_s), "base_link"),
-        mode: match r.mode {
-            Mode::Rolling => LocomotionMode::ROLLING,
-            Mode::Preparing(_) => LocomotionMode::PREPARING,
-            Mode::Walking(_) => LocomotionMode::WALKING,
-            Mode::Stopped(_) => LocomotionMode::STOPPED,
-        },
-        gait: gait_code(r.mode.gait()),
+        mode: r.mode.kind().code(),
+        gait: Gait::code_of(r.mode.gait()),
+        trigger: Trigger::code_of(r.trigger),
+        stop_kind: StopKind::code_of(r.mode.stop_kind()),
         reason: r.reason.clone(),
         e_rw_j: r.e_rw_j,
         e_rr_j: r.e_rr_j,
@@ -76,13 +65,10 @@ fn mode_msg(r: &ModeReport) -> LocomotionMode {
     }
 }
 
-
-fn gait_input(g: &GaitStatus) -> (Input, bool) {
-    let gait = match g.gait {
-        LocomotionMode::GAIT_WHOLE_BODY => Some(Gait::WholeBody),
-        LocomotionMode::GAIT_REAR_BODY => Some(Gait::RearBody),
-        _ => None,
-    };
+/// The machine's input from a gait status, and whether it ends the gait; a gait code that
+/// names no gait is refused (`Err(code)`).
+fn gait_input(g: &GaitStatus) -> Result<(Input, bool), u8> {
+    let gait = Gait::optional_from_code(g.gait)?;
     let state = match g.state {
         GaitStatus::STATE_RUNNING => GaitState::Running { progress: g.progress },
         GaitStatus::STATE_DONE => GaitState::Done,
@@ -90,7 +76,7 @@ fn gait_input(g: &GaitStatus) -> (Input, bool) {
         _ => GaitState::Idle,
     };
     let terminal = matches!(state, GaitState::Done | GaitState::Failed { .. });
-    (Input::Gait { gait, state }, terminal)
+    Ok((Input::Gait { gait, state }, terminal))
 }
 
 fn energy_input(e: &EnergyState) -> Input {
@@ -102,14 +88,8 @@ fn energy_input(e: &EnergyState) -> Input {
     })
 }
 
-fn event_input(e: &NegotiationEvent) -> Result<Input, u8> {
-    Ok(match e.event {
-        NegotiationEvent::FRONT_REACHED => Input::Event(Ev::FrontReached),
-        NegotiationEvent::REAR_REACHED => Input::Event(Ev::RearReached),
-        NegotiationEvent::FINISHED => Input::Event(Ev::Finished),
-        NegotiationEvent::RESET => Input::Event(Ev::Reset),
-        other => return Err(other),
-    })
+fn event_input(e: &EventMsg) -> Result<Input, u8> {
+    NegotiationEvent::from_code(e.event).map(Input::Event).ok_or(e.event)
 }
 
 async fn transition() -> Result<(), RosError> {
@@ -155,7 +135,7 @@ async fn transition() -> Result<(), RosError> {
 
     let energy = node.subscription::<EnergyState>("energy_state", qos::reliable())?;
     let step = node.subscription::<StepDescription>("step_description", qos::latched())?;
-    let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
+    let events = node.subscription::<EventMsg>("negotiation_events", qos::reliable())?;
     let gait_status = node.subscription::<GaitStatus>("gait_status", qos::reliable())?;
     let odom = node.subscription::<Odometry>("odom", qos::reliable())?;
     let mode_pub = node.publisher::<LocomotionMode>("locomotion_mode", qos::latched())?;
@@ -188,7 +168,7 @@ async fn transition() -> Result<(), RosError> {
             gait_cmd.publish(GaitCommand {
                 header: Header::new(stamp(period_s), "base_link"),
                 command: GaitCommand::START,
-                gait: gait_code(Some(req.gait)),
+                gait: req.gait.code(),
                 step_height_m: req.step_height_m,
                 step_distance_m: req.step_distance_m,
             });
@@ -221,7 +201,13 @@ async fn transition() -> Result<(), RosError> {
                         continue;
                     }
                 },
-                g = gait_status.recv() => gait_input(&g).0,
+                g = gait_status.recv() => match gait_input(&g) {
+                    Ok((i, _)) => i,
+                    Err(other) => {
+                        log.warn(&format!("ignored a gait status with unknown gait code {other}"));
+                        continue;
+                    }
+                },
                 o = odom.recv() => Input::Odometry { x_m: o.pose.pose.position.x },
             };
             let is_odom = matches!(input, Input::Odometry { .. });
@@ -252,10 +238,10 @@ async fn transition() -> Result<(), RosError> {
                     Ok(i) => inputs.event(e.header.stamp.as_secs(), i),
                     Err(other) => log.warn(&format!("ignored a negotiation event with unknown code {other}")),
                 },
-                g = gait_status.recv() => {
-                    let (i, terminal) = gait_input(&g);
-                    inputs.gait(g.header.stamp.as_secs(), i, terminal);
-                }
+                g = gait_status.recv() => match gait_input(&g) {
+                    Ok((i, terminal)) => inputs.gait(g.header.stamp.as_secs(), i, terminal),
+                    Err(other) => log.warn(&format!("ignored a gait status with unknown gait code {other}")),
+                },
                 e = energy.recv() => inputs.energy(e.header.stamp.as_secs(), energy_input(&e)),
                 o = odom.recv() => inputs.odometry(o.header.stamp.as_secs(), o.pose.pose.position.x),
                 _ = tokio::time::sleep_until(deadline.unwrap_or_else(std::time::Instant::now).into()), if deadline.is_some() => {}

@@ -303,7 +303,7 @@ pub fn run(a: Args) -> CliResult {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use locomotion::gait::GaitKind;
+    use locomotion::negotiation::Gait;
     use locomotion::gait::planner::Planner;
     use nalgebra::Point3;
 
@@ -324,7 +324,7 @@ mod tests {
             let t = Point3::new(step.riser_x_m + params.front_landing_past_riser_m, p.y, step.height_m + r);
             pl.body_then_swing("1a", leg, t, false).unwrap();
         }
-        let plan = pl.into_plan(GaitKind::WholeBody, f64::INFINITY);
+        let plan = pl.into_plan(Gait::WholeBody, f64::INFINITY);
         let d = drive(&mut w, &robot, &params, &mut GaitRun::new(plan, 0.0)).unwrap().unwrap();
         assert!(d.min_margin > 0.0, "measured margin {}", d.min_margin);
         let (j, b) = measured(&w);

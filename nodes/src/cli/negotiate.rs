@@ -43,13 +43,16 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
-use cricket_msgs::cricket::{EnergyState, LocomotionMode, NegotiationEvent};
+use cricket_msgs::cricket::{EnergyState, LocomotionMode, NegotiationEvent as EventMsg};
 use cricket_msgs::geometry_msgs::Twist;
+use locomotion::negotiation::{Gait, NegotiationEvent};
 use locomotion::params::{ParamSet, load_default};
 use locomotion::thresholds::{ThresholdTable, Thresholds};
+use locomotion::transition::{ModeKind, StopKind, Trigger};
 use serde::Deserialize;
 
 use super::{CliError, CliResult};
+use crate::ros::codes::{OptionalCode, WireCode};
 use crate::ros::{NodeSpec, RosNode, qos};
 
 pub const EXIT_FAILED: i32 = 1;
@@ -351,6 +354,7 @@ impl Drop for Supervisor {
 pub enum Outcome {
     Succeeded,
     Failed(String),
+    /// The transition node stopped with STOP_CANNOT_NEGOTIATE; its reason, which says so.
     CannotNegotiate(String),
     NodeDied(String),
     Interrupted,
@@ -370,7 +374,7 @@ impl Outcome {
         match self {
             Outcome::Succeeded => "step negotiated".into(),
             Outcome::Failed(m) => format!("negotiation failed: {m}"),
-            Outcome::CannotNegotiate(m) => format!("cannot negotiate: {m}"),
+            Outcome::CannotNegotiate(reason) => reason.clone(),
             Outcome::NodeDied(m) => format!("node died: {m}"),
             Outcome::Interrupted => "interrupted".into(),
         }
@@ -400,8 +404,9 @@ pub struct EnergyPoint {
 pub struct Observed {
     pub timeline: Vec<TimelineEntry>,
     pub energy: Vec<EnergyPoint>,
-    pub events: Vec<(f64, u8)>,
-    pub trigger: Option<&'static str>,
+    pub events: Vec<(f64, NegotiationEvent)>,
+    /// The criterion that switched the robot to walking, as the transition node reported it.
+    pub trigger: Option<Trigger>,
     pub e_rw_j: f64,
     pub e_rr_j: f64,
     /// Energy since the energy monitor started [J], at the end of the negotiation.
@@ -414,15 +419,15 @@ pub struct Observed {
 }
 
 impl Observed {
-    fn event_time(&self, code: u8) -> Option<f64> {
-        self.events.iter().find(|(_, c)| *c == code).map(|(t, _)| *t)
+    fn event_time(&self, event: NegotiationEvent) -> Option<f64> {
+        self.events.iter().find(|(_, e)| *e == event).map(|(t, _)| *t)
     }
     /// Sim time from the front legs reaching the step to the negotiation's end (FINISHED, or
     /// the last time seen) [s]; 0 if the step was never reached.
     pub fn duration_s(&self) -> f64 {
-        match self.event_time(NegotiationEvent::FRONT_REACHED) {
+        match self.event_time(NegotiationEvent::FrontReached) {
             None => 0.0,
-            Some(t0) => self.event_time(NegotiationEvent::FINISHED).unwrap_or(self.sim_time_s) - t0,
+            Some(t0) => self.event_time(NegotiationEvent::Finished).unwrap_or(self.sim_time_s) - t0,
         }
     }
     /// The last mode is preparing or walking: the transition's one gait cycle is not over.
@@ -460,28 +465,17 @@ impl Observed {
     }
 }
 
-fn mode_name(m: u8) -> &'static str {
-    match m {
-        LocomotionMode::ROLLING => "rolling",
-        LocomotionMode::PREPARING => "preparing",
-        LocomotionMode::WALKING => "walking",
-        LocomotionMode::STOPPED => "stopped",
-        _ => "unknown",
-    }
+/// A mode code's name, "unknown" for a code that names none.
+fn mode_name(code: u8) -> &'static str {
+    ModeKind::from_code(code).map_or("unknown", ModeKind::name)
 }
 
-fn gait_name(g: u8) -> &'static str {
-    match g {
-        LocomotionMode::GAIT_WHOLE_BODY => "whole_body",
-        LocomotionMode::GAIT_REAR_BODY => "rear_body",
-        _ => "none",
+/// A gait code's name: "none" for GAIT_NONE, "unknown" for a code that names no gait.
+fn gait_name(code: u8) -> &'static str {
+    match Gait::optional_from_code(code) {
+        Ok(g) => g.map_or("none", Gait::name),
+        Err(_) => "unknown",
     }
-}
-
-/// The criterion behind a switch to preparing, from its numbers: E_Rr > T_rb is the
-/// rear-body trigger (it is checked first by the machine), else E_Rw > T_wb.
-fn trigger_of(m: &LocomotionMode) -> &'static str {
-    if m.t_rb_j > 0.0 && m.e_rr_j > m.t_rb_j { "rear_body" } else { "whole_body" }
 }
 
 struct Setup {
@@ -631,7 +625,7 @@ async fn watch(
     // monitor publishes one per control period.
     let energy_qos = ros2_client::QosProfile { history: ros2_client::qos::History::KeepLast { depth: p.energy_depth }, ..qos::reliable() };
     let energy = node.subscription::<EnergyState>("energy_state", energy_qos)?;
-    let events = node.subscription::<NegotiationEvent>("negotiation_events", qos::reliable())?;
+    let events = node.subscription::<EventMsg>("negotiation_events", qos::reliable())?;
     let cmd = node.publisher::<Twist>("cmd_vel", qos::reliable())?;
     let mut seen = Observed::default();
     let start = Instant::now();
@@ -651,16 +645,15 @@ async fn watch(
                     sim_start(sup)?;
                 }
                 let t = m.header.stamp.as_secs();
-                if m.mode == LocomotionMode::PREPARING && seen.trigger.is_none() {
-                    seen.trigger = Some(trigger_of(&m));
+                if seen.trigger.is_none() {
+                    seen.trigger = Trigger::optional_from_code(m.trigger).ok().flatten();
                 }
                 seen.timeline.push(TimelineEntry { t_s: t, mode: mode_name(m.mode), gait: gait_name(m.gait), reason: m.reason.clone() });
                 if m.mode == LocomotionMode::STOPPED && run_to_end && stopped.is_none() {
                     seen.end_s = Some(t);
-                    let o = if m.reason.starts_with("cannot negotiate") {
-                        Outcome::CannotNegotiate(m.reason.trim_start_matches("cannot negotiate: ").to_string())
-                    } else {
-                        Outcome::Failed(m.reason.clone())
+                    let o = match StopKind::optional_from_code(m.stop_kind) {
+                        Ok(Some(StopKind::CannotNegotiate)) => Outcome::CannotNegotiate(m.reason.clone()),
+                        _ => Outcome::Failed(m.reason.clone()),
                     };
                     stopped = Some((o, Instant::now()));
                 }
@@ -672,8 +665,10 @@ async fn watch(
                 }
             }
             e = events.recv() => {
-                seen.events.push((e.header.stamp.as_secs(), e.event));
-                if e.event == NegotiationEvent::FINISHED && run_to_end && finished_at.is_none() {
+                // An event code that names nothing is not a milestone of this run.
+                let Some(event) = NegotiationEvent::from_code(e.event) else { continue };
+                seen.events.push((e.header.stamp.as_secs(), event));
+                if event == NegotiationEvent::Finished && run_to_end && finished_at.is_none() {
                     finished_at = Some(Instant::now());
                     seen.end_s.get_or_insert(e.header.stamp.as_secs());
                     if seen.has_end_state() && !seen.gait_under_way() {
@@ -777,7 +772,7 @@ pub fn summary_json(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
     serde_json::json!({
         "step_height": height_m,
         "transitioned": transitioned,
-        "trigger": if transitioned { seen.trigger } else { None },
+        "trigger": if transitioned { seen.trigger.map(|t| t.name()) } else { None },
         "succeeded": *o == Outcome::Succeeded,
         "total_energy_j": seen.total_energy_j,
         "e_rw_j": seen.e_rw_j,
@@ -806,7 +801,7 @@ pub fn summary_text(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
     let t_wb = th.t_wb_j().map_or("n/a (whole-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
     s.push_str(&format!("E_Rw {:.1} J   T_wb {t_wb}\n", seen.e_rw_j));
     s.push_str(&format!("E_Rr {:.1} J   T_rb {t_rb}\n", seen.e_rr_j));
-    let trig = if seen.transitioned() { seen.trigger.unwrap_or("?") } else { "none (stayed rolling)" };
+    let trig = if seen.transitioned() { seen.trigger.map_or("?", |t| t.name()) } else { "none (stayed rolling)" };
     s.push_str(&format!("trigger: {trig}\n"));
     s.push_str(&format!("total energy {:.1} J, negotiation {:.2} s, run {:.2} s sim in {wall_s:.2} s wall\n", seen.total_energy_j, seen.duration_s(), seen.sim_time_s));
     if let Some(f) = seen.real_time_factor() {
@@ -1031,10 +1026,10 @@ mod tests {
             let t = k as f64 * 0.1;
             seen.energy.push(EnergyPoint { t_s: t, e_rw_j: 50.0 * t, e_rr_j: (40.0 * (t - 3.0)).max(0.0), total_j: 60.0 * t });
         }
-        seen.events = vec![(1.0, NegotiationEvent::FRONT_REACHED), (3.0, NegotiationEvent::REAR_REACHED), (9.5, NegotiationEvent::FINISHED)];
+        seen.events = vec![(1.0, NegotiationEvent::FrontReached), (3.0, NegotiationEvent::RearReached), (9.5, NegotiationEvent::Finished)];
         let e = |t_s, mode, gait| TimelineEntry { t_s, mode, gait, reason: "r".into() };
         seen.timeline = vec![e(0.0, "rolling", "none"), e(5.0, "preparing", "rear_body"), e(6.0, "walking", "rear_body"), e(9.0, "rolling", "none")];
-        seen.trigger = Some("rear_body");
+        seen.trigger = Some(Trigger::RearBody);
         seen.sim_time_s = 9.9;
         let v = summary_json(0.196, &th, &Outcome::Succeeded, &seen, None, 0.5);
         assert_eq!(v["transitioned"], true);

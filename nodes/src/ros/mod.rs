@@ -11,6 +11,8 @@
 //!   volatile, keep last 10), `sensor_data()`, `latched()` (transient local);
 //! - `use_sim_time` with /clock as rosgraph_msgs/msg/Clock; stamps and timers from the
 //!   node's clock ([`clock`]);
+//! - the one conversion of the library's negotiation vocabulary to and from message codes
+//!   ([`codes`]);
 //! - logging to stderr and /rosout, `--log-level` ([`log`]); clean shutdown on SIGINT/SIGTERM
 //!   ([`shutdown`]); a tokio runtime with the node's spinner running ([`run`]).
 //!
@@ -52,6 +54,7 @@ use std::process::ExitCode;
 
 pub mod args;
 pub mod clock;
+pub mod codes;
 pub mod log;
 pub mod names;
 pub mod node;

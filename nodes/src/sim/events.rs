@@ -1,25 +1,15 @@
 //! Negotiation events of a step (thesis 9.2: the energies E_Rw and E_Rr are measured from
-//! the front legs, resp. the rear legs, reaching the step).
+//! the front legs, resp. the rear legs, reaching the step), detected from contacts: the
+//! front tracks touch the step, the rear tracks touch it, the whole robot is on top.
+use locomotion::negotiation::NegotiationEvent;
 
-/// A negotiation event, reported once per run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum NegotiationEvent {
-    /// A front track touched the step for the first time.
-    FrontTracksTouchStep,
-    /// A rear track touched the step for the first time.
-    RearTracksTouchStep,
-    /// The whole robot is on top: no robot collider touches the floor and every track
-    /// touches the step top.
-    OnTop,
-}
-
-impl NegotiationEvent {
-    pub fn name(&self) -> &'static str {
-        match self {
-            NegotiationEvent::FrontTracksTouchStep => "front_tracks_touch_step",
-            NegotiationEvent::RearTracksTouchStep => "rear_tracks_touch_step",
-            NegotiationEvent::OnTop => "on_top",
-        }
+/// What the sim detected for each event it reports (the event message's `detail`).
+pub fn detected(e: NegotiationEvent) -> &'static str {
+    match e {
+        NegotiationEvent::FrontReached => "front_tracks_touch_step",
+        NegotiationEvent::RearReached => "rear_tracks_touch_step",
+        NegotiationEvent::Finished => "on_top",
+        NegotiationEvent::Reset => "reset",
     }
 }
 
@@ -34,7 +24,7 @@ pub struct StepContacts {
     pub robot_touches_floor: bool,
 }
 
-/// Turns per-step contacts into the three events, each once.
+/// Turns per-step contacts into FrontReached, RearReached and Finished, each once.
 #[derive(Debug, Clone, Default)]
 pub struct NegotiationDetector {
     pub front_touch_s: Option<f64>,
@@ -48,11 +38,11 @@ impl NegotiationDetector {
         let mut out = vec![];
         if self.front_touch_s.is_none() && (c.leg_touches_step[0] || c.leg_touches_step[1]) {
             self.front_touch_s = Some(now_s);
-            out.push(NegotiationEvent::FrontTracksTouchStep);
+            out.push(NegotiationEvent::FrontReached);
         }
         if self.rear_touch_s.is_none() && (c.leg_touches_step[2] || c.leg_touches_step[3]) {
             self.rear_touch_s = Some(now_s);
-            out.push(NegotiationEvent::RearTracksTouchStep);
+            out.push(NegotiationEvent::RearReached);
         }
         if self.on_top_s.is_none()
             && self.rear_touch_s.is_some()
@@ -61,7 +51,7 @@ impl NegotiationDetector {
             && c.leg_touches_step.iter().all(|x| *x)
         {
             self.on_top_s = Some(now_s);
-            out.push(NegotiationEvent::OnTop);
+            out.push(NegotiationEvent::Finished);
         }
         out
     }
@@ -77,14 +67,14 @@ mod tests {
         let mut c = StepContacts { robot_touches_floor: true, ..Default::default() };
         assert!(d.update(0.0, &c).is_empty());
         c.leg_touches_step[1] = true;
-        assert_eq!(d.update(1.0, &c), vec![NegotiationEvent::FrontTracksTouchStep]);
+        assert_eq!(d.update(1.0, &c), vec![NegotiationEvent::FrontReached]);
         assert!(d.update(1.1, &c).is_empty());
         // All on the step top but still a floor contact: not on top.
         c.leg_touches_step = [true; 4];
         c.leg_above_step_top = [true; 4];
-        assert_eq!(d.update(2.0, &c), vec![NegotiationEvent::RearTracksTouchStep]);
+        assert_eq!(d.update(2.0, &c), vec![NegotiationEvent::RearReached]);
         c.robot_touches_floor = false;
-        assert_eq!(d.update(3.0, &c), vec![NegotiationEvent::OnTop]);
+        assert_eq!(d.update(3.0, &c), vec![NegotiationEvent::Finished]);
         assert_eq!((d.front_touch_s, d.rear_touch_s, d.on_top_s), (Some(1.0), Some(2.0), Some(3.0)));
     }
 }

@@ -6,7 +6,7 @@ use std::time::Instant;
 use locomotion::params::{ParamSet, ParamValue};
 use serde::Serialize;
 
-use super::events::NegotiationEvent;
+use locomotion::negotiation::NegotiationEvent;
 use super::load::default_spec_with;
 use super::{SimError, SimNotice, World};
 
@@ -77,12 +77,14 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
             if let SimNotice::Negotiation { event, .. } = n {
                 let e = w.energy().drawn_j;
                 match event {
-                    NegotiationEvent::FrontTracksTouchStep => at_front = Some(e),
-                    NegotiationEvent::RearTracksTouchStep => at_rear = Some(e),
-                    NegotiationEvent::OnTop => {
+                    NegotiationEvent::FrontReached => at_front = Some(e),
+                    NegotiationEvent::RearReached => at_rear = Some(e),
+                    NegotiationEvent::Finished => {
                         energy_end = Some(e);
                         end_at = Some(w.time_s() + 0.5);
                     }
+                    // The detector never resets a negotiation.
+                    NegotiationEvent::Reset => {}
                 }
             }
         }

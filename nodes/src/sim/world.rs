@@ -12,6 +12,7 @@
 use std::collections::{BTreeMap, HashMap};
 
 use locomotion::motor::{MotorParams, OperatingPoint};
+use locomotion::negotiation::NegotiationEvent;
 use rapier3d::prelude::*;
 use rapier3d_urdf::urdf_rs::{JointType, Robot};
 use rapier3d_urdf::{UrdfColliderHandle, UrdfJointHandle, UrdfLinkHandle, UrdfLoaderOptions, UrdfRobot, UrdfRobotHandles};
@@ -20,7 +21,7 @@ use super::belt::{BeltHooks, BeltSurface, BoxSpan};
 use super::config::SimParams;
 use super::control::{JointTarget, joint_drive, track_drive};
 use super::energy::{EnergyLedger, MechanicalEnergy};
-use super::events::{NegotiationDetector, NegotiationEvent, StepContacts};
+use super::events::{NegotiationDetector, StepContacts};
 use super::urdf_check::{LEG_JOINT_KINDS, LEGS, TRACK_JOINT_KIND, parse_and_check};
 use super::watchdog::{Watchdog, WatchdogChange};
 use super::SimError;
