@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 254530000000
+    nanoseconds: 254510000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2544
+  message_count: 2546
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -80,7 +80,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 517
+    message_count: 516
   - topic_metadata:
       name: /gait_command
       type: cricket_msgs/msg/GaitCommand
@@ -146,7 +146,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 511
+    message_count: 510
   - topic_metadata:
       name: /locomotion_mode
       type: cricket_msgs/msg/LocomotionMode
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 511
+    message_count: 510
   - topic_metadata:
       name: /rosout
       type: rcl_interfaces/msg/Log
@@ -294,7 +294,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 25
+    message_count: 30
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 254530000000
-    message_count: 2544
+      nanoseconds: 254510000000
+    message_count: 2546
   custom_data: null
   ros_distro: jazzy

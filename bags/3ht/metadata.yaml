@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 11550000000
+    nanoseconds: 11540000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 124
+  message_count: 129
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -294,7 +294,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 17
+    message_count: 22
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 11550000000
-    message_count: 124
+      nanoseconds: 11540000000
+    message_count: 129
   custom_data: null
   ros_distro: jazzy

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 13040000000
+    nanoseconds: 12630000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 135
+  message_count: 137
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -58,7 +58,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 29
+    message_count: 28
   - topic_metadata:
       name: /energy_state
       type: cricket_msgs/msg/EnergyState
@@ -146,7 +146,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 28
+    message_count: 27
   - topic_metadata:
       name: /locomotion_mode
       type: cricket_msgs/msg/LocomotionMode
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 28
+    message_count: 27
   - topic_metadata:
       name: /rosout
       type: rcl_interfaces/msg/Log
@@ -294,7 +294,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 17
+    message_count: 22
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -326,7 +326,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 13040000000
-    message_count: 135
+      nanoseconds: 12630000000
+    message_count: 137
   custom_data: null
   ros_distro: jazzy

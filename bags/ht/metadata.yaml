@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 234410000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2339
+  message_count: 2344
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -294,7 +294,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 25
+    message_count: 30
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -327,6 +327,6 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 234410000000
-    message_count: 2339
+    message_count: 2344
   custom_data: null
   ros_distro: jazzy
