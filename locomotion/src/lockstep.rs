@@ -1,4 +1,5 @@
-//! The lockstep protocol of `cricket negotiate`, and the transition node's input scheduler.
+//! The lockstep protocol of `cricket negotiate`, the transition node's input scheduler and
+//! the gait node's state history.
 //!
 //! # The protocol
 //! In lockstep the graph is deterministic: every node acts on stamps only, never on arrival
@@ -11,7 +12,7 @@
 //!    first, then motor states, joint states, odometry and /clock.
 //! 3. The energy monitor answers every motor state with an energy state of the same stamp.
 //!    While a gait walks, the gait node answers every joint state after its START with the
-//!    joint targets and then the gait status of that stamp.
+//!    joint targets and then the gait status of that stamp ([`StateHistory`]).
 //! 4. The transition node closes period k with exactly one `cmd_vel`, once it holds the
 //!    inputs that period needs ([`Scheduler`]): the energy state of t_{k-1} (one period of
 //!    decision latency keeps the monitor off the critical path) and, while the gait walks,
@@ -138,6 +139,96 @@ impl Scheduler {
     }
 }
 
+/// The gait node's side of protocol step 3: the last joint states `J` and body poses `B` by
+/// stamp [s], whether the state of a START's period is in, and which joint states a walking
+/// gait answers next, in stamp order.
+#[derive(Debug)]
+pub struct StateHistory<J, B> {
+    joints: VecDeque<(f64, J)>,
+    bodies: VecDeque<(f64, B)>,
+    /// Messages of each kind kept; older ones are dropped.
+    capacity: usize,
+    answer: Bound,
+}
+
+/// Which joint states are still to be answered.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Bound {
+    /// Those stamped after t (t is answered, or is the START's own, closed period).
+    After(f64),
+    /// Those stamped at or after t (t waits for its answer: a re-plan, a missing pose).
+    From(f64),
+}
+
+impl Bound {
+    fn admits(self, t_s: f64) -> bool {
+        match self {
+            Bound::After(t) => t_s > t,
+            Bound::From(t) => t_s >= t,
+        }
+    }
+}
+
+impl<J: Clone, B: Clone> StateHistory<J, B> {
+    pub fn new(capacity: usize) -> Self {
+        Self { joints: VecDeque::new(), bodies: VecDeque::new(), capacity: capacity.max(1), answer: Bound::After(f64::INFINITY) }
+    }
+
+    pub fn joints(&mut self, t_s: f64, j: J) {
+        Self::push(&mut self.joints, self.capacity, t_s, j);
+    }
+
+    pub fn body(&mut self, t_s: f64, b: B) {
+        Self::push(&mut self.bodies, self.capacity, t_s, b);
+    }
+
+    fn push<T>(q: &mut VecDeque<(f64, T)>, capacity: usize, t_s: f64, v: T) {
+        q.push_back((t_s, v));
+        if q.len() > capacity {
+            q.pop_front();
+        }
+    }
+
+    /// A joint state and a body pose stamped at or after `t_s` are in: the state of the
+    /// period of `t_s` is known.
+    pub fn period_in(&self, t_s: f64) -> bool {
+        let newest = |q: Option<f64>| q.is_some_and(|t| t >= t_s);
+        newest(self.joints.back().map(|e| e.0)) && newest(self.bodies.back().map(|e| e.0))
+    }
+
+    /// The newest joint state and body pose stamped at or before `t_s`: what a START of
+    /// `t_s` plans from.
+    pub fn state_at(&self, t_s: f64) -> (Option<&J>, Option<&B>) {
+        (at_or_before(&self.joints, t_s), at_or_before(&self.bodies, t_s))
+    }
+
+    /// Answer the joint states stamped after `t_s` (a gait started at `t_s`, or `t_s` was
+    /// just answered).
+    pub fn answer_after(&mut self, t_s: f64) {
+        self.answer = Bound::After(t_s);
+    }
+
+    /// Answer the joint states stamped at or after `t_s`: the one of `t_s` is answered later.
+    pub fn answer_from(&mut self, t_s: f64) {
+        self.answer = Bound::From(t_s);
+    }
+
+    /// The joint states to answer now, oldest first: not yet answered, and with a body pose
+    /// of their period in; each with its stamp and the body pose at or before it.
+    pub fn due(&self) -> Vec<(f64, J, Option<B>)> {
+        let bodies_upto = self.bodies.back().map_or(f64::NEG_INFINITY, |(t, _)| *t);
+        self.joints
+            .iter()
+            .filter(|(t, _)| self.answer.admits(*t) && *t <= bodies_upto)
+            .map(|(t, j)| (*t, j.clone(), at_or_before(&self.bodies, *t).cloned()))
+            .collect()
+    }
+}
+
+fn at_or_before<T>(q: &VecDeque<(f64, T)>, t_s: f64) -> Option<&T> {
+    q.iter().rev().find(|(t, _)| *t <= t_s).map(|(_, v)| v)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -246,5 +337,57 @@ mod tests {
         s.odometry(0.02, 0.0);
         assert_eq!(close(&mut s, none)[0], (0.0, energy(1.0)));
         assert!(s.close_period(|_, _, _| false).is_none());
+    }
+
+    /// Joint states j0..j4 at 0, 0.01, .. 0.04 s; body poses up to 0.02 s.
+    fn history() -> StateHistory<&'static str, u32> {
+        let mut h = StateHistory::new(64);
+        for (k, j) in ["j0", "j1", "j2", "j3", "j4"].into_iter().enumerate() {
+            h.joints(k as f64 * 0.01, j);
+        }
+        for k in 0..3 {
+            h.body(k as f64 * 0.01, k);
+        }
+        h
+    }
+    fn stamps(d: &[(f64, &str, Option<u32>)]) -> Vec<f64> {
+        d.iter().map(|x| x.0).collect()
+    }
+
+    #[test]
+    fn a_start_waits_for_the_joint_state_and_body_pose_of_its_period() {
+        let mut h = history();
+        assert!(h.period_in(0.02));
+        assert!(!h.period_in(0.03), "no body pose of 0.03 yet");
+        assert_eq!(h.state_at(0.025), (Some(&"j2"), Some(&2)));
+        assert_eq!(h.state_at(-1.0), (None, None));
+        assert!(h.due().is_empty(), "nothing is answered before a gait starts");
+        h.body(0.03, 3);
+        assert!(h.period_in(0.03));
+    }
+
+    #[test]
+    fn a_walking_gait_answers_each_later_state_once_its_body_pose_is_in() {
+        let mut h = history();
+        h.answer_after(0.0); // START of 0.00: its own period is closed
+        assert_eq!(stamps(&h.due()), [0.01, 0.02], "0.03 and 0.04 wait for their body poses");
+        assert_eq!(h.due()[1], (0.02, "j2", Some(2)));
+        h.answer_after(0.01);
+        assert_eq!(stamps(&h.due()), [0.02]);
+        h.answer_from(0.02); // 0.02 waits (a re-plan): it is answered later
+        h.body(0.04, 4);
+        assert_eq!(stamps(&h.due()), [0.02, 0.03, 0.04]);
+        assert_eq!(h.due()[1], (0.03, "j3", Some(2)), "the newest pose at or before 0.03");
+    }
+
+    #[test]
+    fn the_history_keeps_its_capacity() {
+        let mut h: StateHistory<u32, u32> = StateHistory::new(2);
+        for k in 0..5 {
+            h.joints(k as f64, k);
+            h.body(k as f64, k);
+        }
+        assert_eq!(h.state_at(2.5), (None, None), "stamps 0..2 dropped");
+        assert_eq!(h.state_at(3.0), (Some(&3), Some(&3)));
     }
 }

@@ -12,12 +12,18 @@
 //!   the rest is planned from the measured state ([`GaitRun::plan_rest`]) and handed over
 //!   ([`GaitRun::go_on`]).
 //!
+//! - **Start.** A gait is planned from the measured state ([`plan_start`]) before it moves.
+//!
 //! The smallest measured margin so far is kept for the gait's status and the calibration.
 //! Times are the walk's own, from its start [s].
+use crate::negotiation::Gait;
+
+use super::climbing::{plan_rear_body, plan_whole_body};
 use super::control::{self, Measured};
 use super::params::GaitParams;
 use super::plan::{GaitSample, Plan};
 use super::robot::GaitRobot;
+use super::terrain::Step;
 use super::walk::Walk;
 use super::GaitError;
 
@@ -107,6 +113,24 @@ impl GaitRun {
     }
 }
 
+/// `gait`'s plan for `step` from the measured state (the gait node's START). With
+/// `CRICKET_GAIT_DEBUG` set in the environment, prints the start's tips and their gaps to the
+/// riser [m] (as the planner prints a failed move).
+pub fn plan_start(gait: Gait, robot: &GaitRobot, params: &GaitParams, step: Step, measured: &Measured) -> Result<Plan, GaitError> {
+    let start = control::measured_state(robot, measured)?;
+    if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+        eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
+        for (i, t) in robot.tips_world(&start).iter().enumerate() {
+            let gap = step.riser_x_m - robot.roller_radius_m - t.x;
+            eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {gap:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, start.q[i]);
+        }
+    }
+    match gait {
+        Gait::WholeBody => plan_whole_body(robot, params, start, step),
+        Gait::RearBody => plan_rear_body(robot, params, start, step),
+    }
+}
+
 /// The rest of a walk that started with `first`, from the measured state.
 pub fn plan_rest(first: &Plan, robot: &GaitRobot, params: &GaitParams, measured: &Measured) -> Result<Plan, GaitError> {
     control::measured_state(robot, measured).and_then(|now| Walk::plan_rest(first, robot, params, now))
@@ -186,5 +210,18 @@ mod tests {
         let a = run.answer(&robot, 2.0, Some(&Measured { joints: &j, body: b })).unwrap();
         assert!((a.sample.t_s - (2.0 + l)).abs() < 1e-12, "targets of the acting time, got {}", a.sample.t_s);
         assert!((run.acting_time(2.0) - 2.0 - l).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_start_planned_from_the_measured_state_is_the_plan_of_that_state() {
+        let (robot, params, plan) = crate::gait::ht_plan();
+        let (j, b) = as_measured(&robot, &Walk::new(plan.clone()).sample(&robot, 0.0).unwrap());
+        let measured = Measured { joints: &j, body: b };
+        let again = plan_start(Gait::WholeBody, &robot, &params, plan.step, &measured).unwrap();
+        assert_eq!(again.gait, Gait::WholeBody);
+        assert_eq!(again.segments.len(), plan.segments.len());
+        assert!((again.duration_s - plan.duration_s).abs() < 1e-6, "{} vs {}", again.duration_s, plan.duration_s);
+        // The rear-body gait starts with the front on the step: not from all four on the ground.
+        assert!(matches!(plan_start(Gait::RearBody, &robot, &params, plan.step, &measured), Err(GaitError::BadStart(_))));
     }
 }

@@ -36,7 +36,7 @@
 //!
 //! Parameters: `gait_params_file` (empty: `params/gait.yaml`), `urdf_path` (empty:
 //! `urdf/cricket.urdf`), `lockstep` (default false), `lockstep_lookahead_s` (default 0).
-use std::collections::{HashMap, VecDeque};
+use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -50,7 +50,9 @@ use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use cricket_nodes::ros::codes::WireCode;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::gait::control::{self, Measured};
-use locomotion::gait::{GaitError, GaitParams, GaitRobot, GaitRun, Plan, Step, Verdict, plan_rear_body, plan_whole_body};
+use locomotion::gait::run::{plan_rest, plan_start};
+use locomotion::gait::{GaitError, GaitParams, GaitRobot, GaitRun, Plan, Step, Verdict};
+use locomotion::lockstep::StateHistory;
 use locomotion::negotiation::Gait;
 use locomotion::params::ParamValue;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
@@ -62,8 +64,6 @@ fn main() -> std::process::ExitCode {
 struct Running {
     run: GaitRun,
     t0: f64,
-    /// Lockstep: joint states stamped before this are not answered [s].
-    answer_from_s: f64,
 }
 
 /// A plan being made beside the node's loop.
@@ -110,11 +110,6 @@ const HISTORY: usize = 64;
 
 fn joints_of(js: &JointState) -> HashMap<String, f64> {
     js.name.iter().zip(&js.position).map(|(n, p)| (n.clone(), *p)).collect()
-}
-
-/// The newest entry stamped at or before `t_s`.
-fn at_or_before<T>(h: &VecDeque<(f64, T)>, t_s: f64) -> Option<&T> {
-    h.iter().rev().find(|(t, _)| *t <= t_s).map(|(_, v)| v)
 }
 
 fn pose_of(o: &Odometry) -> Isometry3<f64> {
@@ -166,9 +161,8 @@ async fn gait_node() -> Result<(), RosError> {
 
     let mut joints: HashMap<String, f64> = HashMap::new();
     let mut body: Option<Isometry3<f64>> = None;
-    // Lockstep: (stamp, message) of the last joint states and body poses.
-    let mut js_hist: VecDeque<(f64, JointState)> = VecDeque::new();
-    let mut odom_hist: VecDeque<(f64, Isometry3<f64>)> = VecDeque::new();
+    // Lockstep: the last joint states and body poses by stamp.
+    let mut history: StateHistory<JointState, Isometry3<f64>> = StateHistory::new(HISTORY);
     let mut pending_start: Option<GaitCommand> = None;
     let mut step_msg: Option<StepDescription> = None;
     let mut running: Option<(Running, Gait)> = None;
@@ -182,6 +176,10 @@ async fn gait_node() -> Result<(), RosError> {
         stability_margin_m: m,
         min_stability_margin_m: min,
         message,
+    };
+    // A FAILED status before or without a walk's phase: `min` the smallest margin seen [m].
+    let fail = |stamp: Time, gait: u8, min: f64, why: String| {
+        status_pub.publish(status(stamp, gait, GaitStatus::STATE_FAILED, "", 0.0, 0.0, min, why));
     };
     let stop_tracks = || cmd_pub.publish(Twist::default());
     status_pub.publish(status(node.clock().now(), LocomotionMode::GAIT_NONE, GaitStatus::STATE_IDLE, "", 0.0, 0.0, 0.0, String::new()));
@@ -221,10 +219,7 @@ async fn gait_node() -> Result<(), RosError> {
             o = odom_sub.recv(), if follow => {
                 let b = pose_of(&o);
                 body = Some(b);
-                odom_hist.push_back((o.header.stamp.as_secs(), b));
-                if odom_hist.len() > HISTORY {
-                    odom_hist.pop_front();
-                }
+                history.body(o.header.stamp.as_secs(), b);
             }
             js = joints_sub.recv(), if follow => {
                 for (i, n) in js.name.iter().enumerate() {
@@ -233,10 +228,7 @@ async fn gait_node() -> Result<(), RosError> {
                     }
                 }
                 if lockstep {
-                    js_hist.push_back((js.header.stamp.as_secs(), js));
-                    if js_hist.len() > HISTORY {
-                        js_hist.pop_front();
-                    }
+                    history.joints(js.header.stamp.as_secs(), js);
                 } else {
                     new_js = Some(js);
                 }
@@ -280,22 +272,18 @@ async fn gait_node() -> Result<(), RosError> {
                     // Real time: the gait's time starts now that it is planned (planning
                     // takes seconds; starting at the command would skip into the plan).
                     let t0 = if lockstep { t_c } else { node.clock().now().as_secs() };
-                    running = Some((Running { run: GaitRun::new(plan, lookahead), t0, answer_from_s: t_c + 1e-9 }, kind));
+                    running = Some((Running { run: GaitRun::new(plan, lookahead), t0 }, kind));
+                    history.answer_after(t_c);
                 }
                 Err(e) => {
                     log.warn(&format!("{} gait refused: {e}", kind.name()));
-                    status_pub.publish(status(stamp_c, kind.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, e));
+                    fail(stamp_c, kind.code(), 0.0, e);
                 }
             }
         }
         // Lockstep: a START is handled once the state of its period is in.
-        if let Some(c) = &pending_start {
-            let t_c = c.header.stamp.as_secs();
-            let js_in = js_hist.back().is_some_and(|(t, _)| *t >= t_c);
-            let odom_in = odom_hist.back().is_some_and(|(t, _)| *t >= t_c);
-            if js_in && odom_in {
-                now_cmd = pending_start.take();
-            }
+        if pending_start.as_ref().is_some_and(|c| history.period_in(c.header.stamp.as_secs())) {
+            now_cmd = pending_start.take();
         }
         if let Some(c) = now_cmd {
             let t_c = if lockstep { c.header.stamp.as_secs() } else { node.clock().now().as_secs() };
@@ -303,31 +291,29 @@ async fn gait_node() -> Result<(), RosError> {
             if c.command == GaitCommand::ABORT {
                 if let Some((r, g)) = running.take() {
                     drop_rest(&mut planning);
-                    status_pub.publish(status(stamp_c, g.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), "aborted".into()));
+                    fail(stamp_c, g.code(), r.run.min_margin_m(), "aborted".into());
                 } else if let Some(p) = planning.take() {
                     // The planner thread finishes on its own; its plan is never used.
                     p.job.abort();
-                    status_pub.publish(status(stamp_c, p.req.kind.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, "aborted".into()));
+                    fail(stamp_c, p.req.kind.code(), 0.0, "aborted".into());
                 }
                 continue;
             }
             // The measured state the plan starts from: of the command's period in lockstep.
             let (start_joints, start_body) = if lockstep {
-                (at_or_before(&js_hist, t_c).map(joints_of), at_or_before(&odom_hist, t_c).copied())
+                let (j, b) = history.state_at(t_c);
+                (j.map(joints_of), b.copied())
             } else {
                 (Some(joints.clone()), body)
-            };
-            let refuse = |gait: u8, why: String| {
-                status_pub.publish(status(stamp_c.clone(), gait, GaitStatus::STATE_FAILED, "", 0.0, 0.0, 0.0, why));
             };
             let Some(kind) = Gait::from_code(c.gait) else {
                 let why = format!("unknown gait code {}", c.gait);
                 log.warn(&format!("gait command refused: {why}"));
-                refuse(c.gait, why);
+                fail(stamp_c, c.gait, 0.0, why);
                 continue;
             };
             let (Some(sj), Some(b)) = (start_joints, start_body) else {
-                refuse(kind.code(), "no joint state or odometry yet".into());
+                fail(stamp_c, kind.code(), 0.0, "no joint state or odometry yet".into());
                 continue;
             };
             let riser = match &step_msg {
@@ -341,21 +327,8 @@ async fn gait_node() -> Result<(), RosError> {
             let (robot_p, params_p) = (Arc::clone(&robot), params);
             let (height, measured_joints) = (c.step_height_m, sj);
             let job = tokio::task::spawn_blocking(move || {
-                let robot = &*robot_p;
                 Step::new(height, riser)
-                    .and_then(|step| {
-                        let start = control::measured_state(robot, &Measured { joints: &measured_joints, body: b })?;
-                        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
-                            eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
-                            for (i, t) in robot.tips_world(&start).iter().enumerate() {
-                                eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, step.riser_x_m - robot.roller_radius_m - t.x, start.q[i]);
-                            }
-                        }
-                        match kind {
-                            Gait::WholeBody => plan_whole_body(robot, &params_p, start, step),
-                            Gait::RearBody => plan_rear_body(robot, &params_p, start, step),
-                        }
-                    })
+                    .and_then(|step| plan_start(kind, &robot_p, &params_p, step, &Measured { joints: &measured_joints, body: b }))
                     .map_err(|e: GaitError| e.to_string())
             });
             if let Some(old) = planning.replace(Planning { job, req: PlanRequest { kind, t_c, stamp_c, purpose: Purpose::Gait } }) {
@@ -368,14 +341,9 @@ async fn gait_node() -> Result<(), RosError> {
         // Lockstep: nothing is answered while the rest of the walk is planned (the sim
         // waits for the answer, as for the first plan).
         let replanning = planning.as_ref().is_some_and(|p| p.req.is_rest());
-        if let Some((r, _)) = running.as_ref().filter(|_| !(lockstep && replanning)) {
+        if running.is_some() && !(lockstep && replanning) {
             if lockstep {
-                let odom_upto = odom_hist.back().map_or(f64::NEG_INFINITY, |(t, _)| *t);
-                for (t, js) in &js_hist {
-                    if *t >= r.answer_from_s && *t <= odom_upto {
-                        to_answer.push((js.clone(), at_or_before(&odom_hist, *t).copied()));
-                    }
-                }
+                to_answer = history.due().into_iter().map(|(_, js, b)| (js, b)).collect();
             } else if let Some(js) = new_js.take() {
                 to_answer.push((js, body));
             }
@@ -385,26 +353,26 @@ async fn gait_node() -> Result<(), RosError> {
             let kind = *kind;
             let stamp_js = js.header.stamp.clone();
             let t_js = stamp_js.as_secs();
-            r.answer_from_s = t_js + 1e-9;
+            history.answer_after(t_js);
             let (stamp, t) = if lockstep { (stamp_js, t_js - r.t0) } else { (node.clock().now(), node.clock().now().as_secs() - r.t0) };
             // The walk's re-plan point (`locomotion::gait::GaitRun`): plan the rest from this
             // measured state beside the loop. Lockstep: this joint state is answered once
             // the rest is planned; real time: the walk holds meanwhile.
             if r.run.replan_due(t) && planning.is_none() {
                 let Some(b) = b else {
-                    r.answer_from_s = t_js; // no body pose yet: this state is answered later
+                    history.answer_from(t_js); // no body pose yet: this state is answered later
                     break;
                 };
                 let (robot_p, params_p, first) = (Arc::clone(&robot), params, r.run.walk().first().clone());
                 let measured_joints = joints_of(&js);
                 let job = tokio::task::spawn_blocking(move || {
-                    locomotion::gait::run::plan_rest(&first, &robot_p, &params_p, &Measured { joints: &measured_joints, body: b })
+                    plan_rest(&first, &robot_p, &params_p, &Measured { joints: &measured_joints, body: b })
                         .map_err(|e: GaitError| e.to_string())
                 });
                 let from_s = if lockstep { Some(r.run.acting_time(t)) } else { None };
                 planning = Some(Planning { job, req: PlanRequest { kind, t_c: t, stamp_c: stamp.clone(), purpose: Purpose::Rest { from_s } } });
                 if lockstep {
-                    r.answer_from_s = t_js; // answer this state after the re-plan
+                    history.answer_from(t_js); // answer this state after the re-plan
                     break;
                 }
             }
@@ -415,7 +383,7 @@ async fn gait_node() -> Result<(), RosError> {
             let a = match r.run.answer(&robot, t, measured.as_ref()) {
                 Ok(a) => a,
                 Err(e) => {
-                    status_pub.publish(status(stamp, kind.code(), GaitStatus::STATE_FAILED, "", 0.0, 0.0, r.run.min_margin_m(), e.to_string()));
+                    fail(stamp, kind.code(), r.run.min_margin_m(), e.to_string());
                     running = None;
                     drop_rest(&mut planning);
                     break;
