@@ -37,23 +37,27 @@
 //!
 //! `cricket launch` runs the same graph in real time until Ctrl-C, on `ROS_DOMAIN_ID` (or
 //! 0), so rclpy tools can echo, plot and record its topics while it runs.
-use std::fs::File;
-use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
 use cricket_msgs::cricket::{EnergyState, LocomotionMode, NegotiationEvent as EventMsg};
 use cricket_msgs::geometry_msgs::Twist;
-use locomotion::negotiation::{Gait, NegotiationEvent};
+use locomotion::negotiation::NegotiationEvent;
 use locomotion::params::{ParamSet, load_default};
 use locomotion::thresholds::{ThresholdTable, Thresholds};
-use locomotion::transition::{ModeKind, StopKind, Trigger};
 use serde::Deserialize;
 
 use super::{CliError, CliResult};
-use crate::ros::codes::{OptionalCode, WireCode};
+use crate::ros::codes::WireCode;
 use crate::ros::{NodeSpec, RosNode, qos};
+
+mod observed;
+mod summary;
+mod supervisor;
+
+use observed::{EnergyPoint, Observed, Outcome};
+use summary::{summary_json, summary_text, write_plot};
+use supervisor::Supervisor;
 
 pub const EXIT_FAILED: i32 = 1;
 pub const EXIT_CANNOT_NEGOTIATE: i32 = 3;
@@ -200,282 +204,6 @@ pub fn parse_height(text: &str, track_height_m: f64) -> Result<f64, String> {
 /// domain, held until this process exits).
 pub fn private_domain() -> Result<crate::ros::DomainClaim, CliError> {
     crate::ros::claim_private_domain(100, 229).map_err(|e| CliError(e.to_string()))
-}
-
-/// A child's program, arguments and environment.
-#[derive(Debug, Clone)]
-struct ChildCommand {
-    name: String,
-    program: PathBuf,
-    args: Vec<String>,
-    env: Vec<(String, String)>,
-}
-
-/// Child processes, named, stopped on drop (SIGTERM, then SIGKILL after the grace time).
-pub struct Supervisor {
-    children: Vec<(String, Child)>,
-    /// How each child was started, to start it again.
-    commands: Vec<ChildCommand>,
-    log_dir: PathBuf,
-    grace: Duration,
-}
-
-impl Supervisor {
-    pub fn new(log_dir: PathBuf, grace: Duration) -> Result<Self, CliError> {
-        std::fs::create_dir_all(&log_dir)
-            .map_err(|e| CliError(format!("cannot create log directory {}: {e}", log_dir.display())))?;
-        Ok(Self { children: vec![], commands: vec![], log_dir, grace })
-    }
-
-    pub fn log_dir(&self) -> &Path {
-        &self.log_dir
-    }
-
-    pub fn log_path(&self, name: &str) -> PathBuf {
-        self.log_dir.join(format!("{name}.log"))
-    }
-
-    /// Start `program args` as child `name` with `env`, its output to `<log_dir>/<name>.log`.
-    pub fn spawn(&mut self, name: &str, program: &Path, args: &[String], env: &[(&str, String)]) -> Result<(), CliError> {
-        self.commands.retain(|c| c.name != name);
-        self.commands.push(ChildCommand {
-            name: name.to_string(),
-            program: program.to_path_buf(),
-            args: args.to_vec(),
-            env: env.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
-        });
-        // Appended to, so a restarted child's log follows its predecessor's.
-        let log = File::options()
-            .create(true)
-            .append(true)
-            .open(self.log_path(name))
-            .map_err(|e| CliError(format!("cannot create {}: {e}", self.log_path(name).display())))?;
-        let log2 = log.try_clone().map_err(|e| CliError(e.to_string()))?;
-        let mut cmd = Command::new(program);
-        cmd.args(args).stdin(Stdio::null()).stdout(log).stderr(log2);
-        for (k, v) in env {
-            cmd.env(k, v);
-        }
-        // SAFETY: prctl is async-signal-safe; it only sets a flag of the new process.
-        unsafe {
-            cmd.pre_exec(|| {
-                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM);
-                Ok(())
-            });
-        }
-        let child = cmd
-            .spawn()
-            .map_err(|e| {
-                CliError(format!(
-                    "cannot start {name} ({}): {e} (the node binaries come from `cargo build --release --bins`)",
-                    program.display()
-                ))
-            })?;
-        self.children.push((name.to_string(), child));
-        Ok(())
-    }
-
-    /// Start child `name` again as it was first started (its log goes on in the same file).
-    pub fn respawn(&mut self, name: &str) -> Result<(), CliError> {
-        let c = self
-            .commands
-            .iter()
-            .find(|c| c.name == name)
-            .cloned()
-            .ok_or_else(|| CliError(format!("no child named {name} was ever started")))?;
-        let env: Vec<(&str, String)> = c.env.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
-        self.spawn(name, &c.program, &c.args, &env)
-    }
-
-    /// The first child that has exited, with its status (and it is forgotten).
-    pub fn poll_exited(&mut self) -> Option<(String, ExitStatus)> {
-        for i in 0..self.children.len() {
-            if let Ok(Some(status)) = self.children[i].1.try_wait() {
-                let (name, _) = self.children.remove(i);
-                return Some((name, status));
-            }
-        }
-        None
-    }
-
-    /// Names of the children still running.
-    pub fn running(&self) -> Vec<String> {
-        self.children.iter().map(|(n, _)| n.clone()).collect()
-    }
-
-    /// Process ids of the children still running.
-    pub fn pids(&self) -> Vec<u32> {
-        self.children.iter().map(|(_, c)| c.id()).collect()
-    }
-
-    /// The last non-empty line of a child's log, for fault messages.
-    pub fn last_log_line(&self, name: &str) -> Option<String> {
-        let text = std::fs::read_to_string(self.log_path(name)).ok()?;
-        text.lines().rev().find(|l| !l.trim().is_empty()).map(|l| l.trim().to_string())
-    }
-
-    /// Stop every child whose name `which` accepts, together: SIGTERM to each, wait up to
-    /// the grace time for all of them, SIGKILL the rest.
-    pub fn stop_where(&mut self, which: impl Fn(&str) -> bool) {
-        let (mut stopping, keep): (Vec<_>, Vec<_>) = std::mem::take(&mut self.children).into_iter().partition(|(n, _)| which(n));
-        self.children = keep;
-        for (_, c) in &stopping {
-            // SAFETY: kill(2) on our own child's pid.
-            unsafe {
-                libc::kill(c.id() as libc::pid_t, libc::SIGTERM);
-            }
-        }
-        let deadline = Instant::now() + self.grace;
-        while Instant::now() < deadline && stopping.iter_mut().any(|(_, c)| matches!(c.try_wait(), Ok(None))) {
-            std::thread::sleep(Duration::from_millis(5));
-        }
-        for (_, c) in &mut stopping {
-            if matches!(c.try_wait(), Ok(None)) {
-                let _ = c.kill();
-            }
-            let _ = c.wait();
-        }
-    }
-
-    /// Stop every child.
-    pub fn stop_all(&mut self) {
-        self.stop_where(|_| true);
-    }
-}
-
-impl Drop for Supervisor {
-    fn drop(&mut self) {
-        self.stop_all();
-    }
-}
-
-/// How a run ended.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Outcome {
-    Succeeded,
-    Failed(String),
-    /// The transition node stopped with STOP_CANNOT_NEGOTIATE; its reason, which says so.
-    CannotNegotiate(String),
-    NodeDied(String),
-    Interrupted,
-}
-
-impl Outcome {
-    pub fn exit_code(&self) -> i32 {
-        match self {
-            Outcome::Succeeded => 0,
-            Outcome::Failed(_) => EXIT_FAILED,
-            Outcome::CannotNegotiate(_) => EXIT_CANNOT_NEGOTIATE,
-            Outcome::NodeDied(_) => EXIT_NODE_DIED,
-            Outcome::Interrupted => EXIT_INTERRUPTED,
-        }
-    }
-    pub fn describe(&self) -> String {
-        match self {
-            Outcome::Succeeded => "step negotiated".into(),
-            Outcome::Failed(m) => format!("negotiation failed: {m}"),
-            Outcome::CannotNegotiate(reason) => reason.clone(),
-            Outcome::NodeDied(m) => format!("node died: {m}"),
-            Outcome::Interrupted => "interrupted".into(),
-        }
-    }
-}
-
-/// One entry of the mode timeline.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TimelineEntry {
-    pub t_s: f64,
-    pub mode: &'static str,
-    pub gait: &'static str,
-    pub reason: String,
-}
-
-/// An energy sample for the plot: sim time [s], E_Rw, E_Rr, total [J].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EnergyPoint {
-    pub t_s: f64,
-    pub e_rw_j: f64,
-    pub e_rr_j: f64,
-    pub total_j: f64,
-}
-
-/// What a run observed.
-#[derive(Debug, Clone, Default)]
-pub struct Observed {
-    pub timeline: Vec<TimelineEntry>,
-    pub energy: Vec<EnergyPoint>,
-    pub events: Vec<(f64, NegotiationEvent)>,
-    /// The criterion that switched the robot to walking, as the transition node reported it.
-    pub trigger: Option<Trigger>,
-    pub e_rw_j: f64,
-    pub e_rr_j: f64,
-    /// Energy since the energy monitor started [J], at the end of the negotiation.
-    pub total_energy_j: f64,
-    pub sim_time_s: f64,
-    /// End of the negotiation on the sim's time line [s]: FINISHED, or the STOPPED mode.
-    pub end_s: Option<f64>,
-    /// Wall time [s since start] and sim time [s] of the first and last energy state heard.
-    pub clock_wall_s: Option<(f64, f64, f64, f64)>,
-}
-
-impl Observed {
-    fn event_time(&self, event: NegotiationEvent) -> Option<f64> {
-        self.events.iter().find(|(_, e)| *e == event).map(|(t, _)| *t)
-    }
-    /// Sim time from the front legs reaching the step to the negotiation's end (FINISHED, or
-    /// the last time seen) [s]; 0 if the step was never reached.
-    pub fn duration_s(&self) -> f64 {
-        match self.event_time(NegotiationEvent::FrontReached) {
-            None => 0.0,
-            Some(t0) => self.event_time(NegotiationEvent::Finished).unwrap_or(self.sim_time_s) - t0,
-        }
-    }
-    /// The last mode is preparing or walking: the transition's one gait cycle is not over.
-    fn gait_under_way(&self) -> bool {
-        self.timeline.last().is_some_and(|e| e.mode == "preparing" || e.mode == "walking")
-    }
-    /// An energy state stamped at or after the end of the negotiation has been received.
-    fn has_end_state(&self) -> bool {
-        self.end_s.is_some_and(|te| self.energy.iter().any(|p| p.t_s >= te))
-    }
-    /// The summary's numbers: the energy state at the end of the negotiation (the first one
-    /// stamped at or after it; the lockstep sim runs on while this command stops the
-    /// graph, and that tail is not part of the negotiation), else the last one received;
-    /// the sim time is the end of the negotiation when known. Chosen by stamps, so two
-    /// lockstep runs give the same numbers.
-    fn summarize(&mut self) {
-        let end = self.end_s;
-        let at_end = end.and_then(|te| self.energy.iter().filter(|p| p.t_s >= te).min_by(|a, b| a.t_s.total_cmp(&b.t_s)));
-        if let Some(p) = at_end.or(self.energy.last()).copied() {
-            self.e_rw_j = p.e_rw_j;
-            self.e_rr_j = p.e_rr_j;
-            self.total_energy_j = p.total_j;
-        }
-        if let Some(te) = end {
-            self.sim_time_s = te;
-        }
-    }
-    /// Sim seconds per wall second while the sim ran (start-up excluded).
-    pub fn real_time_factor(&self) -> Option<f64> {
-        let (w0, s0, w1, s1) = self.clock_wall_s?;
-        (w1 > w0).then(|| (s1 - s0) / (w1 - w0))
-    }
-    pub fn transitioned(&self) -> bool {
-        self.timeline.iter().any(|e| e.mode == "walking")
-    }
-}
-
-/// A mode code's name, "unknown" for a code that names none.
-fn mode_name(code: u8) -> &'static str {
-    ModeKind::from_code(code).map_or("unknown", ModeKind::name)
-}
-
-/// A gait code's name: "none" for GAIT_NONE, "unknown" for a code that names no gait.
-fn gait_name(code: u8) -> &'static str {
-    match Gait::optional_from_code(code) {
-        Ok(g) => g.map_or("none", Gait::name),
-        Err(_) => "unknown",
-    }
 }
 
 struct Setup {
@@ -645,16 +373,8 @@ async fn watch(
                     sim_start(sup)?;
                 }
                 let t = m.header.stamp.as_secs();
-                if seen.trigger.is_none() {
-                    seen.trigger = Trigger::optional_from_code(m.trigger).ok().flatten();
-                }
-                seen.timeline.push(TimelineEntry { t_s: t, mode: mode_name(m.mode), gait: gait_name(m.gait), reason: m.reason.clone() });
-                if m.mode == LocomotionMode::STOPPED && run_to_end && stopped.is_none() {
+                if let Some(o) = seen.heard_mode(&m) && run_to_end && stopped.is_none() {
                     seen.end_s = Some(t);
-                    let o = match StopKind::optional_from_code(m.stop_kind) {
-                        Ok(Some(StopKind::CannotNegotiate)) => Outcome::CannotNegotiate(m.reason.clone()),
-                        _ => Outcome::Failed(m.reason.clone()),
-                    };
                     stopped = Some((o, Instant::now()));
                 }
                 if let Some((o, _)) = &stopped && seen.has_end_state() {
@@ -766,57 +486,6 @@ async fn watch(
     Ok((outcome, seen))
 }
 
-/// The `--json` object.
-pub fn summary_json(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, wall_s: f64) -> serde_json::Value {
-    let transitioned = seen.transitioned();
-    serde_json::json!({
-        "step_height": height_m,
-        "transitioned": transitioned,
-        "trigger": if transitioned { seen.trigger.map(|t| t.name()) } else { None },
-        "succeeded": *o == Outcome::Succeeded,
-        "total_energy_j": seen.total_energy_j,
-        "e_rw_j": seen.e_rw_j,
-        "e_rr_j": seen.e_rr_j,
-        "t_wb_j": th.t_wb_j(),
-        "t_rb_j": th.t_rb_j(),
-        "duration_s": seen.duration_s(),
-        "bag": bag.map(|b| b.display().to_string()),
-        "outcome": o.describe(),
-        "sim_time_s": seen.sim_time_s,
-        "wall_time_s": wall_s,
-        "real_time_factor": seen.real_time_factor(),
-        "timeline": seen.timeline.iter().map(|e| serde_json::json!({"t_s": e.t_s, "mode": e.mode, "gait": e.gait, "reason": e.reason})).collect::<Vec<_>>(),
-    })
-}
-
-/// The text summary.
-pub fn summary_text(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, plot: Option<&Path>, wall_s: f64) -> String {
-    let mut s = format!("step {height_m:.4} m: {}\n", o.describe());
-    s.push_str("mode timeline (sim time):\n");
-    for e in &seen.timeline {
-        let g = if e.gait == "none" { String::new() } else { format!(" ({})", e.gait) };
-        s.push_str(&format!("  {:>9.3} s  {:<9}{g}  {}\n", e.t_s, e.mode, e.reason));
-    }
-    let t_rb = th.t_rb_j().map_or("n/a (rear-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
-    let t_wb = th.t_wb_j().map_or("n/a (whole-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
-    s.push_str(&format!("E_Rw {:.1} J   T_wb {t_wb}\n", seen.e_rw_j));
-    s.push_str(&format!("E_Rr {:.1} J   T_rb {t_rb}\n", seen.e_rr_j));
-    let trig = if seen.transitioned() { seen.trigger.map_or("?", |t| t.name()) } else { "none (stayed rolling)" };
-    s.push_str(&format!("trigger: {trig}\n"));
-    s.push_str(&format!("total energy {:.1} J, negotiation {:.2} s, run {:.2} s sim in {wall_s:.2} s wall\n", seen.total_energy_j, seen.duration_s(), seen.sim_time_s));
-    if let Some(f) = seen.real_time_factor() {
-        s.push_str(&format!("lockstep speed: {f:.1} x real time while the sim ran\n"));
-    }
-    s.push_str(&format!("success: {}\n", if *o == Outcome::Succeeded { "yes" } else { "no" }));
-    if let Some(b) = bag {
-        s.push_str(&format!("bag: {}\n", b.display()));
-    }
-    if let Some(p) = plot {
-        s.push_str(&format!("plot: {}\n", p.display()));
-    }
-    s
-}
-
 fn runtime() -> Result<tokio::runtime::Runtime, CliError> {
     tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
@@ -910,35 +579,6 @@ pub fn run(a: Args) -> CliResult {
     std::process::exit(outcome.exit_code());
 }
 
-/// Energy over sim time with the two thresholds (what Fig. 9-6..9-8 show), and the mode
-/// switches as markers on the time axis.
-fn write_plot(path: &Path, height_m: f64, th: &Thresholds, seen: &Observed) -> Result<(), String> {
-    use crate::plot::{LinePlot, Mark, Series, line_plot};
-    if seen.energy.is_empty() {
-        return Err("no energy state was received".into());
-    }
-    let (t0, t1) = (seen.energy[0].t_s, seen.energy[seen.energy.len() - 1].t_s.max(seen.energy[0].t_s + 1e-3));
-    let pts = |f: fn(&EnergyPoint) -> f64| seen.energy.iter().map(|p| (p.t_s, f(p))).collect::<Vec<_>>();
-    let mut plot = LinePlot::new(
-        format!("Step negotiation energy, h = {height_m:.3} m (cf. thesis Fig. 9-6..9-8)"),
-        "sim time [s]",
-        "energy [J]",
-    )
-    .with(Series::line("E_Rw, whole negotiation", pts(|p| p.e_rw_j)).color(0))
-    .with(Series::line("E_Rr, rear body", pts(|p| p.e_rr_j)).color(1));
-    if let Some(t) = th.t_wb_j() {
-        plot = plot.with(Series::line(format!("T_wb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(0));
-    }
-    if let Some(t) = th.t_rb_j() {
-        plot = plot.with(Series::line(format!("T_rb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(1));
-    }
-    let switches: Vec<(f64, f64)> = seen.timeline.iter().skip(1).map(|e| (e.t_s, 0.0)).collect();
-    if !switches.is_empty() {
-        plot = plot.with(Series::points("mode switches", switches).color(3));
-    }
-    line_plot(path, &plot).map_err(|e| e.to_string())
-}
-
 pub fn launch(a: LaunchArgs) -> CliResult {
     let h = a.step_height.clone().unwrap_or_else(|| {
         ParamSet::from_file(&locomotion::params::default_params_dir().join("sim.yaml"), "/cricket_sim")
@@ -995,88 +635,5 @@ mod tests {
         let p = NegotiateParams::load().unwrap();
         assert!(p.sim_time_limit_s > 42.0, "longer than the slowest whole-body gait");
         assert!(track_height_m().unwrap() > 0.0);
-    }
-
-    #[test]
-    fn outcomes_have_distinct_exit_statuses() {
-        let codes: Vec<i32> = [
-            Outcome::Succeeded,
-            Outcome::Failed(String::new()),
-            Outcome::CannotNegotiate(String::new()),
-            Outcome::NodeDied(String::new()),
-            Outcome::Interrupted,
-        ]
-        .iter()
-        .map(Outcome::exit_code)
-        .collect();
-        let mut d = codes.clone();
-        d.sort();
-        d.dedup();
-        assert_eq!(d.len(), codes.len());
-        assert!(!codes.contains(&2), "2 is the usage/input error status");
-    }
-
-    #[test]
-    fn summary_and_plot_of_a_synthetic_run() {
-        use locomotion::thresholds::GaitEntry;
-        let g = |e| GaitEntry { energy_j: e, duration_s: 30.0, min_margin_m: 0.02 };
-        let th = Thresholds { height_m: 0.196, whole_body: Some(g(900.0)), rear_body: Some(g(400.0)) };
-        let mut seen = Observed::default();
-        for k in 0..100 {
-            let t = k as f64 * 0.1;
-            seen.energy.push(EnergyPoint { t_s: t, e_rw_j: 50.0 * t, e_rr_j: (40.0 * (t - 3.0)).max(0.0), total_j: 60.0 * t });
-        }
-        seen.events = vec![(1.0, NegotiationEvent::FrontReached), (3.0, NegotiationEvent::RearReached), (9.5, NegotiationEvent::Finished)];
-        let e = |t_s, mode, gait| TimelineEntry { t_s, mode, gait, reason: "r".into() };
-        seen.timeline = vec![e(0.0, "rolling", "none"), e(5.0, "preparing", "rear_body"), e(6.0, "walking", "rear_body"), e(9.0, "rolling", "none")];
-        seen.trigger = Some(Trigger::RearBody);
-        seen.sim_time_s = 9.9;
-        let v = summary_json(0.196, &th, &Outcome::Succeeded, &seen, None, 0.5);
-        assert_eq!(v["transitioned"], true);
-        assert_eq!(v["trigger"], "rear_body");
-        assert!((v["duration_s"].as_f64().unwrap() - 8.5).abs() < 1e-12, "FRONT_REACHED to FINISHED");
-        assert_eq!(v["t_rb_j"], 400.0);
-        for key in ["step_height", "succeeded", "total_energy_j", "e_rw_j", "e_rr_j", "t_wb_j", "bag"] {
-            assert!(v.get(key).is_some(), "{key}");
-        }
-        let text = summary_text(0.196, &th, &Outcome::Succeeded, &seen, None, None, 0.5);
-        assert!(text.contains("trigger: rear_body") && text.contains("success: yes"), "{text}");
-        let path = std::env::temp_dir().join(format!("cricket-negotiate-plot-{}.png", std::process::id()));
-        write_plot(&path, 0.196, &th, &seen).unwrap();
-        assert!(std::fs::metadata(&path).unwrap().len() > 1000);
-        let _ = std::fs::remove_file(path);
-        assert!(write_plot(Path::new("/tmp/x.png"), 0.196, &th, &Observed::default()).is_err());
-    }
-
-    #[test]
-    fn supervisor_names_the_child_that_exits_and_stops_the_rest() {
-        let dir = std::env::temp_dir().join(format!("cricket-sup-test-{}", std::process::id()));
-        let mut sup = Supervisor::new(dir.clone(), Duration::from_millis(500)).unwrap();
-        let sh = Path::new("/bin/sh");
-        sup.spawn("long", sh, &["-c".into(), "sleep 30".into()], &[]).unwrap();
-        sup.spawn("ignores_term", sh, &["-c".into(), "trap '' TERM; sleep 30".into()], &[]).unwrap();
-        sup.spawn("dies", sh, &["-c".into(), "echo 'fatal: it broke' >&2; exit 7".into()], &[("X", "1".into())]).unwrap();
-        let pids = sup.pids();
-        let t0 = Instant::now();
-        let (name, status) = loop {
-            if let Some(x) = sup.poll_exited() {
-                break x;
-            }
-            assert!(t0.elapsed() < Duration::from_secs(5));
-            std::thread::sleep(Duration::from_millis(10));
-        };
-        assert_eq!(name, "dies");
-        assert_eq!(status.code(), Some(7));
-        assert_eq!(sup.last_log_line("dies").as_deref(), Some("fatal: it broke"));
-        assert_eq!(sup.running(), ["long", "ignores_term"]);
-        sup.stop_all();
-        assert!(sup.running().is_empty());
-        // No child is left: each pid is gone (kill(pid, 0) fails once reaped).
-        for pid in pids {
-            let alive = unsafe { libc::kill(pid as libc::pid_t, 0) } == 0;
-            assert!(!alive, "pid {pid} still alive");
-        }
-        assert!(sup.spawn("missing", Path::new("/nonexistent/bin"), &[], &[]).unwrap_err().0.contains("cannot start missing"));
-        let _ = std::fs::remove_dir_all(dir);
     }
 }
