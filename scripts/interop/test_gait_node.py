@@ -419,7 +419,7 @@ def whole_body_run(tmp_path_factory):
 def test_whole_body_gait_runs_with_the_safety_margin(whole_body_run):
     r = whole_body_run
     assert r["alive"], r["output"]
-    assert "whole-body gait planned for a 0.098 m step" in r["output"]
+    assert "whole_body gait planned for a 0.098 m step" in r["output"]
     bad = [s.message for s in r["status"] if failed(s)]
     assert bad == [], bad
 
@@ -523,7 +523,7 @@ def test_lockstep_answers_every_period_by_its_stamp(ros, start_node):
     assert all(s.state == GaitStatus.STATE_RUNNING for s in probe.status), [s.message for s in probe.status]
     assert probe.cmd_vel == [], "cmd_vel in lockstep (the transition node sends it)"
     # Progress is the gait time over the plan's duration (the node logs it, 0.1 s resolution).
-    m = re.search(r"whole-body gait planned for a 0\.098 m step: ([0-9.]+) s", node.output())
+    m = re.search(r"whole_body gait planned for a 0\.098 m step: ([0-9.]+) s", node.output())
     assert m, node.output()
     duration = float(m.group(1))
     for t, s in zip(sent, probe.status):
