@@ -31,16 +31,16 @@
       # tracks get apart from the step". 0.01 m: enough for the tracks pressed against the
       # riser to be clear of it, and the gap the whole-body gait is planned for (params/
       # gait.yaml start_gap_m, thesis Fig. 8-3: the gait "starts right in the front of the
-      # negotiating step"); every extra mm stretches the rear legs at the first touchdown.
-      # 0.1 m was tried first: the whole-body planner refused the start (rear legs out of
-      # reach in phase 2a).
+      # negotiating step"); every extra mm stretches the rear legs at the first touchdown
+      # (docs/gait-tuning.md, "Backing-up distance").
       preparation_distance_m: 0.01
       # Then stand still this long [s] before asking for the gait, so it is planned from a
       # settled state: 0.5 s, the settle time `cricket calibrate` measures the thresholds
       # with (params/gait.yaml calibration_settle_s), so walking starts as it was measured.
       preparation_settle_s: 0.5
       # Backing up that has not covered the distance in this time [s] stops the robot:
-      # 10x the nominal 1 s (0.1 m at 0.1 m/s).
+      # 100x the nominal 0.1 s (0.01 m at 0.1 m/s), so only a robot that cannot back up at
+      # all is stopped.
       preparation_timeout_s: 10.0
       # The gait node must report the requested gait running within this time [s] of
       # simulated time (it plans before it moves; a gait refusing the step answers FAILED).
