@@ -57,7 +57,7 @@
 //!
 //! For h_i <= h <= h_{i+1}: T(h) = T_i + (T_{i+1} - T_i) (h - h_i) / (h_{i+1} - h_i).
 //! T_wb(h) and T_rb(h) are `None` (that gait does not apply) unless both bracketing heights
-//! have it (or h is exactly a height that has it).
+//! have it (or h is a height that has it, up to [`EDGE_ROUNDING_M`]).
 
 use std::path::{Path, PathBuf};
 
@@ -306,6 +306,11 @@ impl ThresholdTable {
             return Err(ThresholdError::OutOfTable { height_m, min_m: lo, max_m: hi });
         }
         let h = height_m.clamp(lo, hi);
+        // A calibrated height, up to rounding (`1.5 * h_t` in binary is 2.8e-17 m off 0.147):
+        // its own row, whether or not its neighbour has the gait.
+        if let Some(k) = self.heights_m.iter().position(|&x| (x - h).abs() <= EDGE_ROUNDING_M) {
+            return Ok(Thresholds { height_m, whole_body: self.whole[k], rear_body: self.rear[k] });
+        }
         // Index of the segment [h_i, h_{i+1}] holding h (the last segment for h = hi).
         let n = self.heights_m.len();
         if n == 1 {
@@ -524,6 +529,9 @@ mod tests {
         }
         assert!(at(0.1).walking_available());
         assert_eq!(t.notes_near(0.1), "");
+        // A calibrated height reached by arithmetic, a rounding above the row (as 1.5 * 0.098
+        // is above 0.147), is that row, though the row above it has no gait.
+        assert_eq!(at(0.1 + 1e-12).t_wb_j(), Some(800.0));
         // Without the optional columns every gait applies (older files).
         let plain = table("[0.1, 0.2]", "[800, 850]", "[300, 310]", None).unwrap();
         assert!(plain.lookup(0.15).unwrap().walking_available());
