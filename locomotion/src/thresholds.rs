@@ -121,6 +121,48 @@ impl Thresholds {
     }
 }
 
+/// Where the walking thresholds come from (`thresholds_source` of `params/transition.yaml`):
+/// the table measured beforehand in the sim (thesis 9.4), or the prediction from the model
+/// for any height the planner can plan (9.6, [`crate::gait::predict`]).
+#[derive(Debug, Clone)]
+pub enum ThresholdSource {
+    Table(ThresholdTable),
+    Predicted(Box<crate::gait::predict::PredictedThresholds>),
+}
+
+impl From<ThresholdTable> for ThresholdSource {
+    fn from(t: ThresholdTable) -> Self {
+        ThresholdSource::Table(t)
+    }
+}
+
+impl ThresholdSource {
+    /// The thresholds for a step of `height_m` [m] and, where no gait applies, why (the
+    /// table's notes near that height, or why the gait could not be planned).
+    pub fn lookup(&self, height_m: f64) -> Result<(Thresholds, String), ThresholdError> {
+        match self {
+            ThresholdSource::Table(t) => t.lookup(height_m).map(|th| (th, t.notes_near(height_m))),
+            ThresholdSource::Predicted(p) => {
+                if !height_m.is_finite() {
+                    return Err(ThresholdError::BadHeight(height_m));
+                }
+                Ok(p.thresholds(height_m))
+            }
+        }
+    }
+
+    /// What the thresholds cover, for a log line.
+    pub fn describe(&self) -> String {
+        match self {
+            ThresholdSource::Table(t) => {
+                let (lo, hi) = t.range_m();
+                format!("thresholds for steps of {lo} m to {hi} m")
+            }
+            ThresholdSource::Predicted(_) => "thresholds predicted from the model for each step (locomotion::gait::predict)".into(),
+        }
+    }
+}
+
 /// The validated table: strictly increasing heights, finite values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ThresholdTable {

@@ -30,7 +30,7 @@ use serde::Deserialize;
 use crate::decision::{Decision, Threshold, decide};
 use crate::negotiation::{Gait, NegotiationEvent};
 use crate::params::{ParamError, ParamSet};
-use crate::thresholds::{ThresholdError, ThresholdTable, Thresholds};
+use crate::thresholds::{ThresholdError, ThresholdSource, Thresholds};
 
 /// The tentative rule of Fig. 6-9 ([`crate::decision::decide`]) applied to one window:
 /// does the measured rolling energy `measured_j` [J] exceed the threshold `threshold_j` [J]?
@@ -410,13 +410,15 @@ struct Pending {
 #[derive(Debug, Clone)]
 pub struct TransitionMachine {
     params: TransitionParams,
-    table: ThresholdTable,
+    source: ThresholdSource,
     mode: Mode,
     phase: Phase,
     energy: EnergySample,
     step_height_m: f64,
     riser_x_m: f64,
     thresholds: Option<Thresholds>,
+    /// Where no gait applies to the step: why (the table's notes, the planner's refusal).
+    no_gait_why: String,
     x_m: Option<f64>,
     pending: Option<Pending>,
     trigger: Option<Trigger>,
@@ -434,17 +436,19 @@ pub struct TransitionMachine {
 }
 
 impl TransitionMachine {
-    /// A machine in the rolling mode at time `t_s` [s].
-    pub fn new(params: TransitionParams, table: ThresholdTable, t_s: f64) -> Self {
+    /// A machine in the rolling mode at time `t_s` [s], with its thresholds from `source`
+    /// (a [`crate::thresholds::ThresholdTable`] or the prediction).
+    pub fn new(params: TransitionParams, source: impl Into<ThresholdSource>, t_s: f64) -> Self {
         let mut m = Self {
             params,
-            table,
+            source: source.into(),
             mode: Mode::Rolling,
             phase: Phase::Approaching,
             energy: EnergySample::default(),
             step_height_m: 0.0,
             riser_x_m: 0.0,
             thresholds: None,
+            no_gait_why: String::new(),
             x_m: None,
             pending: None,
             trigger: None,
@@ -591,8 +595,11 @@ impl TransitionMachine {
             self.thresholds = None;
             return;
         }
-        match self.table.lookup(height_m) {
-            Ok(t) => self.thresholds = Some(t),
+        match self.source.lookup(height_m) {
+            Ok((t, why)) => {
+                self.thresholds = Some(t);
+                self.no_gait_why = why;
+            }
             Err(e) => {
                 self.thresholds = None;
                 self.stop(t_s, StopReason::CannotNegotiate(e.to_string()), out);
@@ -682,8 +689,7 @@ impl TransitionMachine {
                     let reason = if no_gait {
                         StopReason::CannotNegotiate(format!(
                             "{why}, and no climbing gait applies to a {:.4} m step ({})",
-                            self.step_height_m,
-                            self.table.notes_near(self.step_height_m)
+                            self.step_height_m, self.no_gait_why
                         ))
                     } else {
                         StopReason::Stalled(why)
@@ -849,7 +855,7 @@ impl TransitionMachine {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::thresholds::GaitEntry;
+    use crate::thresholds::{GaitEntry, ThresholdTable};
 
     fn params() -> TransitionParams {
         TransitionParams {

@@ -10,6 +10,7 @@
 //! - [`plan`]: the timed plan and its sampling (quintic swings, eq. 5.41-5.52).
 //! - [`climbing`]: the whole-body (8.2) and rear-body (8.3) sequences.
 //! - [`statics`]: contact forces and joint torques of a stance, their use of the leg motors.
+//! - [`predict`]: the energy a plan will draw, from the model alone (statics, DeNOC, eq. 6.3).
 //! - [`control`]: joint targets from a plan, and the gait state / margin measured back.
 //! - [`walk`]: walking a plan with its one closed-loop point (the rest re-planned from the
 //!   measured state before phase 2's last rear pair).
@@ -21,6 +22,7 @@ pub mod leg;
 pub mod params;
 pub mod plan;
 pub mod planner;
+pub mod predict;
 pub mod robot;
 pub mod run;
 pub mod statics;
