@@ -1,8 +1,15 @@
 # Transition node (thesis 9.2, Fig. 9-2): read by `locomotion::transition::TransitionParams`
 # (section `transition`) for node /cricket_transition. The thresholds T_wb(h), T_rb(h) are
-# not here: they are measured walking energies and live in params/thresholds.yaml.
+# not here: they are measured walking energies and live in params/thresholds.yaml, or are
+# predicted from the model (`thresholds_source`).
 /**:
   ros__parameters:
+    # Where T_wb(h), T_rb(h) come from: `table`, the walking energies `cricket calibrate`
+    # measured in the sim (thesis 9.4; `thresholds_file`), or `predicted`, the energy of
+    # the planned gait from the model alone for any height the planner can plan (9.6;
+    # `cricket predict`; the node plans the gait when it learns the step, seconds of wall
+    # time). The table is the thesis's method, so it is the default.
+    thresholds_source: table
     # Wall-clock period [s] after which the node repeats its track command if it has sent
     # none (it answers every odometry message otherwise). It gets a lockstep sim going
     # when its first state was published before the node had matched (that message is

@@ -23,8 +23,9 @@
 //! the period before and, while the gait walks, its status of the period are in, or after
 //! `lockstep_input_wait_s` of wall time with a warning. The keepalive is off in lockstep.
 //!
-//! Parameters: `params/transition.yaml` (section `transition`), `thresholds_file` (empty:
-//! `params/thresholds.yaml`), `lockstep`, `lockstep_input_wait_s`. The logic is
+//! Parameters: `params/transition.yaml` (section `transition`), `thresholds_source` (`table`:
+//! `thresholds_file`, empty for `params/thresholds.yaml`; `predicted`: the gait's energy
+//! predicted from the model when the step is known, `locomotion::gait::predict`), `lockstep`, `lockstep_input_wait_s`. The logic is
 //! `locomotion::transition`; this file only wires it.
 use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::cricket::{EnergyState, GaitCommand, GaitStatus, LocomotionMode, NegotiationEvent as EventMsg, StepDescription};
@@ -36,7 +37,8 @@ use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::lockstep::Scheduler;
 use locomotion::negotiation::{Gait, NegotiationEvent};
 use locomotion::params::ParamValue;
-use locomotion::thresholds::ThresholdTable;
+use locomotion::gait::predict::PredictedThresholds;
+use locomotion::thresholds::{ThresholdSource, ThresholdTable};
 use locomotion::transition::{EnergySample, GaitState, Input, ModeReport, StopKind, TransitionMachine, TransitionParams, Trigger};
 
 fn main() -> std::process::ExitCode {
@@ -112,6 +114,7 @@ async fn transition() -> Result<(), RosError> {
             d("transition.confirmation.distance_m", "distance confirmation window [m]"),
             ParamDecl::double("cmd_keepalive_s", "repeat the track command after this wall time without one [s]")
                 .range(1e-3, 60.0),
+            ParamDecl::string("thresholds_source", "where the thresholds come from: table or predicted"),
             ParamDecl::string("thresholds_file", "threshold table (empty: params/thresholds.yaml)")
                 .default(ParamValue::String(String::new())),
             ParamDecl::bool("lockstep", "act on stamps as the lockstep sim's partner").default(ParamValue::Bool(false)),
@@ -123,15 +126,19 @@ async fn transition() -> Result<(), RosError> {
     let input_wait = std::time::Duration::from_secs_f64(node.params().double("lockstep_input_wait_s")?);
     let params = TransitionParams::from_params(node.params().set()).map_err(|e| RosError::Param(e.to_string()))?;
     let file = node.params().string("thresholds_file")?;
-    let table = if file.is_empty() {
-        ThresholdTable::load_default()
-    } else {
-        ThresholdTable::from_file(std::path::Path::new(&file), &node.fqn())
+    let source = match node.params().string("thresholds_source")?.as_str() {
+        "table" if file.is_empty() => ThresholdTable::load_default().map(ThresholdSource::from),
+        "table" => ThresholdTable::from_file(std::path::Path::new(&file), &node.fqn()).map(ThresholdSource::from),
+        "predicted" => match PredictedThresholds::load_default() {
+            Ok(p) => Ok(ThresholdSource::Predicted(Box::new(p))),
+            Err(e) => return Err(RosError::Param(format!("thresholds_source predicted: {e}"))),
+        },
+        other => return Err(RosError::Param(format!("thresholds_source `{other}`: must be `table` or `predicted`"))),
     }
     .map_err(|e| RosError::Param(e.to_string()))?;
-    let (lo, hi) = table.range_m();
+    let describe = source.describe();
     let t_start = if lockstep { 0.0 } else { node.clock().now().as_secs() };
-    let mut machine = TransitionMachine::new(params, table, t_start);
+    let mut machine = TransitionMachine::new(params, source, t_start);
 
     let energy = node.subscription::<EnergyState>("energy_state", qos::reliable())?;
     let step = node.subscription::<StepDescription>("step_description", qos::latched())?;
@@ -143,7 +150,7 @@ async fn transition() -> Result<(), RosError> {
     let gait_cmd = node.publisher::<GaitCommand>("gait_command", qos::reliable())?;
     let log = node.log().clone();
     log.info(&format!(
-        "thresholds for steps of {lo} m to {hi} m; switching {}{}",
+        "{describe}; switching {}{}",
         if machine.params().enabled { "on" } else { "off (rolling only)" },
         if lockstep { "; lockstep" } else { "" }
     ));

@@ -14,6 +14,7 @@ pub mod kinematics;
 pub mod model;
 pub mod negotiate;
 pub mod params;
+pub mod predict;
 pub mod sim;
 
 #[derive(Debug, Parser)]
@@ -47,6 +48,8 @@ enum Command {
     /// Measure the climbing gaits' walking energy over step heights in the sim and write
     /// the threshold table (params/thresholds.yaml).
     Calibrate(calibrate::Args),
+    /// Predict the walking thresholds T_wb, T_rb of a step from the model alone (no sim).
+    Predict(predict::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -82,6 +85,7 @@ pub fn main() -> ExitCode {
         Command::Dynamics(a) => dynamics::run(a),
         Command::Sim(a) => sim::run(a),
         Command::Calibrate(a) => calibrate::run(a),
+        Command::Predict(a) => predict::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

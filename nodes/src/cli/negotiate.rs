@@ -2,14 +2,15 @@
 //! (sim, energy monitor, gait, transition) as separate processes on a private DDS domain.
 //!
 //! `cricket negotiate --step-height H [--no-transition] [--record DIR] [--json]
-//! [--confirm-time S | --confirm-distance M] [--thresholds FILE] [--plot FILE]` runs one
+//! [--confirm-time S | --confirm-distance M] [--thresholds FILE|predicted] [--plot FILE]` runs one
 //! step negotiation in lockstep to its end or to failure, stops every node, and prints the
 //! summary: the mode timeline with sim times, E_Rw, E_Rr, T_wb, T_rb (thesis 9.2), the
 //! trigger, total energy, duration and success. Heights are metres (`0.196`, `0.196m`) or
 //! multiples of the track height h_t of `params/robot.yaml` (`2ht`, `2h_t`, `ht`).
 //!
 //! Before anything moves it loads `params/thresholds.yaml` (or `--thresholds FILE`) and
-//! looks the height up: a missing or malformed table or a height outside it is an error
+//! looks the height up (`--thresholds predicted`: the transition node predicts them for the
+//! step instead, `locomotion::gait::predict`, and the summary shows what it reported): a missing or malformed table or a height outside it is an error
 //! (exit 2). Exit statuses after the run: 0 the step was negotiated; 1 the negotiation
 //! failed (stalled, a gait failed, time limit); 3 cannot negotiate (no gait can climb the
 //! step: the gait node refused it, the robot stopped safely); 4 a node died (named, the sim
@@ -56,7 +57,7 @@ mod summary;
 mod supervisor;
 
 use observed::{EnergyPoint, Observed, Outcome};
-use summary::{summary_json, summary_text, write_plot};
+use summary::{ShownThresholds, summary_json, summary_text, write_plot};
 use supervisor::Supervisor;
 
 pub const EXIT_FAILED: i32 = 1;
@@ -82,7 +83,8 @@ pub struct Args {
     /// Print exactly one JSON object instead of the text summary.
     #[arg(long)]
     json: bool,
-    /// Threshold table (default: params/thresholds.yaml).
+    /// Threshold table (default: params/thresholds.yaml), or `predicted`: the transition
+    /// node predicts T_wb, T_rb from the model for the step (`cricket predict`).
     #[arg(long)]
     thresholds: Option<PathBuf>,
     /// Where to write the energy plot (default: out/negotiate_<height>_<mode>.png).
@@ -127,7 +129,7 @@ pub struct LaunchArgs {
     /// Roll only.
     #[arg(long)]
     no_transition: bool,
-    /// Threshold table (default: params/thresholds.yaml).
+    /// Threshold table (default: params/thresholds.yaml), or `predicted`, as for `negotiate`.
     #[arg(long)]
     thresholds: Option<PathBuf>,
     /// Start a node that exits (killed, crashed) again, as `ros2 launch` does with
@@ -206,21 +208,47 @@ pub fn private_domain() -> Result<crate::ros::DomainClaim, CliError> {
     crate::ros::claim_private_domain(100, 229).map_err(|e| CliError(e.to_string()))
 }
 
+/// Where the transition node takes its thresholds from.
+enum Source {
+    /// This table, with the thresholds it gives the step (looked up before anything moves).
+    Table { path: PathBuf, thresholds: Thresholds },
+    /// Predicted by the node for the step; the summary shows what it reported.
+    Predicted,
+}
+
 struct Setup {
     height_m: f64,
-    thresholds: Thresholds,
-    table_path: PathBuf,
+    source: Source,
     params: NegotiateParams,
+}
+
+impl Setup {
+    /// The thresholds the summary shows: the table's, or those the node predicted and
+    /// reported on its mode messages.
+    fn shown(&self, seen: &Observed) -> ShownThresholds {
+        match &self.source {
+            Source::Table { thresholds: th, .. } => ShownThresholds { source: "table", t_wb_j: th.t_wb_j(), t_rb_j: th.t_rb_j() },
+            Source::Predicted => {
+                let (t_wb_j, t_rb_j) = seen.reported_thresholds.unwrap_or((None, None));
+                ShownThresholds { source: "predicted", t_wb_j, t_rb_j }
+            }
+        }
+    }
 }
 
 fn setup(step_height: &str, thresholds: &Option<PathBuf>) -> Result<Setup, CliError> {
     let h_t = track_height_m()?;
     let height_m = parse_height(step_height, h_t).map_err(CliError)?;
-    let table_path =
-        thresholds.clone().unwrap_or_else(|| locomotion::params::default_params_dir().join("thresholds.yaml"));
-    let table = ThresholdTable::from_file(&table_path, "/cricket_transition")?;
-    let th = table.lookup(height_m)?;
-    Ok(Setup { height_m, thresholds: th, table_path, params: NegotiateParams::load()? })
+    let source = match thresholds {
+        Some(p) if p.as_os_str() == "predicted" => Source::Predicted,
+        _ => {
+            let path = thresholds.clone().unwrap_or_else(|| locomotion::params::default_params_dir().join("thresholds.yaml"));
+            let table = ThresholdTable::from_file(&path, "/cricket_transition")?;
+            let thresholds = table.lookup(height_m)?;
+            Source::Table { path, thresholds }
+        }
+    };
+    Ok(Setup { height_m, source, params: NegotiateParams::load()? })
 }
 
 /// `--ros-args` of a node. In real time every node follows /clock (`use_sim_time`); in
@@ -326,7 +354,10 @@ fn start_graph(
     }
     sup.spawn("cricket_gait", &dir.join("cricket_gait"), &node_args(&p.gait_args, &gait, lockstep), &env)?;
     let mut tr = ls.clone();
-    tr.extend(["-p".to_string(), format!("thresholds_file:={}", s.table_path.display())]);
+    match &s.source {
+        Source::Table { path, .. } => tr.extend(["-p".to_string(), format!("thresholds_file:={}", path.display())]),
+        Source::Predicted => tr.extend(["-p".to_string(), "thresholds_source:=predicted".to_string()]),
+    }
     if no_transition {
         tr.extend(["-p".to_string(), "transition.enabled:=false".to_string()]);
     }
@@ -560,7 +591,8 @@ pub fn run(a: Args) -> CliResult {
         Some(d) if !d.as_os_str().is_empty() => std::fs::create_dir_all(d).map_err(|e| format!("cannot create {}: {e}", d.display())),
         _ => Ok(()),
     };
-    let plot_written = match made_dir.and_then(|()| write_plot(&plot, s.height_m, &s.thresholds, &seen).map_err(|e| e.to_string())) {
+    let th = s.shown(&seen);
+    let plot_written = match made_dir.and_then(|()| write_plot(&plot, s.height_m, &th, &seen).map_err(|e| e.to_string())) {
         Ok(()) => Some(plot),
         Err(e) => {
             eprintln!("warning: no plot: {e}");
@@ -568,9 +600,9 @@ pub fn run(a: Args) -> CliResult {
         }
     };
     if a.json {
-        println!("{}", summary_json(s.height_m, &s.thresholds, &outcome, &seen, a.record.as_deref(), wall_s));
+        println!("{}", summary_json(s.height_m, &th, &outcome, &seen, a.record.as_deref(), wall_s));
     } else {
-        print!("{}", summary_text(s.height_m, &s.thresholds, &outcome, &seen, a.record.as_deref(), plot_written.as_deref(), wall_s));
+        print!("{}", summary_text(s.height_m, &th, &outcome, &seen, a.record.as_deref(), plot_written.as_deref(), wall_s));
     }
     if outcome == Outcome::Succeeded {
         return Ok(());

@@ -68,6 +68,9 @@ pub struct Observed {
     pub trigger: Option<Trigger>,
     pub e_rw_j: f64,
     pub e_rr_j: f64,
+    /// T_wb, T_rb [J] of the last mode message that knew the step (`None`: that gait does
+    /// not apply); `None` before one came.
+    pub reported_thresholds: Option<(Option<f64>, Option<f64>)>,
     /// Energy since the energy monitor started [J], at the end of the negotiation.
     pub total_energy_j: f64,
     pub sim_time_s: f64,
@@ -83,6 +86,11 @@ impl Observed {
     pub fn heard_mode(&mut self, m: &LocomotionMode) -> Option<Outcome> {
         if self.trigger.is_none() {
             self.trigger = Trigger::optional_from_code(m.trigger).ok().flatten();
+        }
+        if m.step_height_m > 0.0 {
+            // The message's 0 means "does not apply" (LocomotionMode.msg).
+            let some = |t: f64| (t > 0.0).then_some(t);
+            self.reported_thresholds = Some((some(m.t_wb_j), some(m.t_rb_j)));
         }
         let t_s = m.header.stamp.as_secs();
         self.timeline.push(TimelineEntry { t_s, mode: mode_name(m.mode), gait: gait_name(m.gait), reason: m.reason.clone() });
@@ -153,6 +161,36 @@ fn gait_name(code: u8) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_mode_message_gives_its_timeline_entry_trigger_stop_kind_and_thresholds() {
+        use cricket_msgs::std_msgs::Header;
+        let m = |mode: u8, trigger: u8, stop_kind: u8, t_wb_j: f64, t_rb_j: f64, step_height_m: f64| LocomotionMode {
+            header: Header::default(),
+            mode,
+            gait: LocomotionMode::GAIT_NONE,
+            trigger,
+            stop_kind,
+            reason: "r".into(),
+            e_rw_j: 0.0,
+            e_rr_j: 0.0,
+            t_wb_j,
+            t_rb_j,
+            step_height_m,
+        };
+        let mut seen = Observed::default();
+        assert_eq!(seen.heard_mode(&m(LocomotionMode::ROLLING, LocomotionMode::TRIGGER_NONE, 0, 0.0, 0.0, 0.0)), None);
+        assert_eq!(seen.reported_thresholds, None, "no step known yet");
+        let prep = m(LocomotionMode::PREPARING, LocomotionMode::TRIGGER_REAR_BODY, 0, 900.0, 0.0, 0.196);
+        assert_eq!(seen.heard_mode(&prep), None);
+        assert_eq!(seen.trigger, Some(Trigger::RearBody));
+        assert_eq!(seen.reported_thresholds, Some((Some(900.0), None)), "0 J: the rear-body gait does not apply");
+        let stop = m(LocomotionMode::STOPPED, LocomotionMode::TRIGGER_REAR_BODY, LocomotionMode::STOP_CANNOT_NEGOTIATE, 900.0, 0.0, 0.196);
+        assert_eq!(seen.heard_mode(&stop), Some(Outcome::CannotNegotiate("r".into())));
+        let failed = m(LocomotionMode::STOPPED, 0, LocomotionMode::STOP_STALLED, 0.0, 0.0, 0.196);
+        assert_eq!(seen.heard_mode(&failed), Some(Outcome::Failed("r".into())));
+        assert_eq!(seen.timeline.iter().map(|e| e.mode).collect::<Vec<_>>(), ["rolling", "preparing", "stopped", "stopped"]);
+    }
 
     #[test]
     fn outcomes_have_distinct_exit_statuses() {

@@ -2,12 +2,19 @@
 //! Fig. 9-6..9-8).
 use std::path::Path;
 
-use locomotion::thresholds::Thresholds;
-
 use super::observed::{EnergyPoint, Observed, Outcome};
 
+/// The thresholds a run was decided with [J] (`None`: that gait does not apply), and where
+/// they came from (`table` or `predicted`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShownThresholds {
+    pub source: &'static str,
+    pub t_wb_j: Option<f64>,
+    pub t_rb_j: Option<f64>,
+}
+
 /// The `--json` object.
-pub fn summary_json(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, wall_s: f64) -> serde_json::Value {
+pub fn summary_json(height_m: f64, th: &ShownThresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, wall_s: f64) -> serde_json::Value {
     let transitioned = seen.transitioned();
     serde_json::json!({
         "step_height": height_m,
@@ -17,8 +24,9 @@ pub fn summary_json(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
         "total_energy_j": seen.total_energy_j,
         "e_rw_j": seen.e_rw_j,
         "e_rr_j": seen.e_rr_j,
-        "t_wb_j": th.t_wb_j(),
-        "t_rb_j": th.t_rb_j(),
+        "t_wb_j": th.t_wb_j,
+        "t_rb_j": th.t_rb_j,
+        "thresholds": th.source,
         "duration_s": seen.duration_s(),
         "bag": bag.map(|b| b.display().to_string()),
         "outcome": o.describe(),
@@ -30,15 +38,15 @@ pub fn summary_json(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
 }
 
 /// The text summary.
-pub fn summary_text(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, plot: Option<&Path>, wall_s: f64) -> String {
+pub fn summary_text(height_m: f64, th: &ShownThresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, plot: Option<&Path>, wall_s: f64) -> String {
     let mut s = format!("step {height_m:.4} m: {}\n", o.describe());
     s.push_str("mode timeline (sim time):\n");
     for e in &seen.timeline {
         let g = if e.gait == "none" { String::new() } else { format!(" ({})", e.gait) };
         s.push_str(&format!("  {:>9.3} s  {:<9}{g}  {}\n", e.t_s, e.mode, e.reason));
     }
-    let t_rb = th.t_rb_j().map_or("n/a (rear-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
-    let t_wb = th.t_wb_j().map_or("n/a (whole-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
+    let t_rb = th.t_rb_j.map_or("n/a (rear-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
+    let t_wb = th.t_wb_j.map_or("n/a (whole-body gait does not apply)".to_string(), |t| format!("{t:.1} J"));
     s.push_str(&format!("E_Rw {:.1} J   T_wb {t_wb}\n", seen.e_rw_j));
     s.push_str(&format!("E_Rr {:.1} J   T_rb {t_rb}\n", seen.e_rr_j));
     let trig = if seen.transitioned() { seen.trigger.map_or("?", |t| t.name()) } else { "none (stayed rolling)" };
@@ -59,7 +67,7 @@ pub fn summary_text(height_m: f64, th: &Thresholds, o: &Outcome, seen: &Observed
 
 /// Energy over sim time with the two thresholds (what Fig. 9-6..9-8 show), and the mode
 /// switches as markers on the time axis.
-pub fn write_plot(path: &Path, height_m: f64, th: &Thresholds, seen: &Observed) -> Result<(), String> {
+pub fn write_plot(path: &Path, height_m: f64, th: &ShownThresholds, seen: &Observed) -> Result<(), String> {
     use crate::plot::{LinePlot, Mark, Series, line_plot};
     if seen.energy.is_empty() {
         return Err("no energy state was received".into());
@@ -73,10 +81,10 @@ pub fn write_plot(path: &Path, height_m: f64, th: &Thresholds, seen: &Observed) 
     )
     .with(Series::line("E_Rw, whole negotiation", pts(|p| p.e_rw_j)).color(0))
     .with(Series::line("E_Rr, rear body", pts(|p| p.e_rr_j)).color(1));
-    if let Some(t) = th.t_wb_j() {
+    if let Some(t) = th.t_wb_j {
         plot = plot.with(Series::line(format!("T_wb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(0));
     }
-    if let Some(t) = th.t_rb_j() {
+    if let Some(t) = th.t_rb_j {
         plot = plot.with(Series::line(format!("T_rb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(1));
     }
     let switches: Vec<(f64, f64)> = seen.timeline.iter().skip(1).map(|e| (e.t_s, 0.0)).collect();
@@ -95,9 +103,7 @@ mod tests {
 
     #[test]
     fn summary_and_plot_of_a_synthetic_run() {
-        use locomotion::thresholds::GaitEntry;
-        let g = |e| GaitEntry { energy_j: e, duration_s: 30.0, min_margin_m: 0.02 };
-        let th = Thresholds { height_m: 0.196, whole_body: Some(g(900.0)), rear_body: Some(g(400.0)) };
+        let th = ShownThresholds { source: "table", t_wb_j: Some(900.0), t_rb_j: Some(400.0) };
         let mut seen = Observed::default();
         for k in 0..100 {
             let t = k as f64 * 0.1;
@@ -113,6 +119,7 @@ mod tests {
         assert_eq!(v["trigger"], "rear_body");
         assert!((v["duration_s"].as_f64().unwrap() - 8.5).abs() < 1e-12, "FRONT_REACHED to FINISHED");
         assert_eq!(v["t_rb_j"], 400.0);
+        assert_eq!(v["thresholds"], "table");
         for key in ["step_height", "succeeded", "total_energy_j", "e_rw_j", "e_rr_j", "t_wb_j", "bag"] {
             assert!(v.get(key).is_some(), "{key}");
         }
