@@ -19,6 +19,7 @@ use std::path::PathBuf;
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use locomotion::gait::control::{self, Measured};
+use locomotion::gait::predict::{PredictConfig, predict_walk};
 use locomotion::gait::run::{GaitRun, Verdict};
 use locomotion::gait::{GaitParams, GaitRobot, GaitState, Step, plan_whole_body};
 use locomotion::thresholds::{GaitEntry, ThresholdTable};
@@ -61,6 +62,17 @@ pub struct HeightResult {
     pub whole_duration_s: f64,
     pub rear_energy_j: f64,
     pub rear_duration_s: f64,
+    /// Of `whole_energy_j` and `rear_energy_j`: the track motors' part (holding the belts;
+    /// the rest is the leg motors'), for comparing with the prediction's terms.
+    pub whole_tracks_j: f64,
+    pub rear_tracks_j: f64,
+    /// The same walk (first plan and re-planned rest, move for move) predicted from the
+    /// model (`locomotion::gait::predict::predict_walk`): total, rear part, and their
+    /// tracks' parts [J]. How far the model is off, with the plan taken out of the question.
+    pub predicted_whole_j: f64,
+    pub predicted_rear_j: f64,
+    pub predicted_whole_tracks_j: f64,
+    pub predicted_rear_tracks_j: f64,
     /// Smallest stability margin measured from the sim state while walking [m].
     pub min_margin_m: f64,
     /// Smallest margin of the plan [m].
@@ -86,17 +98,25 @@ fn failed(h: f64, why: String, t: f64) -> HeightResult {
         whole_duration_s: 0.0,
         rear_energy_j: 0.0,
         rear_duration_s: 0.0,
+        whole_tracks_j: 0.0,
+        rear_tracks_j: 0.0,
+        predicted_whole_j: 0.0,
+        predicted_rear_j: 0.0,
+        predicted_whole_tracks_j: 0.0,
+        predicted_rear_tracks_j: 0.0,
         min_margin_m: 0.0,
         planned_min_margin_m: 0.0,
         sim_time_s: t,
     }
 }
 
-/// What driving a plan gave: drawn energy at its start and at the start of phase 3 [J],
-/// smallest measured margin [m].
+/// What driving a plan gave: drawn energy at its start and at the start of phase 3 [J]
+/// (all motors, and the tracks' part), smallest measured margin [m].
 pub struct Driven {
     pub e0: f64,
     pub e_rear: Option<f64>,
+    pub tracks0: f64,
+    pub tracks_rear: Option<f64>,
     pub min_margin: f64,
 }
 
@@ -110,8 +130,8 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
     let names = control::joint_names(robot);
     let t0 = w.time_s();
-    let e0 = w.energy().drawn_j;
-    let mut e_rear = None;
+    let (e0, tracks0) = (w.energy().drawn_j, w.energy().drawn_tracks_j);
+    let (mut e_rear, mut tracks_rear) = (None, None);
     while w.time_s() - t0 < run.walk().duration_s() + params.calibration_hold_s {
         let t = w.time_s() - t0;
         if w.steps() % every == 0 {
@@ -136,11 +156,12 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
             w.set_belt_speed_all(0.0)?;
             if e_rear.is_none() && t >= run.walk().rear_start_s() {
                 e_rear = Some(w.energy().drawn_j);
+                tracks_rear = Some(w.energy().drawn_tracks_j);
             }
         }
         w.step();
     }
-    Ok(Ok(Driven { e0, e_rear, min_margin: run.min_margin_m() }))
+    Ok(Ok(Driven { e0, e_rear, tracks0, tracks_rear, min_margin: run.min_margin_m() }))
 }
 
 /// Roll the robot of a fresh world up to the step (front tip rollers `start_gap_m` before
@@ -177,7 +198,7 @@ pub fn approach(h: f64, robot: &GaitRobot, params: &GaitParams) -> Result<Result
 }
 
 /// Run the whole-body gait for one height in a fresh world.
-pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<HeightResult, CliError> {
+pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictConfig, h: f64) -> Result<HeightResult, CliError> {
     let (mut w, start, step) = match approach(h, robot, params)? {
         Ok(v) => v,
         Err(why) => return Ok(failed(h, why, 0.0)),
@@ -193,7 +214,7 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         Err(why) => return Ok(failed(h, why, w.time_s())),
     };
     let (e0, e_rear, min_margin) = (d.e0, d.e_rear, d.min_margin);
-    let e1 = w.energy().drawn_j;
+    let (e1, tracks1) = (w.energy().drawn_j, w.energy().drawn_tracks_j);
     // All four tracks on the step top: each track rests on the top with at least one end
     // roller (its axis over the top, at h + r within 2 cm); a rear track may overhang the
     // edge with its back end (see the gait's phase 3).
@@ -208,6 +229,7 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
             return Ok(failed(h, format!("track {i} did not end on the step top (tip at x {:.3}, z {:.3} m)", p.x, p.z), w.time_s()));
         }
     }
+    let predicted = predict_walk(robot, run.walk(), predict_cfg)?;
     Ok(HeightResult {
         height_m: h,
         ok: true,
@@ -216,6 +238,12 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, h: f64) -> Result<Heig
         whole_duration_s: run.walk().duration_s(),
         rear_energy_j: e1 - e_rear.unwrap_or(e0),
         rear_duration_s: run.walk().duration_s() - run.walk().rear_start_s(),
+        whole_tracks_j: tracks1 - d.tracks0,
+        rear_tracks_j: tracks1 - d.tracks_rear.unwrap_or(d.tracks0),
+        predicted_whole_j: predicted.total_j,
+        predicted_rear_j: predicted.rear_j,
+        predicted_whole_tracks_j: predicted.tracks_j,
+        predicted_rear_tracks_j: predicted.rear_tracks_j,
         min_margin_m: min_margin,
         planned_min_margin_m: run.walk().planned_min_margin_m(),
         sim_time_s: w.time_s(),
@@ -249,7 +277,8 @@ pub fn run(a: Args) -> CliResult {
             .map_err(|e| CliError(e.to_string()))?
             .progress_chars("=> "),
     );
-    let run = |i: usize| run_height(&robot, &params, sorted[i]).map_err(|e| e.0);
+    let predict_cfg = PredictConfig::load_default(&params)?;
+    let run = |i: usize| run_height(&robot, &params, &predict_cfg, sorted[i]).map_err(|e| e.0);
     let results = locomotion::parallel::map_indexed(sorted.len(), a.jobs, &run, &|| bar.inc(1));
     bar.finish_and_clear();
     let results: Vec<HeightResult> = results.into_iter().collect::<Result<_, _>>().map_err(CliError)?;
