@@ -288,6 +288,21 @@ pub fn load_default(file: &str, node_fqn: &str) -> Result<ParamSet, ParamError> 
     ParamSet::from_file(&default_params_dir().join(file), node_fqn)
 }
 
+/// The track height h_t: the parameter of `params/robot.yaml` that holds it.
+pub const TRACK_HEIGHT_PARAM: &str = "robot.track_height_m";
+
+/// The track height h_t [m] (`params/robot.yaml`), the unit of step heights (`2ht`).
+pub fn track_height_m() -> Result<f64, ParamError> {
+    load_default("robot.yaml", "/cricket")?.double(TRACK_HEIGHT_PARAM)
+}
+
+/// The track sprocket's radius [m] for track height `track_height_m`: half of it, the belt's
+/// pitch line (`params/motors.yaml`); the sim's belt drive and the prediction's belt pull
+/// both use it.
+pub fn sprocket_radius_m(track_height_m: f64) -> f64 {
+    0.5 * track_height_m
+}
+
 /// Gravity g [m/s^2]: `sim.gravity_m_s2` of `params/sim.yaml`, the one place it is written;
 /// the sim, the chapter 4/5 models and the gait planner's statics all take it from there.
 pub fn gravity_m_s2() -> Result<f64, ParamError> {

@@ -56,7 +56,7 @@ pub struct PredictConfig {
     pub rotor_inertia_kg_m2: f64,
     /// The track drive (`params/motors.yaml` `motor.track`).
     pub track_motor: MotorParams,
-    /// Sprocket radius R_s [m]: half the track height, as the sim builds it.
+    /// Sprocket radius R_s [m] ([`crate::params::sprocket_radius_m`], as the sim builds it).
     pub sprocket_radius_m: f64,
 }
 
@@ -66,7 +66,6 @@ impl PredictConfig {
         let p = |e: ParamError| GaitError::Param(e);
         let sim = load_default("sim.yaml", "/cricket_sim").map_err(p)?;
         let motors = load_default("motors.yaml", "/cricket").map_err(p)?;
-        let robot = load_default("robot.yaml", "/cricket").map_err(p)?;
         let track_motor: MotorParams = motors.section("motor.track").map_err(p)?;
         track_motor.validate().map_err(|e| GaitError::Geometry(format!("params/motors.yaml: {e}")))?;
         let c = PredictConfig {
@@ -74,7 +73,7 @@ impl PredictConfig {
             hold_s: gait.calibration_hold_s,
             rotor_inertia_kg_m2: sim.double("sim.rotor_inertia_kg_m2").map_err(p)?,
             track_motor,
-            sprocket_radius_m: 0.5 * robot.double("robot.track_height_m").map_err(p)?,
+            sprocket_radius_m: crate::params::sprocket_radius_m(crate::params::track_height_m().map_err(p)?),
         };
         c.validate()?;
         Ok(c)
@@ -209,6 +208,8 @@ fn predict_by(
 /// per leg and joint, and the stance contacts τ_s was solved with (empty when the stance
 /// could not be solved and the legs carry only their links).
 struct Torques {
+    /// The legs' frames at the sample's angles (forward kinematics, done once).
+    frames: [super::leg::LegFrames; 4],
     held: [[f64; 4]; 4],
     inertial: [[f64; 4]; 4],
     contacts: Vec<super::statics::ContactForce>,
@@ -231,7 +232,7 @@ fn torques(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, 
             inertial[i][j] = tau_d[j] + reflected * s.qdd[i][j];
         }
     }
-    Ok(Torques { held, inertial, contacts })
+    Ok(Torques { frames, held, inertial, contacts })
 }
 
 /// Drawn power at one sample; counts the sample (and an unsolved stance) into `out`.
@@ -263,10 +264,9 @@ fn power(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, ws
         }
     }
     // Belt pull along each stance contact's track, held at the sprocket.
-    let frames = robot.frames(&s.q);
     let iso = s.body.isometry();
     for c in &t.contacts {
-        let f = &frames[c.leg];
+        let f = &t.frames[c.leg];
         let along = (iso * f.tip - iso * f.ankle()).try_normalize(1e-12).unwrap_or_else(Vector3::x);
         let op = cfg.track_motor.operating_point(c.force.dot(&along) * cfg.sprocket_radius_m, 0.0);
         p.tracks += op.current * op.current * cfg.track_motor.resistance_ohm;

@@ -179,7 +179,7 @@ impl NegotiateParams {
 
 /// The track height h_t [m] of `params/robot.yaml`.
 pub fn track_height_m() -> Result<f64, CliError> {
-    Ok(load_default("robot.yaml", "/cricket")?.double("robot.track_height_m")?)
+    Ok(locomotion::params::track_height_m()?)
 }
 
 /// A step height in metres from `0.2`, `0.2m`, `2ht`, `2h_t`, `ht` (h_t = `track_height_m`).

@@ -36,7 +36,7 @@ pub struct Args {
 }
 
 /// One height's result.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct Row {
     pub step_height_m: f64,
     /// Why the gait cannot be planned, or empty.
@@ -87,27 +87,7 @@ fn row(h: f64, p: Result<PredictedStep, String>, measured: Option<Thresholds>) -
                 measured_t_rb_j: m_rb,
             }
         }
-        Err(why) => Row {
-            step_height_m: h,
-            refused: why,
-            t_wb_j: None,
-            t_rb_j: None,
-            moves: 0,
-            duration_s: 0.0,
-            rear_duration_s: 0.0,
-            mechanical_j: 0.0,
-            joule_j: 0.0,
-            tracks_j: 0.0,
-            legs_j: [0.0; 4],
-            peak_utilisation: 0.0,
-            saturated_joint_samples: 0,
-            unsolved_samples: 0,
-            samples: 0,
-            plan_ms: 0.0,
-            predict_ms: 0.0,
-            measured_t_wb_j: m_wb,
-            measured_t_rb_j: m_rb,
-        },
+        Err(why) => Row { step_height_m: h, refused: why, measured_t_wb_j: m_wb, measured_t_rb_j: m_rb, ..Row::default() },
     }
 }
 

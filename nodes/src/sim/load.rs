@@ -13,7 +13,7 @@ use super::{SimError, SimParams, WorldSpec};
 /// Fully qualified name of the sim node: its section of the parameter files.
 pub const NODE: &str = "/cricket_sim";
 /// Name of the track height parameter in `params/robot.yaml` [m].
-pub const TRACK_HEIGHT_PARAM: &str = "robot.track_height_m";
+pub use locomotion::params::TRACK_HEIGHT_PARAM;
 
 /// `urdf/cricket.urdf` of this repository (or `$CRICKET_URDF`).
 pub fn default_urdf_path() -> PathBuf {
@@ -49,7 +49,7 @@ pub fn spec_from(urdf_path: &Path, sim: &ParamSet, motors: &ParamSet, robot: &Pa
         urdf_source: urdf_path.display().to_string(),
         sim: sim_params,
         motors: table,
-        sprocket_radius_m: 0.5 * h_t,
+        sprocket_radius_m: locomotion::params::sprocket_radius_m(h_t),
     })
 }
 
