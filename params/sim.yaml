@@ -25,9 +25,12 @@ cricket_sim:
       # Standard gravity [m/s^2]; also the g of the chapter 4/5 models (rolling.yaml,
       # walking.yaml) and of the gait planner's statics (locomotion::params::gravity_m_s2).
       gravity_m_s2: 9.81
-      # Thesis 7.4: track-terrain friction tuned to 0.87 (a track stays still on a slope of
-      # atan(0.87)). Every collider gets it with the Average rule, so every pair has 0.87.
-      friction: 0.87
+      # Coulomb friction of the floor's contacts with the robot [-]. Thesis 7.4: track-terrain
+      # friction tuned to 0.87 (a track stays still on a slope of atan(0.87)). Friction is the
+      # terrain's: the terrain colliders carry it with rapier's Multiply rule and every robot
+      # collider carries 1.0, so a track on the floor has exactly this value (issue 21;
+      # `--floor-friction` / `--friction` of the CLI set it per run).
+      floor_friction: 0.87
       # Rotor inertia of the Maxon RE 40 (148877, 24 V) named in urdf/cricket.urdf:
       # 142 g cm^2 (Maxon datasheet). Reflected through the gearbox as n^2 J: 0.35 kg m^2 on a
       # 156:1 leg joint (the multibody's armature), 0.0096 kg m^2 on a 26:1 track sprocket.
@@ -104,6 +107,9 @@ cricket_sim:
         # Step width across the path [m] (chosen: the width of the floor box it had before,
         # far wider than the robot, whose tracks run at y = +-0.25 m).
         width_m: 6.0
+        # Coulomb friction of the step's contacts (riser, edge, top) with the robot [-]: the
+        # thesis's 0.87 as for the floor (see floor_friction; `--step-friction`).
+        friction: 0.87
       joint_control:
         # Leg joint PD gains (chosen). With the 0.35 kg m^2 reflected rotor inertia:
         # natural frequency sqrt(kp/J) = 53 rad/s, damping ratio kd / (2 sqrt(kp J)) = 1.1;
@@ -124,6 +130,11 @@ cricket_sim:
         speed_m_s: 0.25
         heights_in_track_heights: [1.0, 2.0, 3.0, 4.0]
         timeout_s: 20.0
+        # Rolling holds the home configuration (thesis 7.2); a leg joint further than this
+        # from home [rad] flags a climb as "legs left home", not a clean roll. A leg motor
+        # within its current limit deflects its joint at most 21.2 N m / kp = 21 mrad under
+        # the PD gains above; 0.05 rad (2.9 deg) is more than twice that, a joint that gave way.
+        home_deviation_limit_rad: 0.05
     # What the node publishes for RViz and Foxglove beside the physics (issue 18; read by
     # nodes/src/bin/cricket_sim.rs, not part of the world).
     robot_state:

@@ -27,6 +27,7 @@ pub mod parallel;
 pub mod params;
 pub mod rolling;
 pub mod stability;
+pub mod sweep;
 pub mod thresholds;
 pub mod transition;
 pub mod trajectory;

@@ -11,7 +11,7 @@ use cricket_nodes::sim::scenario::world_with_step;
 
 fn rolling_world(h: f64) -> World {
     let v = default_spec_with(Default::default()).unwrap().sim.study.speed_m_s;
-    let mut w = world_with_step(h).unwrap();
+    let mut w = world_with_step(h, Default::default()).unwrap();
     // Settle and get rolling (and, with a step, against it) before timing.
     for k in 0..1500 {
         if k % 5 == 0 {

@@ -358,3 +358,42 @@ fn idle_limit_rows_left_out_change_nothing() {
     assert!(pruned.0 > 0.0, "the knee reached its stop: {pruned:?}");
     assert!(pruned.0 < 0.02 && pruned.1.abs() < 0.02, "the stop holds it: {pruned:?} rad past");
 }
+
+/// Friction is each surface's own (issue 21): the floor's and the step's coefficients reach
+/// their contacts unmixed. Stalled against a 2 h_t riser with the belts driven, every belt
+/// contact slides, and a sliding Coulomb contact carries exactly mu times its normal force:
+/// the largest tangential-to-normal ratio over the contacts on each surface must be that
+/// surface's coefficient, for two different pairs of coefficients.
+#[test]
+fn each_surface_has_its_own_friction() {
+    for (floor, step) in [(0.5, 0.7), (0.7, 0.5)] {
+        let mut o = ParamSet::new();
+        o.set("sim.step.height_m", ParamValue::Double(0.196));
+        o.set("sim.floor_friction", ParamValue::Double(floor));
+        o.set("sim.step.friction", ParamValue::Double(step));
+        let s = default_spec_with(o).unwrap();
+        let mut w = World::new(&s).unwrap();
+        run(&mut w, 2500, |w, k| {
+            if k % 5 == 0 {
+                w.hold_joints();
+                w.set_belt_speed_all(0.25).unwrap();
+            }
+        });
+        let (mut on_floor, mut on_step) = (0.0f64, 0.0f64);
+        let contacts = w.contact_list();
+        for c in contacts.iter().filter(|c| c.belt) {
+            let n = Vector3::from(c.normal_out);
+            let p = Vector3::from(c.impulse_n_s);
+            let normal = -p.dot(&n);
+            if normal < 1e-4 {
+                continue;
+            }
+            let ratio = (p + n * normal).norm() / normal;
+            let slot = if c.on_step { &mut on_step } else { &mut on_floor };
+            *slot = slot.max(ratio);
+        }
+        println!("floor {floor}, step {step}: largest |F_t| / F_n {on_floor:.4} on the floor, {on_step:.4} on the step ({} contacts)", contacts.len());
+        assert!((on_floor - floor).abs() < 0.01 * floor, "floor: {on_floor} vs {floor}");
+        assert!((on_step - step).abs() < 0.01 * step, "step: {on_step} vs {step}");
+    }
+}

@@ -28,7 +28,7 @@ use serde::Serialize;
 
 use super::{CliError, CliResult};
 use crate::plot::{LinePlot, Mark, Series, SeriesLabelPosition, line_plot};
-use crate::sim::World;
+use crate::sim::{Friction, World};
 use crate::sim::scenario::world_with_step;
 
 #[derive(Debug, Parser)]
@@ -49,6 +49,8 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    #[command(flatten)]
+    pub friction: super::FrictionArgs,
 }
 
 /// What one height gave.
@@ -166,8 +168,8 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
 
 /// Roll the robot of a fresh world up to the step (front tip rollers `start_gap_m` before
 /// the riser), settle, and return the world with the measured start state.
-pub fn approach(h: f64, robot: &GaitRobot, params: &GaitParams) -> Result<Result<(World, GaitState, Step), String>, CliError> {
-    let mut w = world_with_step(h)?;
+pub fn approach(h: f64, friction: Friction, robot: &GaitRobot, params: &GaitParams) -> Result<Result<(World, GaitState, Step), String>, CliError> {
+    let mut w = world_with_step(h, friction)?;
     let dt = w.params().time_step_s;
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
     let (riser_x, height, _) = w.step_geometry();
@@ -198,8 +200,8 @@ pub fn approach(h: f64, robot: &GaitRobot, params: &GaitParams) -> Result<Result
 }
 
 /// Run the whole-body gait for one height in a fresh world.
-pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictConfig, h: f64) -> Result<HeightResult, CliError> {
-    let (mut w, start, step) = match approach(h, robot, params)? {
+pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictConfig, h: f64, friction: Friction) -> Result<HeightResult, CliError> {
+    let (mut w, start, step) = match approach(h, friction, robot, params)? {
         Ok(v) => v,
         Err(why) => return Ok(failed(h, why, 0.0)),
     };
@@ -278,7 +280,8 @@ pub fn run(a: Args) -> CliResult {
             .progress_chars("=> "),
     );
     let predict_cfg = PredictConfig::load_default(&params)?;
-    let run = |i: usize| run_height(&robot, &params, &predict_cfg, sorted[i]).map_err(|e| e.0);
+    let friction = a.friction.friction()?;
+    let run = |i: usize| run_height(&robot, &params, &predict_cfg, sorted[i], friction).map_err(|e| e.0);
     let results = locomotion::parallel::map_indexed(sorted.len(), a.jobs, &run, &|| bar.inc(1));
     bar.finish_and_clear();
     let results: Vec<HeightResult> = results.into_iter().collect::<Result<_, _>>().map_err(CliError)?;
@@ -299,8 +302,9 @@ pub fn run(a: Args) -> CliResult {
         eprintln!("warning: {:.4} m: no gait measured, written as not applying: {}", r.height_m, r.message);
     }
     let method = format!(
-        "cricket calibrate --heights {} (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)",
-        sorted.iter().map(|h| format!("{h}")).collect::<Vec<_>>().join(",")
+        "cricket calibrate --heights {}{} (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)",
+        sorted.iter().map(|h| format!("{h}")).collect::<Vec<_>>().join(","),
+        friction.overrides().iter().map(|(name, mu)| format!(" -p {name}:={mu}")).collect::<String>()
     );
     let whole = results
         .iter()
@@ -344,7 +348,7 @@ mod tests {
     fn front_legs_step_up_in_the_sim_without_tipping() {
         let robot = GaitRobot::load_default().unwrap();
         let params = GaitParams::load_default().unwrap();
-        let (mut w, start, step) = approach(0.098, &robot, &params).unwrap().unwrap();
+        let (mut w, start, step) = approach(0.098, Friction::default(), &robot, &params).unwrap().unwrap();
         let r = robot.roller_radius_m;
         let rear_before = robot.tips_world(&start);
         let mut pl = Planner::new(&robot, &params, step, start);

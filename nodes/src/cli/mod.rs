@@ -9,8 +9,10 @@ use clap::{Parser, Subcommand};
 pub mod analyze;
 pub mod bag;
 pub mod calibrate;
+pub mod decision_map;
 pub mod dynamics;
 pub mod kinematics;
+pub mod maps;
 pub mod model;
 pub mod negotiate;
 pub mod params;
@@ -50,6 +52,9 @@ enum Command {
     Calibrate(calibrate::Args),
     /// Predict the walking thresholds T_wb, T_rb of a step from the model alone (no sim).
     Predict(predict::Args),
+    /// Negotiate every step height x friction with and without the transition and map
+    /// which outcome wins (resumable, shardable; params/maps.yaml).
+    DecisionMap(decision_map::Args),
 }
 
 /// A failure the user can act on: printed as one line, exit status 2.
@@ -63,6 +68,30 @@ impl<E: std::fmt::Display> From<E> for CliError {
 }
 
 pub type CliResult = Result<(), CliError>;
+
+/// The terrain friction options shared by `sim rolling-study`, `negotiate`, `calibrate`,
+/// `launch` and `decision-map` (issue 21); unset options keep `params/sim.yaml`'s values.
+#[derive(Debug, Clone, Copy, Default, clap::Args)]
+pub struct FrictionArgs {
+    /// Friction coefficient of the floor and the step alike [-].
+    #[arg(long, value_name = "MU", conflicts_with_all = ["floor_friction", "step_friction"])]
+    pub friction: Option<f64>,
+    /// Friction coefficient of the floor [-].
+    #[arg(long, value_name = "MU")]
+    pub floor_friction: Option<f64>,
+    /// Friction coefficient of the step (riser, edge and top) [-].
+    #[arg(long, value_name = "MU")]
+    pub step_friction: Option<f64>,
+}
+
+impl FrictionArgs {
+    /// The friction these options set, checked (finite, >= 0).
+    pub fn friction(&self) -> Result<crate::sim::Friction, CliError> {
+        let f = crate::sim::Friction { floor: self.friction.or(self.floor_friction), step: self.friction.or(self.step_friction) };
+        f.validate()?;
+        Ok(f)
+    }
+}
 
 pub fn main() -> ExitCode {
     // A reader that stops early (`cricket sim bench --json | head -1`) ends the command the
@@ -86,6 +115,7 @@ pub fn main() -> ExitCode {
         Command::Sim(a) => sim::run(a),
         Command::Calibrate(a) => calibrate::run(a),
         Command::Predict(a) => predict::run(a),
+        Command::DecisionMap(a) => decision_map::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

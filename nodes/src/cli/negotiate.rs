@@ -54,6 +54,7 @@ use super::{CliError, CliResult};
 use crate::plot::filmstrip::{Film, FilmOptions, filmstrip};
 use crate::ros::codes::WireCode;
 use crate::ros::{NodeSpec, RosNode, qos};
+use crate::sim::Friction;
 
 mod observed;
 mod summary;
@@ -103,6 +104,12 @@ pub struct Args {
     /// Confirmation window: the crossing must hold while the robot rolls this far [m].
     #[arg(long)]
     confirm_distance: Option<f64>,
+    #[command(flatten)]
+    friction: super::FrictionArgs,
+    /// Write neither the energy plot nor the filmstrip (and do not read /tf for it): for
+    /// sweeps such as `cricket decision-map`.
+    #[arg(long, conflicts_with_all = ["plot", "filmstrip"])]
+    no_figures: bool,
 }
 
 /// `-p` arguments of the transition node for a confirmation window from the command line.
@@ -143,6 +150,8 @@ pub struct LaunchArgs {
     /// restarted (a new world would start the run over); its exit still stops the graph.
     #[arg(long)]
     respawn: bool,
+    #[command(flatten)]
+    friction: super::FrictionArgs,
 }
 
 /// `negotiate.*` of `params/transition.yaml` (node `/cricket_negotiate`).
@@ -226,6 +235,10 @@ struct Setup {
     height_m: f64,
     source: Source,
     params: NegotiateParams,
+    /// The terrain friction given on the command line (`-p` overrides of the sim).
+    friction: Friction,
+    /// The floor's and the step's friction the sim runs with [-] (the file's where not given).
+    friction_used: (f64, f64),
 }
 
 impl Setup {
@@ -242,7 +255,10 @@ impl Setup {
     }
 }
 
-fn setup(step_height: &str, thresholds: &Option<PathBuf>) -> Result<Setup, CliError> {
+fn setup(step_height: &str, thresholds: &Option<PathBuf>, friction: &super::FrictionArgs) -> Result<Setup, CliError> {
+    let friction = friction.friction()?;
+    let sim = load_default("sim.yaml", "/cricket_sim")?;
+    let friction_used = (friction.floor.map_or_else(|| sim.double("sim.floor_friction"), Ok)?, friction.step.map_or_else(|| sim.double("sim.step.friction"), Ok)?);
     let h_t = track_height_m()?;
     let height_m = parse_height(step_height, h_t).map_err(CliError)?;
     let source = match thresholds {
@@ -254,7 +270,7 @@ fn setup(step_height: &str, thresholds: &Option<PathBuf>) -> Result<Setup, CliEr
             Source::Table { path, thresholds }
         }
     };
-    Ok(Setup { height_m, source, params: NegotiateParams::load()? })
+    Ok(Setup { height_m, source, params: NegotiateParams::load()?, friction, friction_used })
 }
 
 /// `--ros-args` of a node. In real time every node follows /clock (`use_sim_time`); in
@@ -316,6 +332,7 @@ fn start_sim(sup: &mut Supervisor, s: &Setup, domain: u16, sim_extra: &[String],
     let env = [("ROS_DOMAIN_ID", domain.to_string())];
     let height = format!("sim.step.height_m:={}", s.height_m);
     let mut more = vec!["-p".into(), height];
+    more.extend(s.friction.ros_args());
     if is_lockstep(sim_extra) {
         more.extend(["-p".into(), lockstep_peers(recorded)]);
     }
@@ -597,7 +614,7 @@ fn set_localhost_only() {
 }
 
 pub fn run(a: Args) -> CliResult {
-    let s = setup(&a.step_height, &a.thresholds)?;
+    let s = setup(&a.step_height, &a.thresholds, &a.friction)?;
     let confirm = confirmation_args(a.confirm_time, a.confirm_distance)?;
     if let Some(dir) = &a.record
         && dir.exists()
@@ -627,7 +644,7 @@ pub fn run(a: Args) -> CliResult {
     }
     let film_options = FilmOptions::load_default().map_err(CliError)?;
     let mut film = Film::new(RobotModel::from_urdf_file(&locomotion::model::default_urdf_path())?, film_options.pose_frequency_hz).map_err(CliError)?;
-    let result = rt.block_on(watch(&mut sup, &s.params, true, false, Some(&mut film), |sup| {
+    let result = rt.block_on(watch(&mut sup, &s.params, true, false, (!a.no_figures).then_some(&mut film), |sup| {
         if lockstep { Ok(()) } else { start_sim(sup, &s, domain, &s.params.sim_args, &recorded) }
     }));
     // Stop the nodes first (the recorder last, so it gets everything), then report.
@@ -644,30 +661,44 @@ pub fn run(a: Args) -> CliResult {
         eprintln!("node logs: {}", sup.log_dir().display());
     }
     let mode = if a.no_transition { "rolling_only" } else { "transition" };
+    // A friction given on the command line names the figures, so they do not replace the
+    // default terrain's.
+    let mode = match (s.friction.floor, s.friction.step) {
+        (None, None) => mode.to_string(),
+        (f, st) if f == st => format!("{mode}_mu{}", f.unwrap_or_default()),
+        _ => format!("{mode}_floor{}_step{}", s.friction_used.0, s.friction_used.1),
+    };
     let plot = a.plot.clone().unwrap_or_else(|| PathBuf::from(format!("out/negotiate_{:.3}m_{mode}.png", s.height_m)));
     let made_dir = match plot.parent() {
         Some(d) if !d.as_os_str().is_empty() => std::fs::create_dir_all(d).map_err(|e| format!("cannot create {}: {e}", d.display())),
         _ => Ok(()),
     };
     let th = s.shown(&seen);
-    let plot_written = match made_dir.and_then(|()| write_plot(&plot, s.height_m, &th, &seen).map_err(|e| e.to_string())) {
-        Ok(()) => Some(plot),
-        Err(e) => {
-            eprintln!("warning: no plot: {e}");
-            None
-        }
+    let plot_written = match a.no_figures {
+        true => None,
+        false => match made_dir.and_then(|()| write_plot(&plot, s.height_m, &th, &seen).map_err(|e| e.to_string())) {
+            Ok(()) => Some(plot),
+            Err(e) => {
+                eprintln!("warning: no plot: {e}");
+                None
+            }
+        },
     };
     let strip = a.filmstrip.clone().unwrap_or_else(|| PathBuf::from(format!("out/negotiate_{:.3}m_{mode}_filmstrip.png", s.height_m)));
-    let strip_written = match filmstrip(&strip, &film, &film_options) {
-        Ok(_) => Some(strip),
-        Err(e) => {
-            eprintln!("warning: no filmstrip: {e}");
-            None
-        }
+    let strip_written = match a.no_figures {
+        true => None,
+        false => match filmstrip(&strip, &film, &film_options) {
+            Ok(_) => Some(strip),
+            Err(e) => {
+                eprintln!("warning: no filmstrip: {e}");
+                None
+            }
+        },
     };
     if a.json {
         let mut j = summary_json(s.height_m, &th, &outcome, &seen, a.record.as_deref(), wall_s);
         j["filmstrip"] = strip_written.as_ref().map_or(serde_json::Value::Null, |p| p.display().to_string().into());
+        (j["floor_friction"], j["step_friction"]) = (s.friction_used.0.into(), s.friction_used.1.into());
         j["filmstrip_panels"] = film.panels().iter().map(|(m, p)| serde_json::json!({"t_s": m.t_s, "pose_t_s": p.t_s, "label": m.label})).collect();
         println!("{j}");
     } else {
@@ -690,7 +721,7 @@ pub fn launch(a: LaunchArgs) -> CliResult {
             .and_then(|p| p.double("sim.step.height_m").ok())
             .map_or("0".into(), |h| h.to_string())
     });
-    let s = setup(&h, &a.thresholds)?;
+    let s = setup(&h, &a.thresholds, &a.friction)?;
     let domain = crate::ros::domain_id_from_env()?;
     set_domain(domain);
     let log_dir = std::env::temp_dir().join(format!("cricket-launch-{}", std::process::id()));

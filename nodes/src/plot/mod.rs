@@ -461,6 +461,98 @@ fn draw_heat(root: &DrawingArea<BitMapBackend, Shift>, map: &HeatMap, vr: (f64, 
     Ok(())
 }
 
+/// A map of classes over a 2-D grid (which outcome won in each cell), with a legend.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CategoryMap {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    /// Cell centres along x and y (any spacing; each cell reaches halfway to its neighbours).
+    pub xs: Vec<f64>,
+    pub ys: Vec<f64>,
+    /// `classes[j][i]`: class index of the cell (xs[i], ys[j]); `None` is drawn light grey.
+    pub classes: Vec<Vec<Option<usize>>>,
+    /// Name of each class, coloured by the palette in this order.
+    pub labels: Vec<String>,
+    /// Lines or points drawn over the cells (measured edges), black.
+    pub overlay: Vec<Series>,
+    pub size: (u32, u32),
+}
+
+/// Colour of class `k`: the palette with its two blues apart (the sky blue moved last).
+fn category_color(k: usize) -> RGBColor {
+    const ORDER: [usize; 8] = [0, 1, 2, 3, 4, 7, 6, 5];
+    palette(ORDER[k % ORDER.len()] + 8 * (k / ORDER.len()))
+}
+
+/// Draw a [`CategoryMap`] to a PNG file.
+pub fn category_map(path: impl AsRef<Path>, map: &CategoryMap) -> Result<(), PlotError> {
+    let path = path.as_ref();
+    prepare(path)?;
+    if map.xs.is_empty() || map.ys.is_empty() || map.classes.len() != map.ys.len() || map.classes.iter().any(|r| r.len() != map.xs.len()) {
+        return Err(err(path, "category map classes must be ys.len() rows of xs.len() cells"));
+    }
+    if map.classes.iter().flatten().flatten().any(|c| *c >= map.labels.len()) {
+        return Err(err(path, "a cell's class has no label"));
+    }
+    let root = BitMapBackend::new(path, map.size).into_drawing_area();
+    draw_categories(&root, map).map_err(|e| err(path, e))?;
+    root.present().map_err(|e| err(path, e))
+}
+
+fn draw_categories(root: &DrawingArea<BitMapBackend, Shift>, map: &CategoryMap) -> DrawResult<()> {
+    root.fill(&WHITE)?;
+    let (w, _) = root.dim_in_pixel();
+    // The legend gets its own pane on the right, so it hides no cell.
+    let (main, side) = root.split_horizontally(w.saturating_sub(340));
+    let (ex, ey) = (edges(&map.xs), edges(&map.ys));
+    let mut chart = ChartBuilder::on(&main)
+        .caption(&map.title, (FONT, 22).into_font().style(FontStyle::Bold))
+        .margin(18)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(ex[0]..ex[ex.len() - 1], ey[0]..ey[ey.len() - 1])?;
+    chart.configure_mesh().disable_mesh().x_desc(&map.x_label).y_desc(&map.y_label).label_style((FONT, 15)).axis_desc_style((FONT, 18)).draw()?;
+    chart.draw_series(map.classes.iter().enumerate().flat_map(|(j, row)| {
+        let (ex, ey) = (&ex, &ey);
+        row.iter().enumerate().map(move |(i, c)| {
+            let color = c.map_or(RGBColor(215, 215, 215), category_color);
+            Rectangle::new([(ex[i], ey[j]), (ex[i + 1], ey[j + 1])], color.filled())
+        })
+    }))?;
+    let style = BLACK.stroke_width(2);
+    for s in &map.overlay {
+        let pts: Vec<_> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        match s.mark {
+            Mark::Points => chart.draw_series(pts.into_iter().map(move |p| Circle::new(p, 5, style)))?,
+            Mark::Dashed => chart.draw_series(DashedLineSeries::new(pts, 8, 5, style))?,
+            _ => chart.draw_series(LineSeries::new(pts, style))?,
+        };
+    }
+    // Legend: the classes that occur, then the overlays, each with its sample.
+    let text = (FONT, 15).into_font();
+    let mut y = 70;
+    for (k, label) in map.labels.iter().enumerate() {
+        if !map.classes.iter().flatten().any(|c| *c == Some(k)) {
+            continue;
+        }
+        side.draw(&Rectangle::new([(8, y - 8), (26, y + 8)], category_color(k).filled()))?;
+        side.draw(&Text::new(label.clone(), (34, y - 8), text.clone()))?;
+        y += 26;
+    }
+    for s in map.overlay.iter().filter(|s| !s.label.is_empty()) {
+        y += 6;
+        match s.mark {
+            Mark::Points => side.draw(&Circle::new((17, y), 5, style))?,
+            Mark::Dashed => side.draw(&PathElement::new(vec![(6, y), (13, y), (17, y), (17, y)], style)).and(side.draw(&PathElement::new(vec![(21, y), (28, y)], style)))?,
+            _ => side.draw(&PathElement::new(vec![(6, y), (28, y)], style))?,
+        }
+        side.draw(&Text::new(s.label.clone(), (34, y - 8), text.clone()))?;
+        y += 26;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -22,6 +22,8 @@ pub struct StepParams {
     pub depth_m: f64,
     /// Extent of the step across the robot's path (y) [m].
     pub width_m: f64,
+    /// Coulomb friction of the step's contacts with the robot [-].
+    pub friction: f64,
 }
 
 /// Leg joint position controllers (PD with velocity and acceleration feed-forward).
@@ -52,6 +54,8 @@ pub struct StudyParams {
     pub heights_in_track_heights: Vec<f64>,
     /// Sim time after which a run counts as failed [s].
     pub timeout_s: f64,
+    /// A leg joint further than this from home flags the run's legs as off home [rad].
+    pub home_deviation_limit_rad: f64,
 }
 
 /// Everything under `sim.` in `params/sim.yaml`.
@@ -66,8 +70,8 @@ pub struct SimParams {
     pub solver_stabilization_iterations: usize,
     /// Gravity magnitude, along −z [m/s²].
     pub gravity_m_s2: f64,
-    /// Coulomb friction coefficient of every contact [-].
-    pub friction: f64,
+    /// Coulomb friction of the floor's contacts with the robot [-].
+    pub floor_friction: f64,
     /// Rotor inertia of every motor on its own shaft [kg·m²]; reflected to the joint as n² J.
     pub rotor_inertia_kg_m2: f64,
     /// Gap between the robot's lowest point and the ground at spawn [m].
@@ -124,6 +128,7 @@ impl SimParams {
         positive("events.on_top_margin_m", self.events.on_top_margin_m)?;
         positive("study.speed_m_s", self.study.speed_m_s)?;
         positive("study.timeout_s", self.study.timeout_s)?;
+        positive("study.home_deviation_limit_rad", self.study.home_deviation_limit_rad)?;
         for h in &self.study.heights_in_track_heights {
             if !h.is_finite() || *h < 0.0 {
                 return Err(SimError::Param(format!("`sim.study.heights_in_track_heights` has {h}: need finite >= 0")));
@@ -132,8 +137,10 @@ impl SimParams {
         if self.solver_substeps == 0 {
             return Err(SimError::Param("`sim.solver_substeps` = 0: must be at least 1".into()));
         }
-        if !self.friction.is_finite() || self.friction < 0.0 {
-            return Err(SimError::Param(format!("`sim.friction` = {}: must be finite and >= 0", self.friction)));
+        for (name, mu) in [("floor_friction", self.floor_friction), ("step.friction", self.step.friction)] {
+            if !mu.is_finite() || mu < 0.0 {
+                return Err(SimError::Param(format!("`sim.{name}` = {mu}: a friction coefficient must be finite and >= 0")));
+            }
         }
         if !self.covered_roller_tolerance_m.is_finite() || self.covered_roller_tolerance_m < 0.0 {
             return Err(SimError::Param(format!(
@@ -160,5 +167,56 @@ impl SimParams {
             }
         }
         Ok(())
+    }
+}
+
+/// The terrain friction of one run, over `params/sim.yaml`'s (issue 21: friction is a
+/// property of the terrain a user varies). `None` keeps the file's value.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Friction {
+    /// `sim.floor_friction` [-].
+    pub floor: Option<f64>,
+    /// `sim.step.friction` [-].
+    pub step: Option<f64>,
+}
+
+impl Friction {
+    /// The same coefficient for floor and step.
+    pub fn both(mu: f64) -> Self {
+        Friction { floor: Some(mu), step: Some(mu) }
+    }
+
+    /// `(parameter name, value)` of each coefficient set.
+    pub fn overrides(&self) -> Vec<(&'static str, f64)> {
+        let mut v = vec![];
+        if let Some(mu) = self.floor {
+            v.push(("sim.floor_friction", mu));
+        }
+        if let Some(mu) = self.step {
+            v.push(("sim.step.friction", mu));
+        }
+        v
+    }
+
+    /// Every coefficient set is finite and >= 0; one line naming the bad one otherwise.
+    pub fn validate(&self) -> Result<(), SimError> {
+        for (name, mu) in self.overrides() {
+            if !mu.is_finite() || mu < 0.0 {
+                return Err(SimError::Param(format!("`{name}` = {mu}: a friction coefficient must be finite and >= 0")));
+            }
+        }
+        Ok(())
+    }
+
+    /// Merge into a parameter set (e.g. the overrides of [`super::load::default_spec_with`]).
+    pub fn apply(&self, set: &mut locomotion::params::ParamSet) {
+        for (name, mu) in self.overrides() {
+            set.set(name, locomotion::params::ParamValue::Double(mu));
+        }
+    }
+
+    /// `-p name:=value` arguments for the sim node.
+    pub fn ros_args(&self) -> Vec<String> {
+        self.overrides().into_iter().flat_map(|(name, mu)| ["-p".to_string(), format!("{name}:={mu:?}")]).collect()
     }
 }

@@ -1,7 +1,8 @@
 //! The ROS-free simulated world of Cricket (issue 5), in rapier3d.
 //!
 //! - [`world`]: the robot from `urdf/cricket.urdf` as multibodies (one per leg) on a floor with an
-//!   optional step, 2 ms steps, friction 0.87 (thesis 7.4), home pose of thesis 7.2.
+//!   optional step, 2 ms steps, the floor's and the step's own friction (0.87 by default, thesis 7.4),
+//!   home pose of thesis 7.2.
 //! - [`control`]: PD + feed-forward joint drivers and track speed loops, ending in the
 //!   library's DC motor (`MotorParams::operating_point`, eq. 4.3-4.7).
 //! - [`belt`]: the track model.
@@ -40,7 +41,7 @@ pub mod urdf_check;
 pub mod watchdog;
 pub mod world;
 
-pub use config::SimParams;
+pub use config::{Friction, SimParams};
 pub use control::JointTarget;
 pub use world::{BodyState, ContactReading, JointReading, MotorReading, SimNotice, World, WorldSpec};
 

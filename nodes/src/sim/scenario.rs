@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use locomotion::negotiation::NegotiationEvent;
 use super::load::default_spec_with;
-use super::{SimError, SimNotice, World};
+use super::{Friction, SimError, SimNotice, World};
 
 /// Parameters of a rolling run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,6 +19,21 @@ pub struct RollingRun {
     pub speed_m_s: f64,
     /// Give up after this much sim time [s].
     pub timeout_s: f64,
+    /// Terrain friction over `params/sim.yaml`'s.
+    pub friction: Friction,
+    /// A leg joint further than this from its home value [rad] means the legs left the
+    /// rolling configuration (`sim.study.home_deviation_limit_rad`).
+    pub home_deviation_limit_rad: f64,
+}
+
+/// Which pair of tracks a failed climb stalled with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Pair {
+    /// The front tracks never both got onto the step top.
+    Front,
+    /// The front tracks got up, the rear ones did not.
+    Rear,
 }
 
 /// Outcome of a rolling run.
@@ -26,10 +41,16 @@ pub struct RollingRun {
 pub struct RollingResult {
     pub step_height_m: f64,
     pub speed_m_s: f64,
+    /// Friction of the floor's and the step's contacts [-] (the same in a map: `friction`).
+    pub floor_friction: f64,
+    pub step_friction: f64,
     /// The whole robot got on top of the step.
     pub climbed: bool,
-    /// Sim times of the events [s].
+    /// The pair a failed climb stalled with; `None` when it climbed.
+    pub stalled_pair: Option<Pair>,
+    /// Sim times of the events [s]; `front_up_s`: both front tracks on the step top.
     pub front_touch_s: Option<f64>,
+    pub front_up_s: Option<f64>,
     pub rear_touch_s: Option<f64>,
     pub on_top_s: Option<f64>,
     /// Negotiation time: from the front tracks touching the step to on top, or to the end
@@ -43,6 +64,13 @@ pub struct RollingResult {
     pub energy_total_j: f64,
     pub energy_legs_j: f64,
     pub energy_tracks_j: f64,
+    /// Largest distance of any leg joint from its home value over the run [rad], and which.
+    pub max_leg_deviation_rad: f64,
+    pub max_leg_deviation_joint: String,
+    /// The legs left the rolling configuration: `max_leg_deviation_rad` above the limit.
+    pub legs_left_home: bool,
+    /// Sim time during which at least one leg motor was at its current limit [s].
+    pub leg_current_limit_s: f64,
     /// Where the robot's front-most point and its centre of mass ended [m].
     pub final_front_x_m: f64,
     pub final_com_z_m: f64,
@@ -50,19 +78,36 @@ pub struct RollingResult {
     pub sim_time_s: f64,
 }
 
-/// A world with the repository's parameters and the given step height.
-pub fn world_with_step(step_height_m: f64) -> Result<World, SimError> {
+impl RollingResult {
+    /// The friction of a run whose floor and step have the same [-] (a map cell), else `None`.
+    pub fn friction(&self) -> Option<f64> {
+        (self.floor_friction == self.step_friction).then_some(self.floor_friction)
+    }
+}
+
+/// A world with the repository's parameters, the given step height and terrain friction.
+pub fn world_with_step(step_height_m: f64, friction: Friction) -> Result<World, SimError> {
+    friction.validate()?;
     let mut o = ParamSet::new();
     o.set("sim.step.height_m", ParamValue::Double(step_height_m));
+    friction.apply(&mut o);
     World::new(&default_spec_with(o)?)
 }
 
 /// Roll in the home configuration at constant commanded speed towards the step, joints
 /// held, until the robot is on top (plus 0.5 s) or the timeout.
 pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
-    let mut w = world_with_step(run.step_height_m)?;
+    let mut w = world_with_step(run.step_height_m, run.friction)?;
     let dt = w.params().time_step_s;
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
+    // Leg joints come first in the joint and motor states; home is the centre of the range
+    // (thesis 7.2).
+    let legs = w.leg_joint_names();
+    let home: Vec<f64> = legs.iter().map(|n| w.joint_limits(n).map_or(0.0, |(lo, hi)| 0.5 * (lo + hi))).collect();
+    let limits: Vec<f64> = w.motor_params().iter().take(legs.len()).map(|m| m.current_limit_a).collect();
+    let mut deviation = (0.0f64, String::new());
+    let mut at_limit_s = 0.0;
+    let mut front_up = None;
     let mut at_front = None;
     let mut at_rear = None;
     let mut end_at = None;
@@ -73,6 +118,20 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
             w.set_belt_speed_all(run.speed_m_s)?;
         }
         w.step();
+        let js = w.joint_states();
+        for (k, j) in js.iter().take(legs.len()).enumerate() {
+            let d = (j.position - home[k]).abs();
+            if d > deviation.0 {
+                deviation = (d, j.name.clone());
+            }
+        }
+        // A motor at its limit gives exactly the limit (locomotion::motor clamps to it).
+        if w.motor_states().iter().zip(&limits).any(|(m, lim)| m.current.abs() >= lim - 1e-9) {
+            at_limit_s += dt;
+        }
+        if front_up.is_none() && w.last_contacts().leg_above_step_top[..2].iter().all(|x| *x) && w.negotiation().front_touch_s.is_some() {
+            front_up = Some(w.time_s());
+        }
         for n in w.drain_notices() {
             if let SimNotice::Negotiation { event, .. } = n {
                 let e = w.energy().drawn_j;
@@ -97,11 +156,21 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
     let t_end = d.on_top_s.unwrap_or(w.time_s());
     let (_, max) = w.robot_extent();
     let (com, _) = w.robot_com();
+    let climbed = d.on_top_s.is_some();
+    let p = w.params();
     Ok(RollingResult {
         step_height_m: run.step_height_m,
         speed_m_s: run.speed_m_s,
-        climbed: d.on_top_s.is_some(),
+        floor_friction: p.floor_friction,
+        step_friction: p.step.friction,
+        climbed,
+        stalled_pair: match (climbed, front_up) {
+            (true, _) => None,
+            (false, Some(_)) => Some(Pair::Rear),
+            (false, None) => Some(Pair::Front),
+        },
         front_touch_s: d.front_touch_s,
+        front_up_s: front_up,
         rear_touch_s: d.rear_touch_s,
         on_top_s: d.on_top_s,
         negotiation_time_s: d.front_touch_s.map(|t| t_end - t),
@@ -110,6 +179,10 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
         energy_total_j: w.energy().drawn_j,
         energy_legs_j: w.energy().drawn_legs_j,
         energy_tracks_j: w.energy().drawn_tracks_j,
+        max_leg_deviation_rad: deviation.0,
+        max_leg_deviation_joint: deviation.1,
+        legs_left_home: deviation.0 > run.home_deviation_limit_rad,
+        leg_current_limit_s: at_limit_s,
         final_front_x_m: max[0],
         final_com_z_m: com[2],
         sim_time_s: w.time_s(),
@@ -151,7 +224,7 @@ pub fn bench(
     steps: u64,
     mut per_period: impl FnMut(&World) -> Result<(), SimError>,
 ) -> Result<BenchResult, SimError> {
-    let mut w = world_with_step(step_height_m)?;
+    let mut w = world_with_step(step_height_m, Friction::default())?;
     let dt = w.params().time_step_s;
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
     let t0 = Instant::now();

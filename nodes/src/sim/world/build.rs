@@ -88,11 +88,13 @@ impl World {
             .collect();
         let subtree_links = subtrees(&robot);
 
-        let mu = p.friction as Real;
+        // Friction belongs to the terrain: its colliders carry the coefficient with the
+        // Multiply rule, which outranks the robot's Average, and the robot's carry 1.0, so a
+        // robot-terrain pair has exactly the terrain's value (params/sim.yaml).
         let options = UrdfLoaderOptions {
             collider_blueprint: ColliderBuilder::default()
                 .density(0.0)
-                .friction(mu)
+                .friction(1.0)
                 .friction_combine_rule(CoefficientCombineRule::Average)
                 .restitution(0.0),
             rigid_body_blueprint: RigidBodyBuilder::dynamic().can_sleep(false),
@@ -279,8 +281,8 @@ impl World {
         // Floor: the plane z = 0, unbounded (a half-space: its contacts with the track
         // shapes are closed forms, where a floor box needs the general convex-convex test).
         let floor = ColliderBuilder::new(SharedShape::halfspace(Vector::Z))
-            .friction(mu)
-            .friction_combine_rule(CoefficientCombineRule::Average)
+            .friction(p.floor_friction as Real)
+            .friction_combine_rule(CoefficientCombineRule::Multiply)
             .restitution(0.0)
             .build();
         owners.insert(colliders.insert(floor), Owner::Floor);
@@ -290,8 +292,8 @@ impl World {
             let s = p.step;
             let step = ColliderBuilder::cuboid(0.5 * s.depth_m as Real, 0.5 * s.width_m as Real, 0.5 * s.height_m as Real)
                 .translation(Vector::new((step_x + 0.5 * s.depth_m) as Real, 0.0, 0.5 * s.height_m as Real))
-                .friction(mu)
-                .friction_combine_rule(CoefficientCombineRule::Average)
+                .friction(s.friction as Real)
+                .friction_combine_rule(CoefficientCombineRule::Multiply)
                 .restitution(0.0)
                 .build();
             owners.insert(colliders.insert(step), Owner::Step);

@@ -8,7 +8,11 @@
 use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::tf2_msgs::TFMessage;
 
+use std::path::PathBuf;
+
 use super::CliResult;
+
+mod rolling_map;
 use crate::ros::robot_state::{RobotState, Throttle, isometry};
 use crate::sim::{self, SimError};
 
@@ -29,21 +33,47 @@ enum Cmd {
         #[arg(long, default_value_t = 10_000)]
         steps: u64,
     },
-    /// Rolling capability for steps of h_t .. 4 h_t (heights from params/sim.yaml).
+    /// Rolling capability for steps of h_t .. 4 h_t (heights from params/sim.yaml); with
+    /// --map, over step height x friction (params/maps.yaml) to a CSV and a PNG.
     RollingStudy {
-        /// One JSON object per step height.
+        /// One JSON object per run.
         #[arg(long)]
         json: bool,
-        /// Step heights in track heights h_t, comma separated (default: sim.study).
+        /// Step heights in track heights h_t, comma separated (default: sim.study, or
+        /// maps.rolling with --map).
         #[arg(long, value_delimiter = ',')]
         heights: Vec<f64>,
+        #[command(flatten)]
+        friction: super::FrictionArgs,
+        /// The map over height x friction (frictions of maps.frictions, each edge bisected
+        /// to maps.rolling.edge_resolution; floor and step alike).
+        #[arg(long, conflicts_with_all = ["friction", "floor_friction", "step_friction"])]
+        map: bool,
+        /// With --map: the CSV of every run.
+        #[arg(long, default_value = "out/rolling_map.csv", requires = "map")]
+        csv: PathBuf,
+        /// With --map: the map as a PNG.
+        #[arg(long, default_value = "out/rolling_map.png", requires = "map")]
+        plot: PathBuf,
+        /// With --map: parallel worlds.
+        #[arg(long, default_value_t = 2)]
+        jobs: usize,
+        /// With --map: no progress bar.
+        #[arg(long)]
+        quiet: bool,
     },
 }
 
 pub fn run(args: Args) -> CliResult {
     match args.command {
         Cmd::Bench { json, steps } => bench(json, steps),
-        Cmd::RollingStudy { json, heights } => study(json, heights),
+        Cmd::RollingStudy { json, heights, friction, map, csv, plot, jobs, quiet } => {
+            if map {
+                rolling_map::run(&rolling_map::MapArgs { json, heights, csv, plot, jobs, quiet })
+            } else {
+                study(json, heights, friction.friction()?)
+            }
+        }
     }
 }
 
@@ -120,8 +150,10 @@ fn bench(json: bool, steps: u64) -> CliResult {
     Ok(())
 }
 
-fn study(json: bool, heights: Vec<f64>) -> CliResult {
-    let spec = sim::load::default_spec_with(Default::default())?;
+fn study(json: bool, heights: Vec<f64>, friction: sim::Friction) -> CliResult {
+    let mut o = locomotion::params::ParamSet::new();
+    friction.apply(&mut o);
+    let spec = sim::load::default_spec_with(o)?;
     let h_t = sim::load::track_height_m()?;
     let s = &spec.sim.study;
     if heights.iter().any(|h| !h.is_finite() || *h < 0.0) {
@@ -129,31 +161,41 @@ fn study(json: bool, heights: Vec<f64>) -> CliResult {
     }
     let heights = if heights.is_empty() { s.heights_in_track_heights.clone() } else { heights };
     if !json {
-        println!("rolling in the home configuration at {} m/s, h_t = {} m, timeout {} s", s.speed_m_s, h_t, s.timeout_s);
-        println!("| step | height [m] | climbed | negotiation time [s] | E_Rw [J] | E_Rr [J] | total drawn [J] (legs / tracks) |");
-        println!("|---|---|---|---|---|---|---|");
+        println!(
+            "rolling in the home configuration at {} m/s, h_t = {} m, friction floor {} / step {}, timeout {} s",
+            s.speed_m_s, h_t, spec.sim.floor_friction, spec.sim.step.friction, s.timeout_s
+        );
+        println!("| step | height [m] | climbed | stalled pair | negotiation time [s] | E_Rw [J] | E_Rr [J] | total drawn [J] (legs / tracks) | largest leg joint off home | leg motor at its limit [s] |");
+        println!("|---|---|---|---|---|---|---|---|---|---|");
     }
     for k in &heights {
         let r = sim::scenario::rolling_run(&sim::scenario::RollingRun {
             step_height_m: k * h_t,
             speed_m_s: s.speed_m_s,
             timeout_s: s.timeout_s,
+            friction,
+            home_deviation_limit_rad: s.home_deviation_limit_rad,
         })?;
         if json {
-            println!("{}", serde_json::to_string(&r)?);
+            println!("{}", rolling_map::row_json(&r));
         } else {
             let f = |x: Option<f64>| x.map(|v| format!("{v:.2}")).unwrap_or_else(|| "-".into());
             println!(
-                "| {k} h_t | {:.3} | {} | {}{} | {} | {} | {:.1} ({:.1} / {:.1}) |",
+                "| {k} h_t | {:.3} | {} | {} | {}{} | {} | {} | {:.1} ({:.1} / {:.1}) | {:.3} rad ({}){} | {:.2} |",
                 r.step_height_m,
                 if r.climbed { "yes" } else { "no" },
+                r.stalled_pair.map_or("-", |p| if p == sim::scenario::Pair::Front { "front" } else { "rear" }),
                 f(r.negotiation_time_s),
                 if r.climbed { "" } else { " (not on top)" },
                 f(r.energy_whole_j),
                 f(r.energy_rear_j),
                 r.energy_total_j,
                 r.energy_legs_j,
-                r.energy_tracks_j
+                r.energy_tracks_j,
+                r.max_leg_deviation_rad,
+                r.max_leg_deviation_joint,
+                if r.legs_left_home { ", left home" } else { "" },
+                r.leg_current_limit_s,
             );
         }
     }
