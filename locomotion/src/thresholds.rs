@@ -469,6 +469,24 @@ impl ThresholdTable {
     }
 }
 
+/// Directory of the tables calibrated at frictions other than `params/sim.yaml`'s, under
+/// the parameter directory (issue 21: the walking energy depends on the terrain's friction).
+pub const BY_FRICTION_DIR: &str = "thresholds_by_friction";
+
+/// The table for terrain of friction `mu` [-] (floor and step alike; `None` when they differ
+/// or are `params/sim.yaml`'s): `<dir>/thresholds_by_friction/mu<mu, two decimals>.yaml`,
+/// written by `cricket calibrate --friction MU`, where there is one; else
+/// `<dir>/thresholds.yaml`, calibrated at `params/sim.yaml`'s friction.
+pub fn table_for_friction(params_dir: &Path, mu: Option<f64>) -> PathBuf {
+    if let Some(mu) = mu {
+        let own = params_dir.join(BY_FRICTION_DIR).join(format!("mu{mu:.2}.yaml"));
+        if own.exists() {
+            return own;
+        }
+    }
+    params_dir.join("thresholds.yaml")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -619,5 +637,18 @@ mod tests {
         let text = t.to_yaml("made by a test\nsecond line");
         let back = ThresholdTable::from_yaml_str(&text, "mem", "/cricket_transition").unwrap();
         assert_eq!(back, t, "{text}");
+    }
+
+    #[test]
+    fn a_friction_with_its_own_table_gets_it_and_any_other_the_default() {
+        let dir = std::env::temp_dir().join(format!("cricket-thresholds-by-friction-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join(BY_FRICTION_DIR)).unwrap();
+        std::fs::write(dir.join(BY_FRICTION_DIR).join("mu0.60.yaml"), "").unwrap();
+        assert_eq!(table_for_friction(&dir, Some(0.6)), dir.join(BY_FRICTION_DIR).join("mu0.60.yaml"));
+        assert_eq!(table_for_friction(&dir, Some(0.6000001)), dir.join(BY_FRICTION_DIR).join("mu0.60.yaml"));
+        assert_eq!(table_for_friction(&dir, Some(0.7)), dir.join("thresholds.yaml"));
+        assert_eq!(table_for_friction(&dir, None), dir.join("thresholds.yaml"));
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

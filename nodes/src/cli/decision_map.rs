@@ -45,10 +45,9 @@ pub struct Args {
     /// Merge these CSVs (shards of one grid) into --csv and draw the maps; runs nothing.
     #[arg(long, num_args = 1..)]
     merge: Vec<PathBuf>,
-    /// Threshold table for every cell, or `predicted` (default: per friction, the table
-    /// calibrated at it, `params/thresholds_by_friction/mu<MU>.yaml` with MU to two decimals,
-    /// written by `cricket calibrate --friction MU --output ...`, where there is one; else
-    /// params/thresholds.yaml).
+    /// Threshold table for every cell, or `predicted` (default: negotiate's for the cell's
+    /// friction, the table calibrated at it, params/thresholds_by_friction/mu<MU>.yaml,
+    /// where there is one, else params/thresholds.yaml).
     #[arg(long)]
     thresholds: Option<PathBuf>,
     /// No progress bar.
@@ -85,7 +84,7 @@ pub struct Row {
     pub sim_time_s: f64,
     pub wall_time_s: f64,
     pub outcome: String,
-    /// The threshold table the transition node looked up (or `predicted`).
+    /// The threshold table the transition node looked up, under params/ (or `predicted`).
     pub thresholds: String,
 }
 
@@ -139,24 +138,17 @@ fn key(h: f64, mu: f64, m: Mode) -> (u64, u64, Mode) {
     (h.to_bits(), mu.to_bits(), m)
 }
 
-/// The threshold table of friction `mu`: calibrated at it if there is one (walking energy
-/// depends on the friction: README, "Terrain friction"), else the repository's.
-pub fn table_for(mu: f64) -> PathBuf {
-    let dir = locomotion::params::default_params_dir();
-    let own = dir.join("thresholds_by_friction").join(format!("mu{mu:.2}.yaml"));
-    if own.exists() { own } else { dir.join("thresholds.yaml") }
-}
-
 /// Run one cell: `cricket negotiate` as a child, its JSON summary into a row.
 fn run_cell(h_t: f64, h: f64, mu: f64, mode: Mode, thresholds: &Option<PathBuf>) -> Result<Row, String> {
-    let table = thresholds.clone().unwrap_or_else(|| table_for(mu));
     let exe = std::env::current_exe().map_err(|e| format!("cannot find the cricket binary: {e}"))?;
     let mut cmd = Command::new(exe);
     cmd.args(["negotiate", "--step-height", &format!("{h}ht"), "--friction", &format!("{mu}"), "--json", "--no-figures"]);
     if mode == Mode::RollingOnly {
         cmd.arg("--no-transition");
     }
-    cmd.arg("--thresholds").arg(&table);
+    if let Some(t) = thresholds {
+        cmd.arg("--thresholds").arg(t);
+    }
     let out = cmd.output().map_err(|e| format!("cannot run cricket negotiate: {e}"))?;
     let exit = out.status.code().unwrap_or(-1);
     let text = String::from_utf8_lossy(&out.stdout);
@@ -181,7 +173,7 @@ fn run_cell(h_t: f64, h: f64, mu: f64, mode: Mode, thresholds: &Option<PathBuf>)
         sim_time_s: f("sim_time_s").unwrap_or(f64::NAN),
         wall_time_s: f("wall_time_s").unwrap_or(f64::NAN),
         outcome: j["outcome"].as_str().unwrap_or("").to_string(),
-        thresholds: table.strip_prefix(locomotion::params::default_params_dir()).unwrap_or(&table).display().to_string(),
+        thresholds: j["thresholds_file"].as_str().unwrap_or("predicted").to_string(),
     })
 }
 

@@ -87,7 +87,9 @@ pub struct Args {
     /// Print exactly one JSON object instead of the text summary.
     #[arg(long)]
     json: bool,
-    /// Threshold table (default: params/thresholds.yaml), or `predicted`: the transition
+    /// Threshold table (default: params/thresholds.yaml; with --friction MU the table
+    /// calibrated at MU, params/thresholds_by_friction/mu<MU>.yaml, where there is one), or
+    /// `predicted`: the transition
     /// node predicts T_wb, T_rb from the model for the step (`cricket predict`).
     #[arg(long)]
     thresholds: Option<PathBuf>,
@@ -142,7 +144,8 @@ pub struct LaunchArgs {
     /// Roll only.
     #[arg(long)]
     no_transition: bool,
-    /// Threshold table (default: params/thresholds.yaml), or `predicted`, as for `negotiate`.
+    /// Threshold table (default as for `negotiate`: params/thresholds.yaml, or the table
+    /// calibrated at --friction MU where there is one), or `predicted`.
     #[arg(long)]
     thresholds: Option<PathBuf>,
     /// Start a node that exits (killed, crashed) again, as `ros2 launch` does with
@@ -264,7 +267,11 @@ fn setup(step_height: &str, thresholds: &Option<PathBuf>, friction: &super::Fric
     let source = match thresholds {
         Some(p) if p.as_os_str() == "predicted" => Source::Predicted,
         _ => {
-            let path = thresholds.clone().unwrap_or_else(|| locomotion::params::default_params_dir().join("thresholds.yaml"));
+            let mu = match (friction.floor, friction.step) {
+                (Some(a), Some(b)) if a == b => Some(a),
+                _ => None,
+            };
+            let path = thresholds.clone().unwrap_or_else(|| locomotion::thresholds::table_for_friction(&locomotion::params::default_params_dir(), mu));
             let table = ThresholdTable::from_file(&path, "/cricket_transition")?;
             let thresholds = table.lookup(height_m)?;
             Source::Table { path, thresholds }
@@ -699,6 +706,12 @@ pub fn run(a: Args) -> CliResult {
         let mut j = summary_json(s.height_m, &th, &outcome, &seen, a.record.as_deref(), wall_s);
         j["filmstrip"] = strip_written.as_ref().map_or(serde_json::Value::Null, |p| p.display().to_string().into());
         (j["floor_friction"], j["step_friction"]) = (s.friction_used.0.into(), s.friction_used.1.into());
+        j["thresholds_file"] = match &s.source {
+            Source::Table { path, .. } => {
+                path.strip_prefix(locomotion::params::default_params_dir()).unwrap_or(path).display().to_string().into()
+            }
+            Source::Predicted => serde_json::Value::Null,
+        };
         j["filmstrip_panels"] = film.panels().iter().map(|(m, p)| serde_json::json!({"t_s": m.t_s, "pose_t_s": p.t_s, "label": m.label})).collect();
         println!("{j}");
     } else {
