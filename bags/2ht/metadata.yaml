@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 254500000000
+    nanoseconds: 254510000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3563
+  message_count: 3565
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -80,7 +80,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 516
+    message_count: 517
   - topic_metadata:
       name: /gait_command
       type: cricket_msgs/msg/GaitCommand
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 525
+    message_count: 524
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -146,7 +146,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 510
+    message_count: 511
   - topic_metadata:
       name: /locomotion_mode
       type: cricket_msgs/msg/LocomotionMode
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 510
+    message_count: 511
   - topic_metadata:
       name: /robot_description
       type: std_msgs/msg/String
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 254500000000
-    message_count: 3563
+      nanoseconds: 254510000000
+    message_count: 3565
   custom_data: null
   ros_distro: jazzy
