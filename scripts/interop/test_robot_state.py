@@ -656,10 +656,12 @@ GRAPH_TOPICS = {
     "/support_markers": "visualization_msgs/msg/MarkerArray", "/locomotion_mode": "cricket_msgs/msg/LocomotionMode",
 }
 # Endpoints that show every node is discovered: (topic, publishers, subscriptions) at least
-# (by endpoints: rclpy's node list does not always name every ros2-client node).
+# (by endpoints: rclpy's node list does not always name every ros2-client node). /clock's
+# publisher too: the test below reads it, and the nodes' /clock readers can be seen first.
 GRAPH_ENDPOINTS = (("/cmd_vel", 2, 1), ("/odom", 1, 2), ("/step_description", 1, 2), ("/gait_status", 1, 1),
                    ("/gait_command", 1, 1), ("/energy_state", 1, 1), ("/motor_states", 1, 1),
-                   ("/joint_targets", 1, 1), ("/support_markers", 1, 0), ("/locomotion_mode", 1, 0))
+                   ("/joint_targets", 1, 1), ("/support_markers", 1, 0), ("/locomotion_mode", 1, 0),
+                   ("/clock", 1, 1))
 
 
 def test_one_type_per_topic(ros, start_node):
