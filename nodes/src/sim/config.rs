@@ -137,11 +137,7 @@ impl SimParams {
         if self.solver_substeps == 0 {
             return Err(SimError::Param("`sim.solver_substeps` = 0: must be at least 1".into()));
         }
-        for (name, mu) in [("floor_friction", self.floor_friction), ("step.friction", self.step.friction)] {
-            if !mu.is_finite() || mu < 0.0 {
-                return Err(SimError::Param(format!("`sim.{name}` = {mu}: a friction coefficient must be finite and >= 0")));
-            }
-        }
+        Friction { floor: Some(self.floor_friction), step: Some(self.step.friction) }.validate()?;
         if !self.covered_roller_tolerance_m.is_finite() || self.covered_roller_tolerance_m < 0.0 {
             return Err(SimError::Param(format!(
                 "`sim.covered_roller_tolerance_m` = {}: must be finite and >= 0",
