@@ -269,9 +269,18 @@ fn two_track_heights_are_negotiated_by_the_whole_body_gait() {
     let rv: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
     let bag_l = labels(rv["panels"].as_array().unwrap());
     assert_eq!(bag_l, live_l);
+    // Each panel's pose is the first at or after its mark, in both. The poses are best effort,
+    // so the first ones may reach the recorder and the supervisor differently (seen: 0.0 live,
+    // 0.45 s in the bag); after the first second both have every pose.
     for (a, b) in live.iter().zip(rv["panels"].as_array().unwrap()) {
+        let t = a["t_s"].as_f64().unwrap();
         let (pa, pb) = (a["pose_t_s"].as_f64().unwrap(), b["pose_t_s"].as_f64().unwrap());
-        assert!((pa - pb).abs() <= 0.05, "{a} vs {b}");
+        for p in [pa, pb] {
+            assert!(p >= t - 1e-6 && p - t <= 1.0, "pose {p} s for the mark at {t} s: {a} vs {b}");
+        }
+        if t > 1.0 {
+            assert!((pa - pb).abs() <= 0.05, "{a} vs {b}");
+        }
     }
     let _ = std::fs::remove_dir_all(dir);
 }
