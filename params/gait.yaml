@@ -103,3 +103,6 @@
       # Give up the approach roll after this much sim time [s] (it takes ~3 s from the sim's
       # spawn point).
       calibration_timeout_s: 60.0
+      # `cricket calibrate` warns when a leg motor sat at its current limit for more than this
+      # share of a walk [-]: issue 16 item 5's bound on a gait that leans on a saturated motor.
+      calibration_leg_saturation_warn_share: 0.02

@@ -5,7 +5,7 @@
 //! `n ω` for joint speed `ω`. Gear losses are not modelled (the thesis has none); the gearbox
 //! only scales torque and speed. Signs: positive current drives positive torque.
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 /// Constants of one motor + gearbox. Values live in `params/motors.yaml`.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
@@ -185,6 +185,86 @@ impl EnergyIntegrator {
     }
 }
 
+/// Whether a motor is at its driver's current limit. [`MotorParams::operating_point`] clamps
+/// the current to the limit exactly, so "at" is equality within 1 nA; a voltage-limited
+/// motor (lower current) is not counted.
+pub fn at_current_limit(current_a: f64, limit_a: f64) -> bool {
+    current_a.abs() >= limit_a - 1e-9
+}
+
+/// How hard one motor was driven over a run: its largest |I_a| [A] and the time [s] it spent
+/// at the driver's current limit (issue 16: a gait must not rely on a saturated leg motor).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MotorUse {
+    pub name: String,
+    pub current_limit_a: f64,
+    pub peak_current_a: f64,
+    pub at_limit_s: f64,
+}
+
+/// Every motor's [`MotorUse`] over a run, fed one set of currents per time step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotorUseLog {
+    motors: Vec<MotorUse>,
+    any_at_limit_s: f64,
+    logged_s: f64,
+}
+
+impl MotorUseLog {
+    /// Motors by name and current limit [A], in the order [`Self::record`] is given them.
+    pub fn new(motors: impl IntoIterator<Item = (String, f64)>) -> Self {
+        let motors = motors
+            .into_iter()
+            .map(|(name, current_limit_a)| MotorUse { name, current_limit_a, peak_current_a: 0.0, at_limit_s: 0.0 })
+            .collect();
+        Self { motors, any_at_limit_s: 0.0, logged_s: 0.0 }
+    }
+
+    /// One time step of `dt_s` [s] in which the motors drew `currents_a` [A] (in the order of
+    /// [`Self::new`]; extra values are ignored, missing ones leave their motors unchanged).
+    pub fn record(&mut self, currents_a: impl IntoIterator<Item = f64>, dt_s: f64) {
+        let mut any = false;
+        for (m, i) in self.motors.iter_mut().zip(currents_a) {
+            m.peak_current_a = m.peak_current_a.max(i.abs());
+            if at_current_limit(i, m.current_limit_a) {
+                m.at_limit_s += dt_s;
+                any = true;
+            }
+        }
+        if any {
+            self.any_at_limit_s += dt_s;
+        }
+        self.logged_s += dt_s;
+    }
+
+    pub fn motors(&self) -> &[MotorUse] {
+        &self.motors
+    }
+
+    /// Time [s] at least one motor was at its limit.
+    pub fn any_at_limit_s(&self) -> f64 {
+        self.any_at_limit_s
+    }
+
+    /// Time [s] recorded so far.
+    pub fn logged_s(&self) -> f64 {
+        self.logged_s
+    }
+
+    /// The motor (of those `which` accepts by name) at its limit for the largest share of the
+    /// recorded time, with that share [-]; `None` when none is accepted or nothing was recorded.
+    pub fn most_saturated(&self, which: impl Fn(&str) -> bool) -> Option<(&MotorUse, f64)> {
+        if self.logged_s <= 0.0 {
+            return None;
+        }
+        self.motors
+            .iter()
+            .filter(|m| which(&m.name))
+            .max_by(|a, b| a.at_limit_s.total_cmp(&b.at_limit_s))
+            .map(|m| (m, m.at_limit_s / self.logged_s))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -254,5 +334,35 @@ mod tests {
         assert!(m.validate().is_err());
         m.resistance_ohm = 0.0;
         assert_eq!(m.validate().unwrap_err().field, "resistance_ohm");
+    }
+
+    #[test]
+    fn motor_use_counts_the_time_a_torque_ramp_spends_at_the_current_limit() {
+        // The request ramps from 0 to twice the stall torque over 1 s at standstill: the
+        // current is clamped from t = 0.5 s on (closed form), so 0.5 s at the limit; a motor
+        // asked a tenth as much never saturates and peaks at its own I = tau / (n K_t).
+        let m = motor();
+        let tau_max = m.joint_torque_constant() * m.current_limit_a;
+        let mut log = MotorUseLog::new([("a".to_string(), m.current_limit_a), ("b".to_string(), m.current_limit_a)]);
+        let (n, dt) = (10_000, 1e-4);
+        for k in 0..n {
+            let tau = 2.0 * tau_max * (k as f64 + 0.5) / n as f64;
+            let (a, b) = (m.operating_point(tau, 0.0), m.operating_point(-0.1 * tau, 0.0));
+            log.record([a.current, b.current], dt);
+        }
+        let [a, b] = log.motors() else { panic!("two motors") };
+        assert!((a.at_limit_s - 0.5).abs() <= 1.5 * dt, "{a:?}");
+        assert_eq!(a.peak_current_a, m.current_limit_a);
+        assert_eq!(b.at_limit_s, 0.0);
+        assert!((b.peak_current_a - 0.2 * m.current_limit_a).abs() < 1e-3, "{b:?}");
+        assert!((log.any_at_limit_s() - a.at_limit_s).abs() < 1e-12 && (log.logged_s() - 1.0).abs() < 1e-9);
+        let (worst, share) = log.most_saturated(|_| true).unwrap();
+        assert_eq!(worst.name, "a");
+        assert!((share - 0.5).abs() < 2e-4);
+        assert!(log.most_saturated(|n| n == "b").is_some_and(|(_, s)| s == 0.0));
+        // Voltage-limited at speed: less than the limit current, not counted.
+        let v = m.operating_point(30.0, 7.5);
+        assert!(v.current.abs() < m.current_limit_a && !at_current_limit(v.current, m.current_limit_a));
+        assert!(MotorUseLog::new([]).most_saturated(|_| true).is_none());
     }
 }

@@ -40,6 +40,7 @@ pub struct GaitParams {
     pub calibration_settle_s: f64,
     pub calibration_hold_s: f64,
     pub calibration_timeout_s: f64,
+    pub calibration_leg_saturation_warn_share: f64,
 }
 
 impl GaitParams {
@@ -99,6 +100,7 @@ impl GaitParams {
             ("start_gap_m", self.start_gap_m),
             ("calibration_settle_s", self.calibration_settle_s),
             ("calibration_hold_s", self.calibration_hold_s),
+            ("calibration_leg_saturation_warn_share", self.calibration_leg_saturation_warn_share),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

@@ -22,6 +22,7 @@ use locomotion::gait::control::{self, Measured};
 use locomotion::gait::predict::{PredictConfig, predict_walk};
 use locomotion::gait::run::{GaitRun, Verdict};
 use locomotion::gait::{GaitParams, GaitRobot, GaitState, Step, plan_whole_body};
+use locomotion::motor::{MotorUse, MotorUseLog};
 use locomotion::thresholds::{GaitEntry, ThresholdTable};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use serde::Serialize;
@@ -80,6 +81,13 @@ pub struct HeightResult {
     /// Smallest margin of the plan [m].
     pub planned_min_margin_m: f64,
     pub sim_time_s: f64,
+    /// Every motor over the walk and the hold after it: peak |I| and time at the current
+    /// limit (issue 16 item 5).
+    pub motors: Vec<MotorUse>,
+    /// The leg motor at its current limit for the largest share of that time, and the share
+    /// [-] (empty and 0 when the walk did not run).
+    pub most_saturated_leg_motor: String,
+    pub most_saturated_leg_share: f64,
 }
 
 fn measured(world: &World) -> (HashMap<String, f64>, Isometry3<f64>) {
@@ -109,17 +117,22 @@ fn failed(h: f64, why: String, t: f64) -> HeightResult {
         min_margin_m: 0.0,
         planned_min_margin_m: 0.0,
         sim_time_s: t,
+        motors: Vec::new(),
+        most_saturated_leg_motor: String::new(),
+        most_saturated_leg_share: 0.0,
     }
 }
 
 /// What driving a plan gave: drawn energy at its start and at the start of phase 3 [J]
-/// (all motors, and the tracks' part), smallest measured margin [m].
+/// (all motors, and the tracks' part), smallest measured margin [m], and every motor's use
+/// over the walk and the hold.
 pub struct Driven {
     pub e0: f64,
     pub e_rear: Option<f64>,
     pub tracks0: f64,
     pub tracks_rear: Option<f64>,
     pub min_margin: f64,
+    pub motors: MotorUseLog,
 }
 
 /// Walk `run` in `w` from now, one control period at a time (lockstep: this process
@@ -134,6 +147,7 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
     let t0 = w.time_s();
     let (e0, tracks0) = (w.energy().drawn_j, w.energy().drawn_tracks_j);
     let (mut e_rear, mut tracks_rear) = (None, None);
+    let mut motors = MotorUseLog::new(w.motor_states().into_iter().zip(w.motor_params()).map(|(m, p)| (m.name, p.current_limit_a)));
     while w.time_s() - t0 < run.walk().duration_s() + params.calibration_hold_s {
         let t = w.time_s() - t0;
         if w.steps() % every == 0 {
@@ -162,8 +176,9 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
             }
         }
         w.step();
+        motors.record(w.motor_currents(), dt);
     }
-    Ok(Ok(Driven { e0, e_rear, tracks0, tracks_rear, min_margin: run.min_margin_m() }))
+    Ok(Ok(Driven { e0, e_rear, tracks0, tracks_rear, min_margin: run.min_margin_m(), motors }))
 }
 
 /// Roll the robot of a fresh world up to the step (front tip rollers `start_gap_m` before
@@ -232,6 +247,8 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictC
         }
     }
     let predicted = predict_walk(robot, run.walk(), predict_cfg)?;
+    let legs = w.leg_joint_names();
+    let (worst, share) = d.motors.most_saturated(|n| legs.iter().any(|l| l == n)).map_or((String::new(), 0.0), |(m, s)| (m.name.clone(), s));
     Ok(HeightResult {
         height_m: h,
         ok: true,
@@ -249,6 +266,9 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictC
         min_margin_m: min_margin,
         planned_min_margin_m: run.walk().planned_min_margin_m(),
         sim_time_s: w.time_s(),
+        motors: d.motors.motors().to_vec(),
+        most_saturated_leg_motor: worst,
+        most_saturated_leg_share: share,
     })
 }
 
@@ -300,6 +320,15 @@ pub fn run(a: Args) -> CliResult {
     }
     for r in &failed {
         eprintln!("warning: {:.4} m: no gait measured, written as not applying: {}", r.height_m, r.message);
+    }
+    for r in results.iter().filter(|r| r.ok && r.most_saturated_leg_share > params.calibration_leg_saturation_warn_share) {
+        eprintln!(
+            "warning: {:.4} m: {} at its current limit for {:.1} % of the walk (more than {:.0} %: the gait leans on a saturated leg motor)",
+            r.height_m,
+            r.most_saturated_leg_motor,
+            100.0 * r.most_saturated_leg_share,
+            100.0 * params.calibration_leg_saturation_warn_share
+        );
     }
     let method = format!(
         "cricket calibrate --heights {}{} (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)",
@@ -358,8 +387,21 @@ mod tests {
             pl.body_then_swing("1a", leg, t, false).unwrap();
         }
         let plan = pl.into_plan(Gait::WholeBody, f64::INFINITY);
+        let (t0, duration) = (w.time_s(), plan.duration_s);
         let d = drive(&mut w, &robot, &params, &mut GaitRun::new(plan, 0.0)).unwrap().unwrap();
         assert!(d.min_margin > 0.0, "measured margin {}", d.min_margin);
+        // The motor log covers every physics step of the walk and the hold, and a motor's
+        // peak is its limit exactly when it spent time there (the driver clamps to it).
+        assert!((d.motors.logged_s() - (w.time_s() - t0)).abs() < 1e-9 && w.time_s() - t0 >= duration);
+        assert_eq!(d.motors.motors().len(), w.motor_states().len());
+        for m in d.motors.motors() {
+            assert!(m.peak_current_a <= m.current_limit_a + 1e-9 && m.at_limit_s <= d.motors.logged_s(), "{m:?}");
+            assert_eq!(m.at_limit_s > 0.0, m.peak_current_a >= m.current_limit_a - 1e-9, "{m:?}");
+        }
+        // Lifting a front leg loads its shoulder flexion motor.
+        let fr_flexion = locomotion::model::Leg::FR.joint_name(locomotion::model::LegJoint::ShoulderFlexion);
+        let flexion = d.motors.motors().iter().find(|m| m.name == fr_flexion);
+        assert!(flexion.is_some_and(|m| m.peak_current_a > 0.1), "{:?}", d.motors.motors());
         let (j, b) = measured(&w);
         let s = control::measured_state(&robot, &Measured { joints: &j, body: b }).unwrap();
         let tips = robot.tips_world(&s);

@@ -6,6 +6,7 @@ use std::time::Instant;
 use locomotion::params::{ParamSet, ParamValue};
 use serde::Serialize;
 
+use locomotion::motor::MotorUseLog;
 use locomotion::negotiation::NegotiationEvent;
 use super::load::default_spec_with;
 use super::{Friction, SimError, SimNotice, World};
@@ -104,9 +105,8 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
     // (thesis 7.2).
     let legs = w.leg_joint_names();
     let home: Vec<f64> = legs.iter().map(|n| w.joint_limits(n).map_or(0.0, |(lo, hi)| 0.5 * (lo + hi))).collect();
-    let limits: Vec<f64> = w.motor_params().iter().take(legs.len()).map(|m| m.current_limit_a).collect();
+    let mut leg_motors = MotorUseLog::new(legs.iter().cloned().zip(w.motor_params().iter().map(|m| m.current_limit_a)));
     let mut deviation = (0.0f64, String::new());
-    let mut at_limit_s = 0.0;
     let mut front_up = None;
     let mut at_front = None;
     let mut at_rear = None;
@@ -125,10 +125,7 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
                 deviation = (d, j.name.clone());
             }
         }
-        // A motor at its limit gives exactly the limit (locomotion::motor clamps to it).
-        if w.motor_states().iter().zip(&limits).any(|(m, lim)| m.current.abs() >= lim - 1e-9) {
-            at_limit_s += dt;
-        }
+        leg_motors.record(w.motor_currents(), dt);
         if front_up.is_none() && w.last_contacts().leg_above_step_top[..2].iter().all(|x| *x) && w.negotiation().front_touch_s.is_some() {
             front_up = Some(w.time_s());
         }
@@ -182,7 +179,7 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
         max_leg_deviation_rad: deviation.0,
         max_leg_deviation_joint: deviation.1,
         legs_left_home: deviation.0 > run.home_deviation_limit_rad,
-        leg_current_limit_s: at_limit_s,
+        leg_current_limit_s: leg_motors.any_at_limit_s(),
         final_front_x_m: max[0],
         final_com_z_m: com[2],
         sim_time_s: w.time_s(),

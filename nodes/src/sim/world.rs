@@ -555,6 +555,12 @@ impl World {
         v
     }
 
+    /// Every motor's current over the last step [A], in the order of [`Self::motor_states`],
+    /// without building the readings (for per-step logs such as `MotorUseLog`).
+    pub fn motor_currents(&self) -> impl Iterator<Item = f64> + '_ {
+        self.joints.iter().map(|j| j.op.current).chain(self.tracks.iter().map(|t| t.op.current))
+    }
+
     /// Motor constants in the order of [`Self::motor_states`].
     pub fn motor_params(&self) -> Vec<MotorParams> {
         self.joints.iter().map(|j| j.motor).chain(self.tracks.iter().map(|t| t.motor)).collect()
