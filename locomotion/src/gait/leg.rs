@@ -55,6 +55,10 @@ pub struct WalkingLeg {
     pub limits: [(f64, f64); 4],
     /// Home values [rad] (centre of every range, thesis 7.2).
     pub home: LegAngles,
+    /// The abduction joint's origin in the body frame [m] and a bound on the tip's distance
+    /// from it [m]: every link offset after it plus the tip's (triangle inequality; rotations
+    /// keep lengths). A target further away is refused before the iterations.
+    reach: (Point3<f64>, f64),
 }
 
 /// Frames of a leg for given angles, in the body frame.
@@ -106,7 +110,9 @@ impl WalkingLeg {
             JointKind::Revolute { lower, upper } => 0.5 * (lower + upper),
             JointKind::Continuous => 0.0,
         });
-        Ok(WalkingLeg { leg, chain, tip_in_distal, limits, home })
+        let base = Point3::from(chain.links[0].origin.translation.vector);
+        let span = chain.links.iter().skip(1).map(|l| l.origin.translation.vector.norm()).sum::<f64>() + tip_in_distal.norm();
+        Ok(WalkingLeg { leg, chain, tip_in_distal, limits, home, reach: (base, span) })
     }
 
     /// The chain (for masses and centres of mass).
@@ -162,6 +168,11 @@ impl WalkingLeg {
     pub fn solve(&self, target: &Point3<f64>, guess: &LegAngles, closure: Closure, guard: f64) -> Result<LegAngles, GaitError> {
         if !(target.coords.iter().all(|v| v.is_finite())) {
             return Err(GaitError::NotFinite("tip target"));
+        }
+        // Out of the chain's span no iteration can converge: the same refusal, without them
+        // (most body poses a planner's grid search tries are such).
+        if (target - self.reach.0).norm() > self.reach.1 {
+            return Err(GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] });
         }
         let held = guess[3];
         let mut q = *guess;
@@ -235,6 +246,32 @@ mod tests {
 
     fn model() -> RobotModel {
         RobotModel::from_urdf_file(&default_urdf_path()).unwrap()
+    }
+
+    #[test]
+    fn the_reach_bound_holds_every_tip_and_refuses_only_beyond_it() {
+        // Soundness of the early refusal: over a grid of joint values across every range
+        // (including the straightened leg, where the bound is nearly met), no tip lies beyond
+        // the bound; a target just beyond it is refused as unreachable.
+        let m = model();
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg).unwrap();
+            let (base, span) = w.reach;
+            let mut far: f64 = 0.0;
+            let at = |k: usize, i: usize| w.limits[k].0 + (w.limits[k].1 - w.limits[k].0) * i as f64 / 8.0;
+            for a in 0..=8 {
+                for b in 0..=8 {
+                    for c in 0..=8 {
+                        for d in 0..=8 {
+                            far = far.max((w.tip(&[at(0, a), at(1, b), at(2, c), at(3, d)]) - base).norm());
+                        }
+                    }
+                }
+            }
+            assert!(far <= span && far > 0.9 * span, "{leg}: farthest tip {far} m, bound {span} m");
+            let out = base + (w.tip(&w.home) - base).normalize() * (span + 1e-3);
+            assert!(matches!(w.solve(&out, &w.home, Closure::HeldAnkle, 0.0), Err(GaitError::Unreachable { .. })));
+        }
     }
 
     #[test]
