@@ -17,7 +17,7 @@
 //! the same points (its branches are the other solutions). A solution outside a joint's
 //! range (less a guard) is refused.
 
-use nalgebra::{Isometry3, Point3, Vector3};
+use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 
 use crate::model::{JointKind, Leg, LegJoint, ModelError, RobotModel, SerialChain};
 
@@ -42,6 +42,26 @@ pub enum Closure {
     /// track (its tip at the back) so tilted stands on its tip roller with the ankle roller
     /// up, nearer to a riser in front of it. `ankle_rise` 0 is [`Closure::Level`].
     Sloped { body_pitch: f64, ankle_rise: f64 },
+}
+
+/// What a closure's residual needs that does not change along one solve: world up in the
+/// body frame, R_y(−pitch)ᵀ ẑ = (sin pitch, 0, cos pitch); the held ankle [rad]; the track
+/// length [m].
+struct ClosureTerms {
+    closure: Closure,
+    up: Vector3<f64>,
+    held: f64,
+    track_len: f64,
+}
+
+impl ClosureTerms {
+    fn new(closure: Closure, held: f64, track_len: f64) -> Self {
+        let up = match closure {
+            Closure::Level { body_pitch } | Closure::Sloped { body_pitch, .. } => Vector3::new(body_pitch.sin(), 0.0, body_pitch.cos()),
+            Closure::HeldAnkle => Vector3::zeros(),
+        };
+        ClosureTerms { closure, up, held, track_len }
+    }
 }
 
 /// A leg of the model, as the gait uses it.
@@ -122,11 +142,24 @@ impl WalkingLeg {
 
     /// Link frames and tip in the body frame for angles `q` [rad].
     pub fn frames(&self, q: &LegAngles) -> LegFrames {
-        let vals = *q;
-        let mut t = Isometry3::identity();
+        self.frames_from(0, Isometry3::identity(), &self.rotations(q))
+    }
+
+    /// Each joint's rotation for angles `q` [rad].
+    fn rotations(&self, q: &LegAngles) -> [UnitQuaternion<f64>; 4] {
+        std::array::from_fn(|i| UnitQuaternion::from_axis_angle(&self.chain.links[i].axis, q[i]))
+    }
+
+    /// Frames with joint rotations `rots`, the links before `first` taken as they are in
+    /// `prefix` (the frame of link `first - 1`; identity for 0): the IK's Jacobian columns
+    /// redo only the links a joint moves, with the same products as [`Self::frames`].
+    fn frames_from(&self, first: usize, prefix: Isometry3<f64>, rots: &[UnitQuaternion<f64>; 4]) -> LegFrames {
+        let mut t = prefix;
         let mut links = [Isometry3::identity(); 4];
         for (i, l) in self.chain.links.iter().enumerate() {
-            t = t * l.origin * nalgebra::UnitQuaternion::from_axis_angle(&l.axis, vals[i]);
+            if i >= first {
+                t = t * l.origin * rots[i];
+            }
             links[i] = t;
         }
         let tip = links[3] * Point3::from(self.tip_in_distal);
@@ -139,27 +172,23 @@ impl WalkingLeg {
         self.frames(q).tip
     }
 
-    /// Residual of the four conditions: tip error [m] and the closure's error.
-    fn residual(&self, q: &LegAngles, target: &Point3<f64>, closure: Closure, held: f64) -> nalgebra::Vector4<f64> {
-        let f = self.frames(q);
+    /// Residual of the four conditions for angles `q` with frames `f`: tip error [m] and the
+    /// closure's error (`k`: the closure's constants, [`ClosureTerms`]).
+    fn residual(&self, f: &LegFrames, q: &LegAngles, target: &Point3<f64>, k: &ClosureTerms) -> nalgebra::Vector4<f64> {
         let e = f.tip - target;
-        let c = match closure {
-            Closure::Level { body_pitch } => {
-                // World up expressed in the body frame: R_y(−pitch)ᵀ ẑ = (sin pitch, 0, cos pitch).
-                let up = Vector3::new(body_pitch.sin(), 0.0, body_pitch.cos());
-                let axis = f.links[3].rotation * Vector3::x();
-                // Scaled by the track length so both parts are metres.
-                self.tip_in_distal.norm() * axis.dot(&up)
-            }
-            Closure::Sloped { body_pitch, ankle_rise } => {
-                // The distal axis points from the ankle to the tip: down by the rise.
-                let up = Vector3::new(body_pitch.sin(), 0.0, body_pitch.cos());
-                let axis = f.links[3].rotation * Vector3::x();
-                self.tip_in_distal.norm() * (axis.dot(&up) + ankle_rise)
-            }
-            Closure::HeldAnkle => 0.2 * (q[3] - held),
+        let c = match k.closure {
+            // Scaled by the track length so both parts are metres.
+            Closure::Level { .. } => k.track_len * (f.links[3].rotation * Vector3::x()).dot(&k.up),
+            // The distal axis points from the ankle to the tip: down by the rise.
+            Closure::Sloped { ankle_rise, .. } => k.track_len * ((f.links[3].rotation * Vector3::x()).dot(&k.up) + ankle_rise),
+            Closure::HeldAnkle => 0.2 * (q[3] - k.held),
         };
         nalgebra::Vector4::new(e.x, e.y, e.z, c)
+    }
+
+    /// [`Self::residual`] at `q`, its frames computed.
+    fn residual_at(&self, q: &LegAngles, target: &Point3<f64>, k: &ClosureTerms) -> nalgebra::Vector4<f64> {
+        self.residual(&self.frames(q), q, target, k)
     }
 
     /// Angles that put the tip at `target` (body frame) [m] under `closure`, starting from
@@ -174,24 +203,32 @@ impl WalkingLeg {
         if (target - self.reach.0).norm() > self.reach.1 {
             return Err(GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] });
         }
-        let held = guess[3];
+        let k = ClosureTerms::new(closure, guess[3], self.tip_in_distal.norm());
         let mut q = *guess;
         let mut converged = false;
         let h = 1e-6;
         // Levenberg-Marquardt on the 4 conditions: robust near the workspace boundary, where
         // plain Newton steps overshoot.
-        let mut r = self.residual(&q, target, closure, held);
+        let mut r = self.residual_at(&q, target, &k);
         let mut lambda = 1e-4;
         for _ in 0..IK_MAX_ITER {
             if r.norm() < IK_TOL_M {
                 converged = true;
                 break;
             }
+            // Forward differences: column c moves joint c only, so the links before it and
+            // the other joints' rotations are those of `q`.
             let mut j = nalgebra::Matrix4::zeros();
-            for k in 0..4 {
-                let mut qk = q;
-                qk[k] += h;
-                j.set_column(k, &((self.residual(&qk, target, closure, held) - r) / h));
+            let rots = self.rotations(&q);
+            let base = self.frames_from(0, Isometry3::identity(), &rots);
+            for c in 0..4 {
+                let mut qc = q;
+                qc[c] += h;
+                let mut rc = rots;
+                rc[c] = UnitQuaternion::from_axis_angle(&self.chain.links[c].axis, qc[c]);
+                let prefix = if c == 0 { Isometry3::identity() } else { base.links[c - 1] };
+                let fc = self.frames_from(c, prefix, &rc);
+                j.set_column(c, &((self.residual(&fc, &qc, target, &k) - r) / h));
             }
             let jt = j.transpose();
             let mut improved = false;
@@ -203,7 +240,7 @@ impl WalkingLeg {
                 for k in 0..4 {
                     qn[k] += scale * dq[k];
                 }
-                let rn = self.residual(&qn, target, closure, held);
+                let rn = self.residual_at(&qn, target, &k);
                 if rn.iter().all(|v| v.is_finite()) && rn.norm() < r.norm() {
                     q = qn;
                     r = rn;
