@@ -78,6 +78,9 @@
       # Validation sampling: every move is checked (IK of every stance leg within limits,
       # margin, terrain clearance) at this time step [s].
       check_step_s: 0.05
+      # Threads the body-pose search runs on: the 2 cores of the machines this runs on (the
+      # gait node plans while the lockstep graph waits for it). The plan does not depend on it.
+      planning_threads: 2
       # Highest joint-limit use allowed [rad]: solutions closer than this to a limit are
       # refused so the PD controller has room to correct.
       joint_limit_guard_rad: 0.02

@@ -520,8 +520,9 @@ mod tests {
         let rear = plan_rear_body(&robot, &params, rear_start, step).unwrap();
         assert!((rear.duration_s - (plan.duration_s - plan.rear_start_s)).abs() < 1e-9);
         assert_eq!(rear.final_state(), plan.final_state());
-        // Deterministic.
-        assert_eq!(plan, plan_whole_body(&robot, &params, start, step).unwrap());
+        // Deterministic, and the body-pose search's thread count plays no part.
+        let threads = if params.planning_threads == 1 { 3 } else { 1 };
+        assert_eq!(plan, plan_whole_body(&robot, &GaitParams { planning_threads: threads, ..params }, start, step).unwrap());
     }
 
     #[test]

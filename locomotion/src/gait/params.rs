@@ -41,6 +41,7 @@ pub struct GaitParams {
     pub calibration_hold_s: f64,
     pub calibration_timeout_s: f64,
     pub calibration_leg_saturation_warn_share: f64,
+    pub planning_threads: usize,
 }
 
 impl GaitParams {
@@ -54,6 +55,9 @@ impl GaitParams {
 
     /// Every value finite; lengths, times and steps positive where zero makes no sense.
     pub fn validate(&self) -> Result<(), GaitError> {
+        if self.planning_threads == 0 {
+            return Err(GaitError::Param(ParamError::Invalid { name: "gait.planning_threads".into(), message: "must be at least 1, got 0".into() }));
+        }
         if !self.extra_spread_m.is_finite() {
             return Err(GaitError::Param(ParamError::Invalid {
                 name: "gait.extra_spread_m".into(),

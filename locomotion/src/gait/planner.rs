@@ -40,6 +40,15 @@ const SWING_PIECE_M: f64 = 0.04;
 /// How many ranked candidates are fully validated before a move is declared impossible.
 const MAX_VALIDATED_CANDIDATES: usize = 40;
 
+/// One (pitch, y, x) column of the body-pose grid: its accepted candidates and, for
+/// `CRICKET_GAIT_DEBUG`, why the others were rejected.
+struct Column {
+    out: Vec<(f64, f64, BodyPose)>,
+    why: [usize; 4],
+    via_fail: Vec<usize>,
+    best_margin: f64,
+}
+
 /// Incremental builder of a plan.
 pub struct Planner<'a> {
     pub robot: &'a GaitRobot,
@@ -367,7 +376,9 @@ impl<'a> Planner<'a> {
 
     /// Candidate body poses around the current one, with their quick checks: stance IK,
     /// swing knots reachable, margin of the other three feet, terrain. Returns (cost,
-    /// margin, pose).
+    /// margin, pose) in grid order (pitch, y, x, z). The grid's (pitch, y, x) columns are
+    /// independent jobs on `planning_threads` threads, joined in that order, so the result
+    /// does not depend on the thread count.
     fn candidates(&self, leg: usize, target: &Point3<f64>, sideways: bool, pitch_free: bool, fine: bool) -> Vec<(f64, f64, BodyPose)> {
         let p = self.params;
         let c = self.state.body;
@@ -381,11 +392,7 @@ impl<'a> Planner<'a> {
         let z_nominal = tips.iter().map(|t| t.z).sum::<f64>() / 4.0 - self.robot.roller_radius_m + self.robot.home_body_height_m;
         let mut stance3 = self.state.stance;
         stance3[leg] = false;
-        let mut out = Vec::new();
-        let debug = std::env::var_os("CRICKET_GAIT_DEBUG").is_some();
-        let mut why = [0usize; 4];
-        let mut via_fail = vec![0usize; via.len()];
-        let mut best_margin = f64::NEG_INFINITY;
+        let mut columns = Vec::new();
         for ip in -np..=np {
             let pitch = if pitch_free { ip as f64 * p.pitch_step_rad } else { c.pitch };
             if pitch.abs() > p.max_body_pitch_rad + 1e-12 && pitch_free {
@@ -393,59 +400,73 @@ impl<'a> Planner<'a> {
             }
             for iy in -ny..=ny {
                 for ix in -nx..=nx {
-                    for iz in -nz..=nz {
-                        let pose = BodyPose {
-                            x: c.x + ix as f64 * step,
-                            y: if sideways { iy as f64 * p.search_step_m * 2.0 } else { c.y },
-                            z: c.z + iz as f64 * step,
-                            pitch,
-                        };
-                        let Ok(q) = self.stance_ik(&pose, &self.state.q, p.joint_limit_guard_rad) else {
-                            why[0] += 1;
-                            continue;
-                        };
-                        let inv = pose.isometry().inverse();
-                        let mut prev = q[leg];
-                        let mut ok = true;
-                        for (k, v) in via.iter().enumerate() {
-                            match self.solve_knot(leg, &(inv * v), &prev, &pose, k + 1 == via.len()) {
-                                Ok(s) => prev = s,
-                                Err(_) => {
-                                    via_fail[k] += 1;
-                                    ok = false;
-                                    break;
-                                }
-                            }
-                        }
-                        let frames = self.robot.frames(&q);
-                        let m = self.robot.margin_with(&pose, &frames, &stance3, &self.step);
-                        best_margin = best_margin.max(m);
-                        if !ok {
-                            why[1] += 1;
-                            continue;
-                        }
-                        if m < p.safety_margin_m {
-                            why[2] += 1;
-                            continue;
-                        }
-                        if self.robot.terrain_violation(&pose, &frames, &self.step, p.terrain_clearance_m, 1e-3).is_some() {
-                            why[3] += 1;
-                            continue;
-                        }
-                        let cost = (pose.x - c.x).abs()
-                            + (pose.y - c.y).abs()
-                            + (pose.z - c.z).abs()
-                            + PITCH_COST_M_PER_RAD * (pose.pitch - c.pitch).abs()
-                            + HEIGHT_COST * (pose.z - z_nominal).abs();
-                        out.push((cost, m, pose));
-                    }
+                    columns.push((pitch, iy, ix));
                 }
             }
         }
-        if debug {
-            eprintln!("  search (sideways {sideways}, pitch free {pitch_free}): {} ok; rejected: stance IK {}, swing IK {}, margin {} (by via point {via_fail:?}), terrain {}; best margin {best_margin:.4}", out.len(), why[0], why[1], why[2], why[3]);
+        let column = |k: usize| {
+            let (pitch, iy, ix) = columns[k];
+            let mut col = Column { out: Vec::new(), why: [0; 4], via_fail: vec![0; via.len()], best_margin: f64::NEG_INFINITY };
+            for iz in -nz..=nz {
+                let pose = BodyPose {
+                    x: c.x + ix as f64 * step,
+                    y: if sideways { iy as f64 * p.search_step_m * 2.0 } else { c.y },
+                    z: c.z + iz as f64 * step,
+                    pitch,
+                };
+                let Ok(q) = self.stance_ik(&pose, &self.state.q, p.joint_limit_guard_rad) else {
+                    col.why[0] += 1;
+                    continue;
+                };
+                let inv = pose.isometry().inverse();
+                let mut prev = q[leg];
+                let mut ok = true;
+                for (k, v) in via.iter().enumerate() {
+                    match self.solve_knot(leg, &(inv * v), &prev, &pose, k + 1 == via.len()) {
+                        Ok(s) => prev = s,
+                        Err(_) => {
+                            col.via_fail[k] += 1;
+                            ok = false;
+                            break;
+                        }
+                    }
+                }
+                let frames = self.robot.frames(&q);
+                let m = self.robot.margin_with(&pose, &frames, &stance3, &self.step);
+                col.best_margin = col.best_margin.max(m);
+                if !ok {
+                    col.why[1] += 1;
+                    continue;
+                }
+                if m < p.safety_margin_m {
+                    col.why[2] += 1;
+                    continue;
+                }
+                if self.robot.terrain_violation(&pose, &frames, &self.step, p.terrain_clearance_m, 1e-3).is_some() {
+                    col.why[3] += 1;
+                    continue;
+                }
+                let cost = (pose.x - c.x).abs()
+                    + (pose.y - c.y).abs()
+                    + (pose.z - c.z).abs()
+                    + PITCH_COST_M_PER_RAD * (pose.pitch - c.pitch).abs()
+                    + HEIGHT_COST * (pose.z - z_nominal).abs();
+                col.out.push((cost, m, pose));
+            }
+            col
+        };
+        let cols = crate::parallel::map_indexed(columns.len(), p.planning_threads, &column, &|| {});
+        if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+            let (mut why, mut via_fail, mut best_margin, mut n) = ([0usize; 4], vec![0usize; via.len()], f64::NEG_INFINITY, 0);
+            for col in &cols {
+                (0..4).for_each(|k| why[k] += col.why[k]);
+                via_fail.iter_mut().zip(&col.via_fail).for_each(|(a, b)| *a += b);
+                best_margin = best_margin.max(col.best_margin);
+                n += col.out.len();
+            }
+            eprintln!("  search (sideways {sideways}, pitch free {pitch_free}): {n} ok; rejected: stance IK {}, swing IK {}, margin {} (by via point {via_fail:?}), terrain {}; best margin {best_margin:.4}", why[0], why[1], why[2], why[3]);
         }
-        out
+        cols.into_iter().flat_map(|col| col.out).collect()
     }
 
     /// Move the body so `leg` can lift safely, then swing it to the world point `target`
