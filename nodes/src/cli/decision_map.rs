@@ -250,13 +250,11 @@ pub fn run(a: Args) -> CliResult {
 
 /// One row per (height, friction, mode), the last one read winning.
 fn dedup(rows: Vec<Row>) -> Vec<Row> {
-    let mut out: Vec<Row> = vec![];
+    let mut last = std::collections::HashMap::new();
     for r in rows {
-        match out.iter_mut().find(|o| key(o.height_ht, o.friction, o.mode) == key(r.height_ht, r.friction, r.mode)) {
-            Some(o) => *o = r,
-            None => out.push(r),
-        }
+        last.insert(key(r.height_ht, r.friction, r.mode), r);
     }
+    let mut out: Vec<Row> = last.into_values().collect();
     out.sort_by(|a, b| a.height_ht.total_cmp(&b.height_ht).then(a.friction.total_cmp(&b.friction)).then((a.mode as u8).cmp(&(b.mode as u8))));
     out
 }

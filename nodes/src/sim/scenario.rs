@@ -106,7 +106,8 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
     let legs = w.leg_joint_names();
     let home: Vec<f64> = legs.iter().map(|n| w.joint_limits(n).map_or(0.0, |(lo, hi)| 0.5 * (lo + hi))).collect();
     let mut leg_motors = MotorUseLog::new(legs.iter().cloned().zip(w.motor_params().iter().map(|m| m.current_limit_a)));
-    let mut deviation = (0.0f64, String::new());
+    // Largest deviation from home [rad] and the joint's index in `legs`.
+    let mut deviation = (0.0f64, 0usize);
     let mut front_up = None;
     let mut at_front = None;
     let mut at_rear = None;
@@ -118,11 +119,10 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
             w.set_belt_speed_all(run.speed_m_s)?;
         }
         w.step();
-        let js = w.joint_states();
-        for (k, j) in js.iter().take(legs.len()).enumerate() {
-            let d = (j.position - home[k]).abs();
+        for (k, q) in w.leg_joint_positions().enumerate() {
+            let d = (q - home[k]).abs();
             if d > deviation.0 {
-                deviation = (d, j.name.clone());
+                deviation = (d, k);
             }
         }
         leg_motors.record(w.motor_currents(), dt);
@@ -177,7 +177,8 @@ pub fn rolling_run(run: &RollingRun) -> Result<RollingResult, SimError> {
         energy_legs_j: w.energy().drawn_legs_j,
         energy_tracks_j: w.energy().drawn_tracks_j,
         max_leg_deviation_rad: deviation.0,
-        max_leg_deviation_joint: deviation.1,
+        // Empty when no joint ever left home (as before: no name without a deviation).
+        max_leg_deviation_joint: if deviation.0 > 0.0 { legs[deviation.1].clone() } else { String::new() },
         legs_left_home: deviation.0 > run.home_deviation_limit_rad,
         leg_current_limit_s: leg_motors.any_at_limit_s(),
         final_front_x_m: max[0],

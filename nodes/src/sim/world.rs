@@ -525,6 +525,12 @@ impl World {
         self.joints.iter().find(|j| j.name == name).map(|j| j.target)
     }
 
+    /// Every leg joint's position [rad], in the order of [`Self::leg_joint_names`], without
+    /// building the readings (for per-step checks such as the rolling study's deviation).
+    pub fn leg_joint_positions(&self) -> impl Iterator<Item = f64> + '_ {
+        self.joints.iter().map(|j| j.q)
+    }
+
     /// Every leg joint, then every track (position = sprocket angle, effort = motor torque).
     pub fn joint_states(&self) -> Vec<JointReading> {
         let mut v: Vec<JointReading> = self
