@@ -142,7 +142,7 @@ impl WalkingLeg {
 
     /// Link frames and tip in the body frame for angles `q` [rad].
     pub fn frames(&self, q: &LegAngles) -> LegFrames {
-        self.frames_from(0, Isometry3::identity(), &self.rotations(q))
+        self.frames_from(0, &[Isometry3::identity(); 4], &self.rotations(q))
     }
 
     /// Each joint's rotation for angles `q` [rad].
@@ -151,15 +151,14 @@ impl WalkingLeg {
     }
 
     /// Frames with joint rotations `rots`, the links before `first` taken as they are in
-    /// `prefix` (the frame of link `first - 1`; identity for 0): the IK's Jacobian columns
-    /// redo only the links a joint moves, with the same products as [`Self::frames`].
-    fn frames_from(&self, first: usize, prefix: Isometry3<f64>, rots: &[UnitQuaternion<f64>; 4]) -> LegFrames {
-        let mut t = prefix;
-        let mut links = [Isometry3::identity(); 4];
-        for (i, l) in self.chain.links.iter().enumerate() {
-            if i >= first {
-                t = t * l.origin * rots[i];
-            }
+    /// `prefix` (link frames of an earlier evaluation; unused for `first` = 0): the IK's
+    /// Jacobian columns redo only the links a joint moves, with the same products as
+    /// [`Self::frames`].
+    fn frames_from(&self, first: usize, prefix: &[Isometry3<f64>; 4], rots: &[UnitQuaternion<f64>; 4]) -> LegFrames {
+        let mut links = *prefix;
+        let mut t = if first == 0 { Isometry3::identity() } else { prefix[first - 1] };
+        for (i, l) in self.chain.links.iter().enumerate().skip(first) {
+            t = t * l.origin * rots[i];
             links[i] = t;
         }
         let tip = links[3] * Point3::from(self.tip_in_distal);
@@ -220,14 +219,13 @@ impl WalkingLeg {
             // the other joints' rotations are those of `q`.
             let mut j = nalgebra::Matrix4::zeros();
             let rots = self.rotations(&q);
-            let base = self.frames_from(0, Isometry3::identity(), &rots);
+            let base = self.frames_from(0, &[Isometry3::identity(); 4], &rots);
             for c in 0..4 {
                 let mut qc = q;
                 qc[c] += h;
                 let mut rc = rots;
                 rc[c] = UnitQuaternion::from_axis_angle(&self.chain.links[c].axis, qc[c]);
-                let prefix = if c == 0 { Isometry3::identity() } else { base.links[c - 1] };
-                let fc = self.frames_from(c, prefix, &rc);
+                let fc = self.frames_from(c, &base.links, &rc);
                 j.set_column(c, &((self.residual(&fc, &qc, target, &k) - r) / h));
             }
             let jt = j.transpose();
@@ -308,6 +306,30 @@ mod tests {
             assert!(far <= span && far > 0.9 * span, "{leg}: farthest tip {far} m, bound {span} m");
             let out = base + (w.tip(&w.home) - base).normalize() * (span + 1e-3);
             assert!(matches!(w.solve(&out, &w.home, Closure::HeldAnkle, 0.0), Err(GaitError::Unreachable { .. })));
+        }
+    }
+
+    #[test]
+    fn frames_redone_from_a_joint_on_equal_the_full_forward_kinematics() {
+        // The IK's Jacobian columns reuse the links before the moved joint: every link frame
+        // (not only the tip) must be the one the full chain gives.
+        let m = model();
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg).unwrap();
+            let q = [0.2, w.home[1] - 0.3, w.home[2] + 0.4, w.home[3] - 0.2];
+            let base = w.frames(&q);
+            for first in 0..4 {
+                let mut q2 = q;
+                for k in first..4 {
+                    q2[k] += 0.1 * (k + 1) as f64;
+                }
+                let got = w.frames_from(first, &base.links, &w.rotations(&q2));
+                let want = w.frames(&q2);
+                for i in 0..4 {
+                    assert!((got.links[i].to_homogeneous() - want.links[i].to_homogeneous()).norm() < 1e-12, "{leg} from {first}: link {i}");
+                }
+                assert!((got.tip - want.tip).norm() < 1e-12 && (got.ankle() - want.ankle()).norm() < 1e-12);
+            }
         }
     }
 

@@ -89,8 +89,8 @@ pub struct Args {
     json: bool,
     /// Threshold table (default: params/thresholds.yaml; with --friction MU the table
     /// calibrated at MU, params/thresholds_by_friction/mu<MU>.yaml, where there is one), or
-    /// `predicted`: the transition
-    /// node predicts T_wb, T_rb from the model for the step (`cricket predict`).
+    /// `predicted`: the transition node predicts T_wb, T_rb from the model for the step
+    /// (`cricket predict`).
     #[arg(long)]
     thresholds: Option<PathBuf>,
     /// Where to write the energy plot (default: out/negotiate_<height>_<mode>.png).
@@ -267,11 +267,7 @@ fn setup(step_height: &str, thresholds: &Option<PathBuf>, friction: &super::Fric
     let source = match thresholds {
         Some(p) if p.as_os_str() == "predicted" => Source::Predicted,
         _ => {
-            let mu = match (friction.floor, friction.step) {
-                (Some(a), Some(b)) if a == b => Some(a),
-                _ => None,
-            };
-            let path = thresholds.clone().unwrap_or_else(|| locomotion::thresholds::table_for_friction(&locomotion::params::default_params_dir(), mu));
+            let path = thresholds.clone().unwrap_or_else(|| locomotion::thresholds::table_for_friction(&locomotion::params::default_params_dir(), friction.uniform()));
             let table = ThresholdTable::from_file(&path, "/cricket_transition")?;
             let thresholds = table.lookup(height_m)?;
             Source::Table { path, thresholds }
@@ -670,9 +666,9 @@ pub fn run(a: Args) -> CliResult {
     let mode = if a.no_transition { "rolling_only" } else { "transition" };
     // A friction given on the command line names the figures, so they do not replace the
     // default terrain's.
-    let mode = match (s.friction.floor, s.friction.step) {
-        (None, None) => mode.to_string(),
-        (f, st) if f == st => format!("{mode}_mu{}", f.unwrap_or_default()),
+    let mode = match (s.friction.floor, s.friction.step, s.friction.uniform()) {
+        (None, None, _) => mode.to_string(),
+        (_, _, Some(mu)) => format!("{mode}_mu{mu}"),
         _ => format!("{mode}_floor{}_step{}", s.friction_used.0, s.friction_used.1),
     };
     let plot = a.plot.clone().unwrap_or_else(|| PathBuf::from(format!("out/negotiate_{:.3}m_{mode}.png", s.height_m)));

@@ -182,6 +182,15 @@ impl Friction {
         Friction { floor: Some(mu), step: Some(mu) }
     }
 
+    /// The one coefficient of floor and step when both are given and equal (a uniform
+    /// terrain, which a friction's threshold table and figure names are keyed by).
+    pub fn uniform(&self) -> Option<f64> {
+        match (self.floor, self.step) {
+            (Some(a), Some(b)) if a == b => Some(a),
+            _ => None,
+        }
+    }
+
     /// `(parameter name, value)` of each coefficient set.
     pub fn overrides(&self) -> Vec<(&'static str, f64)> {
         let mut v = vec![];
