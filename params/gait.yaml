@@ -16,12 +16,13 @@
       target_margin_m: 0.03
       # Stride lengths [m] (thesis 8.2: the unit front and rear arrows). In phase 1 the rear
       # feet stay put and the first touchdown already stretches the rear legs, so the
-      # phase-1 strides are nominal; the phase-2 strides are the largest that leave the
-      # rear lifts of 2a a safe body pose. A rear pair with no safe pose for its second
+      # phase-1 strides are nominal; the rear stride is the largest (on a 1 cm grid) with
+      # which the gait plans at every quarter step from h_t to 2 h_t (0.16 m refuses the 2 h_t
+      # rear lifts of 2a; docs/gait-tuning.md). A rear pair with no safe pose for its second
       # lift is planned again at half the stride (climbing.rs).
       front_stride_phase1_m: 0.005
       front_stride_m: 0.05
-      rear_stride_m: 0.1
+      rear_stride_m: 0.15
       # Phase 2 moves a front pair only while the front-to-rear tip spread stays within the
       # home pose's (1.03 m) plus this [m]: a longer spread moves forward the diagonal the
       # centre of gravity must stay ahead of in phase 3.
@@ -49,14 +50,13 @@
       # of the riser. The robot slides more than this on its tracks over a walk, which is why
       # the rest of a whole-body gait is re-planned from the measured state (gait/walk.rs).
       terrain_clearance_m: 0.01
-      # Largest joint acceleration of a swing [rad/s^2] and body acceleration of a body move
-      # [m/s^2]: thesis 9.3 holds the joint accelerations constant between tests, so higher
-      # steps take longer. As fast as the sim's PD joints follow with the margin kept.
+      # Largest joint acceleration of a swing [rad/s^2] (anywhere along it: one time law over
+      # the whole swing path, gait/swing.rs) and body acceleration of a body move [m/s^2]:
+      # thesis 9.3 holds the joint accelerations constant between tests, so higher steps take
+      # longer. As fast as the sim's PD joints follow with the margin kept.
       joint_acceleration_rad_per_s2: 3.0
       body_acceleration_m_per_s2: 0.2
-      # Shortest swing piece (between two IK knots 4 cm apart) and body move [s], so small
-      # moves are not jerked.
-      min_swing_segment_s: 0.12
+      # Shortest body move [s], so small moves are not jerked.
       min_body_move_s: 0.5
       # Body pitch the planner may use [rad] (nose up > 0) and its search step: the body is
       # a parallel manipulator (thesis 7.3.1) and pitching it is what lets the shoulders

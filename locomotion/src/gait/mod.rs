@@ -8,6 +8,7 @@
 //! - [`terrain`]: the step.
 //! - [`planner`]: body-first move building with validation and the body-pose search.
 //! - [`plan`]: the timed plan and its sampling (quintic swings, eq. 5.41-5.52).
+//! - [`swing`]: a swing's timing, one time law over its path at the joint acceleration limit.
 //! - [`climbing`]: the whole-body (8.2) and rear-body (8.3) sequences.
 //! - [`statics`]: contact forces and joint torques of a stance, their use of the leg motors.
 //! - [`predict`]: the energy a plan will draw, from the model alone (statics, DeNOC, eq. 6.3).
@@ -26,6 +27,7 @@ pub mod predict;
 pub mod robot;
 pub mod run;
 pub mod statics;
+pub mod swing;
 pub mod terrain;
 pub mod walk;
 

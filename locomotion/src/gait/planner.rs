@@ -18,7 +18,6 @@
 
 use nalgebra::Point3;
 
-use crate::trajectory::{JointState, Quintic};
 
 use super::GaitError;
 use super::leg::{Closure, LegAngles};
@@ -276,13 +275,20 @@ impl<'a> Planner<'a> {
         let inv = self.state.body.isometry().inverse();
         // The Cartesian path through the via points, cut into pieces of at most
         // SWING_PIECE_M so the joint-space quintics between knots stay close to it.
+        // The swing rests at each via point (the corners of the path); a via point on the
+        // previous one adds nothing.
         let mut points = Vec::new();
+        let mut rests = Vec::new();
         let mut last = self.world_tips()[leg];
         for v in &via {
+            if (v - last).norm() < 1e-9 {
+                continue;
+            }
             let n = ((v - last).norm() / SWING_PIECE_M).ceil().max(1.0) as usize;
             for k in 1..=n {
                 points.push(last + (v - last) * (k as f64 / n as f64));
             }
+            rests.push(points.len());
             last = *v;
         }
         let mut knots = vec![self.state.q[leg]];
@@ -291,40 +297,9 @@ impl<'a> Planner<'a> {
             let landing = k + 1 == points.len();
             knots.push(self.solve_knot(leg, &(inv * v), &prev, &self.state.body, landing).map_err(|e| no(e.to_string()))?);
         }
-        // Piece durations from the joint acceleration limit; knot rates by central
-        // differences (Catmull-Rom), at rest at lift-off and touchdown.
-        let durations: Vec<f64> = knots
-            .windows(2)
-            .map(|w| {
-                let d = (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max);
-                self.duration_for(d, 0.0).max(p.min_swing_segment_s)
-            })
-            .collect();
-        let n = knots.len();
-        let rate = |k: usize, j: usize| -> f64 {
-            if k == 0 || k == n - 1 {
-                0.0
-            } else {
-                (knots[k + 1][j] - knots[k - 1][j]) / (durations[k - 1] + durations[k])
-            }
-        };
-        let mut trajectories = Vec::new();
-        for k in 0..n - 1 {
-            let tr = [0, 1, 2, 3].map(|j| {
-                Quintic::new(
-                    JointState { pos: knots[k][j], vel: rate(k, j), acc: 0.0 },
-                    JointState { pos: knots[k + 1][j], vel: rate(k + 1, j), acc: 0.0 },
-                    durations[k],
-                )
-            });
-            let [a, b, c, e] = tr;
-            trajectories.push([
-                a.map_err(GaitError::Trajectory)?,
-                b.map_err(GaitError::Trajectory)?,
-                c.map_err(GaitError::Trajectory)?,
-                e.map_err(GaitError::Trajectory)?,
-            ]);
-        }
+        // One time law between corners, its peak joint acceleration the gait's limit (knot k of
+        // `knots` is point k - 1: the first knot is the start).
+        let (durations, trajectories) = super::swing::timed_swing(&knots, &rests, p.joint_acceleration_rad_per_s2).map_err(|e| no(e.to_string()))?;
         let mut stance = self.state.stance;
         stance[leg] = false;
         let total: f64 = durations.iter().sum();

@@ -177,7 +177,8 @@ mod tests {
         let closed_loop = rest.segments.iter().find(|s| s.phase == "3").unwrap().start;
         for (o, c) in ankles(&open_loop).iter().zip(ankles(&closed_loop)) {
             assert!(o + slide > limit + 1e-3, "open loop: ankle at {o} + {slide} vs limit {limit}");
-            assert!(c <= limit + 1e-9, "re-planned: ankle at {c} past {limit}");
+            // Within the stance IK's tolerance (1e-8 m) of the limit.
+            assert!(c <= limit + 1e-8, "re-planned: ankle at {c} past {limit}");
         }
     }
 }
