@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 3178.8408575489166
-      - 3577.3860744288536
-      - 3539.506680531994
-      - 0.0
-      - 3296.1533095213363
+      - 1997.2738006093211
+      - 2267.3391693727385
+      - 2351.974978580968
+      - 2069.3245743051843
+      - 2271.8148660459674
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 201.0695807066526
-      - 209.39161550818537
-      - 212.10487641410145
-      - 0.0
-      - 211.9893971646344
+      - 128.12910150869612
+      - 143.54214286077485
+      - 154.35211068189454
+      - 148.6201837663915
+      - 158.68988291865205
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013685188532743458
-      - 0.011113937808013414
-      - 0.009545374636023283
-      - 0.0
-      - 0.011059844780467827
+      - 0.012490319467136317
+      - 0.01288738775563462
+      - 0.01241830892589904
+      - 0.009784017607556796
+      - 0.009934912685217867
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 314.61146940050276
-      - 454.95265266121305
-      - 406.0120488975999
-      - 0.0
-      - 468.68983855460647
+      - 216.07642181094388
+      - 222.71481216807751
+      - 349.2512531352186
+      - 268.19552860081126
+      - 406.08831217983015
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 21.540263556389277
-      - 29.749452803680157
-      - 30.664303291184268
-      - 0.0
-      - 30.47723182206076
+      - 16.218188251927856
+      - 17.61762525311906
+      - 29.838733417042732
+      - 24.076343323899778
+      - 28.14059031440192
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013685188532743458
-      - 0.011113937808013414
-      - 0.009545374636023283
-      - 0.0
-      - 0.011059844780467827
+      - 0.012490319467136317
+      - 0.01288738775563462
+      - 0.01241830892589904
+      - 0.009784017607556796
+      - 0.009934912685217867
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.180)'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 3464.5221548958925
-      - 3774.2482587661875
-      - 3980.1533343050965
-      - 0.0
-      - 3653.4513332019733
+      - 2136.607659183036
+      - 2450.2996866624253
+      - 2520.1152745649415
+      - 2282.457638256124
+      - 2480.48120372658
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 200.91079211091846
-      - 202.12518650133268
-      - 214.10659667514412
-      - 0.0
-      - 215.3071201886334
+      - 128.8082429330867
+      - 143.60763724282486
+      - 154.39640342861168
+      - 151.00433952098842
+      - 155.74376698697063
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014100518626346929
-      - 0.011276303568994034
-      - 0.0036980210899185983
-      - 0.0
-      - 0.011096887700805037
+      - 0.01184422731585035
+      - 0.013321821332896201
+      - 0.012418321726295051
+      - 0.009798146388017796
+      - 0.010114769079186556
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 326.6987331877108
-      - 338.58738009041554
-      - 520.3140707779808
-      - 0.0
-      - 482.8879678550711
+      - 241.0329426496976
+      - 238.9636809467179
+      - 363.8286127780284
+      - 277.2319106266657
+      - 452.9584356317598
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 21.330069176982164
-      - 22.43307888462823
-      - 29.535241040306914
-      - 0.0
-      - 30.643211656907056
+      - 15.607857392105458
+      - 17.694818914231348
+      - 29.884936851798358
+      - 25.072222223209153
+      - 25.33216804887317
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014100518626346929
-      - 0.011276303568994034
-      - 0.0036980210899185983
-      - 0.0
-      - 0.011096887700805037
+      - 0.01184422731585035
+      - 0.013321821332896201
+      - 0.012418321726295051
+      - 0.009798146388017796
+      - 0.010114769079186556
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.180)'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 3811.3354333786388
-      - 4252.376224455933
-      - 4493.395028123546
-      - 0.0
-      - 3942.827553769792
+      - 2295.967495353216
+      - 2759.5769257039237
+      - 2770.308508560927
+      - 2417.1610552209404
+      - 2682.82481493158
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 200.91032639682146
-      - 202.14649552094374
-      - 214.07594479896653
-      - 0.0
-      - 213.0794483210421
+      - 127.57001250699503
+      - 143.2211909177432
+      - 150.26528783143408
+      - 149.97960494129657
+      - 158.2057801743393
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.01450010415300675
-      - 0.007998382979806724
-      - 0.0038534950453972686
-      - 0.0
-      - 0.008818432130146301
+      - 0.013990460991911577
+      - 0.013713423204297626
+      - 0.012141519530509676
+      - 0.009801703066806064
+      - 0.010173729781414596
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 351.1428531927204
-      - 400.35530434338943
-      - 683.4400506695274
-      - 0.0
-      - 505.1910687260106
+      - 197.22979771132805
+      - 310.5031608190052
+      - 424.5410578588326
+      - 275.8214094909381
+      - 485.5920833172722
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 21.26236806991608
-      - 22.442644493401474
-      - 30.681192353436444
-      - 0.0
-      - 30.248824699452143
+      - 15.356594297440012
+      - 17.298197786188638
+      - 25.730680328790555
+      - 24.04606938338803
+      - 28.140227269069328
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.01450010415300675
-      - 0.007998382979806724
-      - 0.0038534950453972686
-      - 0.0
-      - 0.008818432130146301
+      - 0.013990460991911577
+      - 0.013713423204297626
+      - 0.012141519530509676
+      - 0.009801703066806064
+      - 0.010173729781414596
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.180)'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 4089.916371942942
-      - 4855.665984142171
-      - 4729.970715556242
+      - 2479.831924168128
       - 0.0
-      - 4302.098437831715
+      - 2964.0149375327996
+      - 2808.2921885466517
+      - 2814.7787192416026
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 201.44147282530042
-      - 209.52742935827158
-      - 209.7963493125464
+      - 127.3662163887686
       - 0.0
-      - 212.27976966241405
+      - 152.06155117161896
+      - 153.16367377075667
+      - 158.63207524448478
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014767244046594786
-      - 0.010991443107657494
-      - 0.011438220205947152
+      - 0.014021450897433617
       - 0.0
-      - 0.011035803916620289
+      - 0.012061253215639502
+      - 0.009875704829949693
+      - 0.010198646639817384
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 366.19696134496826
-      - 563.5189251286583
-      - 550.496623128267
+      - 203.7144768080675
       - 0.0
-      - 586.1183382491881
+      - 393.4388766676807
+      - 495.7314579039521
+      - 483.73173179970536
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 21.380089540665722
-      - 29.75254801405032
-      - 30.44760947302018
+      - 15.151221974652401
       - 0.0
-      - 28.94146283738627
+      - 27.535143461261825
+      - 27.64913859586727
+      - 28.559517670471763
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014767244046594786
-      - 0.010991443107657494
-      - 0.011438220205947152
+      - 0.014021450897433617
       - 0.0
-      - 0.011035803916620289
+      - 0.012061253215639502
+      - 0.009875704829949693
+      - 0.010198646639817384
       - 0.0
       - 0.0
       - 0.0
@@ -103,9 +103,9 @@
       - 0.0
       rear_body_applies:
       - true
-      - true
-      - true
       - false
+      - true
+      - true
       - true
       - false
       - false
@@ -117,9 +117,9 @@
       - false
       whole_body_applies:
       - true
-      - true
-      - true
       - false
+      - true
+      - true
       - true
       - false
       - false
@@ -131,15 +131,15 @@
       - false
       notes:
       - ''
+      - 'both gaits: measured stability margin -0.012 m < 0 in phase 3: stopped at 136.88 s'
       - ''
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.180)'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 4570.877680506439
-      - 5312.7127566719455
-      - 5267.591485117235
-      - 0.0
-      - 4608.325502734161
+      - 2711.8711107446907
+      - 3256.5256994959504
+      - 3287.6077644871502
+      - 3015.021978549183
+      - 2964.18003892836
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 200.9149065125099
-      - 209.80709664901246
-      - 211.093929821365
-      - 0.0
-      - 212.48510772144905
+      - 127.48166667066802
+      - 142.92362684954747
+      - 152.6575820690299
+      - 153.15606619297498
+      - 157.69973938705908
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.0147044259986568
-      - 0.01104609036131332
-      - 0.01183488298021043
-      - 0.0
-      - 0.011002094226761424
+      - 0.014033495271243292
+      - 0.013580750644538474
+      - 0.012219766510558405
+      - 0.009886891437608568
+      - 0.010175529016239492
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 414.43455850987357
-      - 573.6537463124841
-      - 629.4975776967221
-      - 0.0
-      - 635.8743692460271
+      - 221.49024551082766
+      - 356.5481645299019
+      - 459.8773390548208
+      - 489.68327132354807
+      - 495.7563927128713
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 21.257778604596126
-      - 30.13471404104783
-      - 29.51221461045091
-      - 0.0
-      - 29.592350220845105
+      - 15.254901340468777
+      - 17.064431277626923
+      - 28.13844908284642
+      - 27.654216037914637
+      - 28.578190435824922
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.0147044259986568
-      - 0.01104609036131332
-      - 0.01183488298021043
-      - 0.0
-      - 0.011002094226761424
+      - 0.014033495271243292
+      - 0.013580750644538474
+      - 0.012219766510558405
+      - 0.009886891437608568
+      - 0.010175529016239492
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.180)'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 5131.707729729476
-      - 6312.119571036838
-      - 6249.390038304657
-      - 0.0
-      - 4907.768109961205
+      - 3035.1872110686536
+      - 3728.922640115467
+      - 3503.2826108028034
+      - 3126.0414359493166
+      - 3121.1148540476197
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 201.86050749925738
-      - 202.0110677382576
-      - 210.84872076746458
-      - 0.0
-      - 209.96180944717958
+      - 127.57518498817942
+      - 140.54421822462697
+      - 152.93914575204641
+      - 153.12837573656319
+      - 157.55461766680503
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014726526796767989
-      - 0.010985446090690507
-      - 0.012070094729240687
-      - 0.0
-      - 0.010950275800605239
+      - 0.014002478520515919
+      - 0.009740539369357355
+      - 0.012452006893194653
+      - 0.00984017653323809
+      - 0.010125924401357655
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 464.9627248321558
-      - 535.5519988075912
-      - 624.4483374565489
-      - 0.0
-      - 663.8432805725952
+      - 254.6127816892772
+      - 414.4282907995512
+      - 347.42836548039713
+      - 470.4349291245926
+      - 486.95450560533027
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 21.344377511007337
-      - 22.493960483522926
-      - 30.208514047192722
-      - 0.0
-      - 28.931052323600056
+      - 15.360876861900365
+      - 16.48093830355566
+      - 28.49115312577959
+      - 27.610911024308507
+      - 28.47211841956684
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014726526796767989
-      - 0.010985446090690507
-      - 0.012070094729240687
-      - 0.0
-      - 0.010950275800605239
+      - 0.014002478520515919
+      - 0.009740539369357355
+      - 0.012452006893194653
+      - 0.00984017653323809
+      - 0.010125924401357655
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - false
+      - true
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.180)'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
