@@ -16,13 +16,15 @@
       target_margin_m: 0.03
       # Stride lengths [m] (thesis 8.2: the unit front and rear arrows). In phase 1 the rear
       # feet stay put and the first touchdown already stretches the rear legs, so the
-      # phase-1 strides are nominal; the rear stride is the largest (on a 1 cm grid) with
-      # which the gait plans at every quarter step from h_t to 2 h_t (0.16 m refuses the 2 h_t
-      # rear lifts of 2a; docs/gait-tuning.md). A rear pair with no safe pose for its second
-      # lift is planned again at half the stride (climbing.rs).
+      # phase-1 strides are nominal; the phase-2 rear stride is the largest that plans and
+      # walks h_t and 2 h_t through the node graph, from the state the robot is in after
+      # pushing at the riser (0.15 m plans at every quarter step to 2 h_t and walks them in
+      # calibration, but fails phase 3 at h_t and refuses 2d at 2 h_t from that state;
+      # docs/gait-tuning.md). A rear pair with no safe pose for its second lift is planned
+      # again at half the stride (climbing.rs).
       front_stride_phase1_m: 0.005
       front_stride_m: 0.05
-      rear_stride_m: 0.15
+      rear_stride_m: 0.1
       # Phase 2 moves a front pair only while the front-to-rear tip spread stays within the
       # home pose's (1.03 m) plus this [m]: a longer spread moves forward the diagonal the
       # centre of gravity must stay ahead of in phase 3.

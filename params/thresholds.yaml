@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1953.6763529422817
-      - 2208.8539586800575
-      - 2312.626237616204
-      - 2043.1862464199937
-      - 2218.1133741071285
+      - 2535.226059551827
+      - 2840.780260580836
+      - 2841.6506430701324
+      - 0.0
+      - 2738.5061048105017
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 127.89536288843844
-      - 143.40505047923205
-      - 154.3358630054135
-      - 148.63135666656638
-      - 154.5587917168221
+      - 167.92376278490383
+      - 178.31515733153395
+      - 179.72113663659405
+      - 0.0
+      - 188.61030248692407
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.0121479925999547
-      - 0.012754782874313269
-      - 0.012350474557608434
-      - 0.009787525742250744
-      - 0.009869794007885986
+      - 0.013446341735167046
+      - 0.010977996961743576
+      - 0.011206873468554169
+      - 0.0
+      - 0.011047217973545517
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 207.84119799319433
-      - 212.21442097655404
-      - 349.94852191037353
-      - 266.97675521503743
-      - 408.4706000947026
+      - 291.5849808009825
+      - 403.95255002023305
+      - 402.5473930725657
+      - 0.0
+      - 435.65662609156607
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.997886333838935
-      - 17.47293792015745
-      - 29.82582858314963
-      - 24.06963419251369
-      - 24.98818086320324
+      - 19.152065444433674
+      - 27.51210259659689
+      - 27.3199861359374
+      - 0.0
+      - 28.35694635077212
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.0121479925999547
-      - 0.012754782874313269
-      - 0.012350474557608434
-      - 0.009787525742250744
-      - 0.009869794007885986
+      - 0.013446341735167046
+      - 0.010977996961743576
+      - 0.011206873468554169
+      - 0.0
+      - 0.011047217973545517
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
