@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1659.9686631005407
-      - 1753.8141064250365
+      - 2115.52006910292
+      - 2263.5342974765535
+      - 2447.201315527224
       - 0.0
       - 0.0
-      - 1931.7016568283984
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 124.81525521052843
-      - 132.2451079967021
+      - 166.34432579722377
+      - 172.9595227209
+      - 184.6585993470933
       - 0.0
       - 0.0
-      - 158.3807142092036
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.01110064267258958
-      - 0.011540697222971892
+      - 0.01213583154834007
+      - 0.008644876959914624
+      - 0.008717402719324894
       - 0.0
       - 0.0
-      - 0.012277473239871313
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 171.68371257983313
-      - 173.88975098444143
+      - 250.18739718005077
+      - 332.2912928984449
+      - 381.268173256256
       - 0.0
       - 0.0
-      - 352.84480022849766
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 14.438277998537657
-      - 16.12775639262435
+      - 17.884323196547342
+      - 25.735289493962114
+      - 27.150165799953754
       - 0.0
       - 0.0
-      - 28.79516152201697
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.01110064267258958
-      - 0.011540697222971892
+      - 0.01213583154834007
+      - 0.008644876959914624
+      - 0.008717402719324894
       - 0.0
       - 0.0
-      - 0.012277473239871313
       - 0.0
       - 0.0
       - 0.0
@@ -104,9 +104,9 @@
       rear_body_applies:
       - true
       - true
-      - false
-      - false
       - true
+      - false
+      - false
       - false
       - false
       - false
@@ -118,9 +118,9 @@
       whole_body_applies:
       - true
       - true
-      - false
-      - false
       - true
+      - false
+      - false
       - false
       - false
       - false
@@ -132,14 +132,14 @@
       notes:
       - ''
       - ''
-      - 'both gaits: measured stability margin -0.017 m < 0 in phase 2a: stopped at 37.35 s'
-      - 'both gaits: measured stability margin -0.017 m < 0 in phase 2a: stopped at 38.14 s'
       - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.336 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: the rest of the gait could not be planned at 145.71 s: phase 3: no safe move for body before RR to (0.140, -0.248, 0.245): RL knee would be at 2.351 rad, outside [-0.785, 2.356] rad less the guard'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.336 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1767.690217777842
-      - 1841.51783982387
+      - 2300.862649642877
+      - 2564.4279016095593
+      - 2429.8028854926542
       - 0.0
-      - 0.0
-      - 1986.018976349937
+      - 2376.3133356525373
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 127.83216563283267
-      - 131.69673958633925
+      - 170.02660079044693
+      - 183.01663389470087
+      - 177.53081738606383
       - 0.0
-      - 0.0
-      - 157.61050127923653
+      - 185.56769692722042
       - 0.0
       - 0.0
       - 0.0
@@ -47,10 +47,10 @@
       - 0.0
       whole_body_min_margin_m:
       - 0.012607303177169462
-      - 0.008645986697832743
+      - 0.008624864105142908
+      - 0.009087890131742507
       - 0.0
-      - 0.0
-      - 0.009486954434837614
+      - 0.010774346534739306
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 210.1629096562017
-      - 205.6760438400447
+      - 292.5856299684094
+      - 409.5722778532704
+      - 334.21878985351213
       - 0.0
-      - 0.0
-      - 363.8962995072229
+      - 390.44846888756365
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.999607372910333
-      - 16.147131549523493
+      - 21.927790240613774
+      - 31.503397659352174
+      - 26.970696325825998
       - 0.0
-      - 0.0
-      - 28.149473279819347
+      - 28.72140513036007
       - 0.0
       - 0.0
       - 0.0
@@ -89,10 +89,10 @@
       - 0.0
       rear_body_min_margin_m:
       - 0.012607303177169462
-      - 0.008645986697832743
+      - 0.008624864105142908
+      - 0.009087890131742507
       - 0.0
-      - 0.0
-      - 0.009486954434837614
+      - 0.010774346534739306
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -132,14 +132,14 @@
       notes:
       - ''
       - ''
-      - 'both gaits: measured stability margin -0.018 m < 0 in phase 2a: stopped at 37.39 s'
-      - 'both gaits: measured stability margin -0.017 m < 0 in phase 2a: stopped at 38.16 s'
       - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.171)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

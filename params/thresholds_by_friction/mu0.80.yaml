@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1871.4768688148436
-      - 1937.280013357612
+      - 2439.0596992587043
+      - 2704.654802062637
+      - 2729.3202553467518
       - 0.0
-      - 0.0
-      - 2103.19069734207
+      - 2556.568082760542
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 127.89442661261131
-      - 131.69495202455494
+      - 169.16945831438454
+      - 178.42878248300653
+      - 179.7108832398043
       - 0.0
-      - 0.0
-      - 158.00624617201777
+      - 186.43999056450133
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012442415122416225
-      - 0.008501219689303244
+      - 0.013115373722786976
+      - 0.010868489932729538
+      - 0.011366805125670534
       - 0.0
-      - 0.0
-      - 0.009711740502576869
+      - 0.010962922401815796
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 206.74010318183628
-      - 206.44546307937526
+      - 294.43498749415267
+      - 386.06769776543297
+      - 401.36215215438824
       - 0.0
-      - 0.0
-      - 373.7392166349034
+      - 421.76742989700597
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 16.022368060765288
-      - 16.14882550506168
+      - 20.406944050752628
+      - 27.66044336147459
+      - 27.317639101699882
       - 0.0
-      - 0.0
-      - 27.865336181270294
+      - 28.529722004691905
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012442415122416225
-      - 0.008501219689303244
+      - 0.013115373722786976
+      - 0.010868489932729538
+      - 0.011366805125670534
       - 0.0
-      - 0.0
-      - 0.009711740502576869
+      - 0.010962922401815796
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -132,14 +132,14 @@
       notes:
       - ''
       - ''
-      - 'both gaits: measured stability margin -0.015 m < 0 in phase 2a: stopped at 37.42 s'
-      - 'both gaits: measured stability margin -0.016 m < 0 in phase 2a: stopped at 38.18 s'
       - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.172)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1997.2738006093211
-      - 2267.3391693727385
-      - 2351.974978580968
-      - 2069.3245743051843
-      - 2271.8148660459674
+      - 2580.646823159253
+      - 2901.0705849023175
+      - 2905.7197991880685
+      - 0.0
+      - 2726.34602336221
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 128.12910150869612
-      - 143.54214286077485
-      - 154.35211068189454
-      - 148.6201837663915
-      - 158.68988291865205
+      - 167.43892055346254
+      - 178.283385713092
+      - 179.7294594923699
+      - 0.0
+      - 187.31688284146418
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012490319467136317
-      - 0.01288738775563462
-      - 0.01241830892589904
-      - 0.009784017607556796
-      - 0.009934912685217867
+      - 0.013585216912828145
+      - 0.011034950748101036
+      - 0.011225864152887576
+      - 0.0
+      - 0.009972697521861675
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 216.07642181094388
-      - 222.71481216807751
-      - 349.2512531352186
-      - 268.19552860081126
-      - 406.08831217983015
+      - 291.645756887272
+      - 413.43181973379114
+      - 407.8113184241447
+      - 0.0
+      - 378.7823526453344
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 16.218188251927856
-      - 17.61762525311906
-      - 29.838733417042732
-      - 24.076343323899778
-      - 28.14059031440192
+      - 18.668475363574373
+      - 27.457210227266046
+      - 27.321272388767767
+      - 0.0
+      - 28.138584566849232
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012490319467136317
-      - 0.01288738775563462
-      - 0.01241830892589904
-      - 0.009784017607556796
-      - 0.009934912685217867
+      - 0.013585216912828145
+      - 0.011034950748101036
+      - 0.011225864152887576
+      - 0.0
+      - 0.009972697521861675
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2295.967495353216
-      - 2759.5769257039237
-      - 2770.308508560927
-      - 2417.1610552209404
-      - 2682.82481493158
+      - 2965.3834349426375
+      - 3374.387946148301
+      - 3385.077392615332
+      - 0.0
+      - 3224.863651976143
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 127.57001250699503
-      - 143.2211909177432
-      - 150.26528783143408
-      - 149.97960494129657
-      - 158.2057801743393
+      - 168.84753526190204
+      - 175.8184872612368
+      - 179.76847896683853
+      - 0.0
+      - 189.50440102356887
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013990460991911577
-      - 0.013713423204297626
-      - 0.012141519530509676
-      - 0.009801703066806064
-      - 0.010173729781414596
+      - 0.014449168994883134
+      - 0.011236847853743138
+      - 0.011039226834475564
+      - 0.0
+      - 0.009395650109296737
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 197.22979771132805
-      - 310.5031608190052
-      - 424.5410578588326
-      - 275.8214094909381
-      - 485.5920833172722
+      - 269.2990580024839
+      - 442.085855705076
+      - 468.6533711525476
+      - 0.0
+      - 450.35678961340454
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.356594297440012
-      - 17.298197786188638
-      - 25.730680328790555
-      - 24.04606938338803
-      - 28.140227269069328
+      - 16.292851863853457
+      - 24.967494636477255
+      - 27.325752164448346
+      - 0.0
+      - 30.177120445941625
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013990460991911577
-      - 0.013713423204297626
-      - 0.012141519530509676
-      - 0.009801703066806064
-      - 0.010173729781414596
+      - 0.014449168994883134
+      - 0.011236847853743138
+      - 0.011039226834475564
+      - 0.0
+      - 0.009395650109296737
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2479.831924168128
+      - 3464.7911686059797
+      - 3642.623901756276
+      - 3593.6679618178696
       - 0.0
-      - 2964.0149375327996
-      - 2808.2921885466517
-      - 2814.7787192416026
+      - 3521.085436727947
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 127.3662163887686
+      - 180.58036281815532
+      - 176.52589297798374
+      - 177.94992964819062
       - 0.0
-      - 152.06155117161896
-      - 153.16367377075667
-      - 158.63207524448478
+      - 189.29253012838058
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014021450897433617
+      - 0.014674400181136379
+      - 0.01097964216124105
+      - 0.011455080762343698
       - 0.0
-      - 0.012061253215639502
-      - 0.009875704829949693
-      - 0.010198646639817384
+      - 0.009354578876252255
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 203.7144768080675
+      - 353.9873147412218
+      - 450.93108711296736
+      - 461.3428737343147
       - 0.0
-      - 393.4388766676807
-      - 495.7314579039521
-      - 483.73173179970536
+      - 456.42313711128963
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.151221974652401
+      - 18.492628543965424
+      - 25.639050666170704
+      - 26.655417658000886
       - 0.0
-      - 27.535143461261825
-      - 27.64913859586727
-      - 28.559517670471763
+      - 29.012964594667864
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014021450897433617
+      - 0.014674400181136379
+      - 0.01097964216124105
+      - 0.011455080762343698
       - 0.0
-      - 0.012061253215639502
-      - 0.009875704829949693
-      - 0.010198646639817384
+      - 0.009354578876252255
       - 0.0
       - 0.0
       - 0.0
@@ -103,9 +103,9 @@
       - 0.0
       rear_body_applies:
       - true
+      - true
+      - true
       - false
-      - true
-      - true
       - true
       - false
       - false
@@ -117,9 +117,9 @@
       - false
       whole_body_applies:
       - true
+      - true
+      - true
       - false
-      - true
-      - true
       - true
       - false
       - false
@@ -131,15 +131,15 @@
       - false
       notes:
       - ''
-      - 'both gaits: measured stability margin -0.012 m < 0 in phase 3: stopped at 136.88 s'
       - ''
       - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

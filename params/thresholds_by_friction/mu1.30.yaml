@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2711.8711107446907
-      - 3256.5256994959504
-      - 3287.6077644871502
-      - 3015.021978549183
-      - 2964.18003892836
+      - 3757.2237270781957
+      - 3976.5577096133625
+      - 3897.1281172042195
+      - 0.0
+      - 3707.387421934486
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 127.48166667066802
-      - 142.92362684954747
-      - 152.6575820690299
-      - 153.15606619297498
-      - 157.69973938705908
+      - 178.89634381699466
+      - 175.8418785759211
+      - 177.97827670460697
+      - 0.0
+      - 185.48383561534447
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014033495271243292
-      - 0.013580750644538474
-      - 0.012219766510558405
-      - 0.009886891437608568
-      - 0.010175529016239492
+      - 0.014790704402721993
+      - 0.011018609505597006
+      - 0.011577067255626067
+      - 0.0
+      - 0.010551184309702156
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 221.49024551082766
-      - 356.5481645299019
-      - 459.8773390548208
-      - 489.68327132354807
-      - 495.7563927128713
+      - 335.4285176319963
+      - 480.0460480962415
+      - 479.3429490853464
+      - 0.0
+      - 493.3734123583913
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.254901340468777
-      - 17.064431277626923
-      - 28.13844908284642
-      - 27.654216037914637
-      - 28.578190435824922
+      - 16.14372561938879
+      - 24.93518847218769
+      - 26.665317237662407
+      - 0.0
+      - 27.244427074250126
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014033495271243292
-      - 0.013580750644538474
-      - 0.012219766510558405
-      - 0.009886891437608568
-      - 0.010175529016239492
+      - 0.014790704402721993
+      - 0.011018609505597006
+      - 0.011577067255626067
+      - 0.0
+      - 0.010551184309702156
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

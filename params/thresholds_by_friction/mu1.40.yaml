@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2913.910460213564
-      - 3510.4153851214296
-      - 3457.0568167824135
-      - 3101.6172800685013
-      - 3119.419954828085
+      - 3712.665596666651
+      - 4283.808117281698
+      - 4247.686340079838
+      - 0.0
+      - 3922.3580291923013
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 127.70638397328719
-      - 142.23984776506188
-      - 154.410262649753
-      - 153.15012899571158
-      - 158.71716326208488
+      - 167.70853250082314
+      - 177.9539585034859
+      - 178.08076675962025
+      - 0.0
+      - 184.5847921359947
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014026944940585014
-      - 0.009416948483551709
-      - 0.012309988058051858
-      - 0.009865909425043205
-      - 0.010183064317139482
+      - 0.014823617740433344
+      - 0.011018266284849774
+      - 0.011783448988818786
+      - 0.0
+      - 0.009862182962719037
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 252.00557122117561
-      - 415.113418877233
-      - 424.89061811536067
-      - 483.2034010103557
-      - 507.5788974287052
+      - 359.1233086095772
+      - 504.51494725722614
+      - 512.0650501618993
+      - 0.0
+      - 515.00701103243
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.493176058134424
-      - 16.484030914479234
-      - 29.945133270638152
-      - 27.64493001146876
-      - 28.5953546181278
+      - 15.836615871532473
+      - 24.966456423717005
+      - 26.78111380402231
+      - 0.0
+      - 27.16932051828229
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014026944940585014
-      - 0.009416948483551709
-      - 0.012309988058051858
-      - 0.009865909425043205
-      - 0.010183064317139482
+      - 0.014823617740433344
+      - 0.011018266284849774
+      - 0.011783448988818786
+      - 0.0
+      - 0.009862182962719037
       - 0.0
       - 0.0
       - 0.0
@@ -105,7 +105,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -119,7 +119,7 @@
       - true
       - true
       - true
-      - true
+      - false
       - true
       - false
       - false
@@ -133,13 +133,13 @@
       - ''
       - ''
       - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - ''
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.711, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.711, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.711, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 1a: no safe move for FR to (0.355, -0.249, 0.441): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
