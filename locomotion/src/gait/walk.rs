@@ -85,6 +85,17 @@ impl Walk {
         head.min(self.rest.as_ref().map_or(f64::INFINITY, |(_, r)| r.min_margin_m))
     }
 
+    /// Leg moves (swings) of what is planned so far: the first plan's up to its re-plan point
+    /// once a rest is planned, then the rest's (AIM 2016 counts the whole-body gait in these:
+    /// 11 numbered moves, each after its body shift).
+    pub fn leg_moves(&self) -> usize {
+        let swings = |p: &Plan, before: f64| p.segments.iter().filter(|s| s.start_s < before && matches!(s.motion, super::plan::Motion::Swing { .. })).count();
+        match (&self.rest, self.plan.replan_at_s) {
+            (Some((_, r)), Some(tr)) => swings(&self.plan, tr - 1e-9) + swings(r, f64::INFINITY),
+            _ => swings(&self.plan, f64::INFINITY),
+        }
+    }
+
     /// The move under way at walk time `t` (the segment [`Walk::sample`] samples): its
     /// description, empty for an empty plan.
     pub fn move_at(&self, t: f64) -> &str {
@@ -158,6 +169,10 @@ mod tests {
         assert!(!walk.replan_due(t_on));
         assert!((walk.duration_s() - (t_on + rest.duration_s)).abs() < 1e-9);
         assert!((walk.rear_start_s() - (t_on + rest.rear_start_s)).abs() < 1e-9);
+        // The rest is the plan's remainder, so the walk has the plan's leg moves.
+        let swings = plan.segments.iter().filter(|s| matches!(s.motion, crate::gait::plan::Motion::Swing { .. })).count();
+        assert_eq!(walk.leg_moves(), swings);
+        assert!(swings > 0);
         let t = t_on + 0.5 * rest.duration_s;
         assert_eq!(walk.sample(&robot, t).unwrap().q, rest.sample(&robot, t - t_on).unwrap().q);
 

@@ -76,6 +76,11 @@ pub struct HeightResult {
     pub predicted_rear_j: f64,
     pub predicted_whole_tracks_j: f64,
     pub predicted_rear_tracks_j: f64,
+    /// Leg moves (swings) walked, first plan and re-planned rest (AIM 2016 counts 11).
+    pub leg_moves: usize,
+    /// Largest summed leg-joint mechanical power over the walk, each joint's max(τ ω, 0)
+    /// (`World::leg_joint_power_w`; AIM 2016: about 15 W) [W].
+    pub peak_leg_power_w: f64,
     /// Smallest stability margin measured from the sim state while walking [m].
     pub min_margin_m: f64,
     /// Smallest margin of the plan [m].
@@ -114,6 +119,8 @@ fn failed(h: f64, why: String, t: f64) -> HeightResult {
         predicted_rear_j: 0.0,
         predicted_whole_tracks_j: 0.0,
         predicted_rear_tracks_j: 0.0,
+        leg_moves: 0,
+        peak_leg_power_w: 0.0,
         min_margin_m: 0.0,
         planned_min_margin_m: 0.0,
         sim_time_s: t,
@@ -133,6 +140,8 @@ pub struct Driven {
     pub tracks_rear: Option<f64>,
     pub min_margin: f64,
     pub motors: MotorUseLog,
+    /// Largest [`World::leg_joint_power_w`] while the plan moved [W].
+    pub peak_leg_power_w: f64,
 }
 
 /// Walk `run` in `w` from now, one control period at a time (lockstep: this process
@@ -148,6 +157,7 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
     let (e0, tracks0) = (w.energy().drawn_j, w.energy().drawn_tracks_j);
     let (mut e_rear, mut tracks_rear) = (None, None);
     let mut motors = MotorUseLog::new(w.motor_states().into_iter().zip(w.motor_params()).map(|(m, p)| (m.name, p.current_limit_a)));
+    let mut peak_leg_power_w: f64 = 0.0;
     while w.time_s() - t0 < run.walk().duration_s() + params.calibration_hold_s {
         let t = w.time_s() - t0;
         if w.steps() % every == 0 {
@@ -177,8 +187,11 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
         }
         w.step();
         motors.record(w.motor_currents(), dt);
+        if w.time_s() - t0 <= run.walk().duration_s() {
+            peak_leg_power_w = peak_leg_power_w.max(w.leg_joint_power_w());
+        }
     }
-    Ok(Ok(Driven { e0, e_rear, tracks0, tracks_rear, min_margin: run.min_margin_m(), motors }))
+    Ok(Ok(Driven { e0, e_rear, tracks0, tracks_rear, min_margin: run.min_margin_m(), motors, peak_leg_power_w }))
 }
 
 /// Roll the robot of a fresh world up to the step (front tip rollers `start_gap_m` before
@@ -263,6 +276,8 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictC
         predicted_rear_j: predicted.rear_j,
         predicted_whole_tracks_j: predicted.tracks_j,
         predicted_rear_tracks_j: predicted.rear_tracks_j,
+        leg_moves: run.walk().leg_moves(),
+        peak_leg_power_w: d.peak_leg_power_w,
         min_margin_m: min_margin,
         planned_min_margin_m: run.walk().planned_min_margin_m(),
         sim_time_s: w.time_s(),
@@ -404,6 +419,16 @@ mod tests {
         assert!(flexion.is_some_and(|m| m.peak_current_a > 0.1), "{:?}", d.motors.motors());
         let (j, b) = measured(&w);
         let s = control::measured_state(&robot, &Measured { joints: &j, body: b }).unwrap();
+        // Work-energy: with the belts held, the leg joints' positive work over the drive is at
+        // least the robot's potential energy gain (M g Δz of the centre of mass, measured), so
+        // the peak summed power times the drive's time is too; each joint's power is at most
+        // its torque limit times its no-load speed.
+        let com = |st: &locomotion::gait::GaitState| robot.center_of_mass(&st.body, &robot.frames(&st.q)).z;
+        let gain = robot.total_mass() * robot.gravity_m_s2 * (com(&s) - com(&start));
+        assert!(gain > 1.0, "the front legs rose onto the step: {gain} J");
+        assert!(d.peak_leg_power_w * (w.time_s() - t0) >= gain, "peak {} W over {} s against {gain} J", d.peak_leg_power_w, w.time_s() - t0);
+        let bound: f64 = w.motor_params().iter().take(w.leg_joint_names().len()).map(|m| m.torque_limit() * m.no_load_speed()).sum();
+        assert!(d.peak_leg_power_w < bound, "peak {} W, bound {bound} W", d.peak_leg_power_w);
         let tips = robot.tips_world(&s);
         for i in [0, 1] {
             assert!(tips[i].x > step.riser_x_m, "front tip {i} at x {}", tips[i].x);

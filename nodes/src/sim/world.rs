@@ -567,6 +567,12 @@ impl World {
         self.joints.iter().map(|j| j.op.current).chain(self.tracks.iter().map(|t| t.op.current))
     }
 
+    /// The leg joints' mechanical power summed, each joint's counted as eq. 6.3 counts it,
+    /// max(τ ω, 0) (braking is not recovered) [W]: the "power" AIM 2016 plots for its gait.
+    pub fn leg_joint_power_w(&self) -> f64 {
+        self.joints.iter().map(|j| (j.op.torque * j.op.speed).max(0.0)).sum()
+    }
+
     /// Motor constants in the order of [`Self::motor_states`].
     pub fn motor_params(&self) -> Vec<MotorParams> {
         self.joints.iter().map(|j| j.motor).chain(self.tracks.iter().map(|t| t.motor)).collect()
