@@ -340,8 +340,11 @@ fn the_ht_sample_bag_shows_the_robot_and_renders_under_2_mb() {
         assert_eq!(v["kind"], what, "{v}");
         let n = v["count"].as_u64().unwrap();
         if what == "frames" {
-            // 230 s of sim time at one frame per 2 s.
-            assert!(n >= 100, "{n} frames");
+            // One frame per `film.gif_frame_period_s` over the bag's span of sim time.
+            let period = locomotion::params::load_default("film.yaml", "/cricket_film").unwrap().double("film.gif_frame_period_s").unwrap();
+            let span_s = (info["end_ns"].as_u64().unwrap() - info["start_ns"].as_u64().unwrap()) as f64 * 1e-9;
+            let expected = span_s / period;
+            assert!(span_s > 60.0 && (n as f64) >= expected - 1.0 && (n as f64) <= expected + 2.0, "{n} frames for {span_s} s at {period} s a frame");
             assert!(bytes <= 2_000_000, "the h_t GIF is {bytes} bytes");
         } else {
             assert!(n >= 20, "{n} panels");
