@@ -148,7 +148,9 @@ def test_graph_names_types_and_remapping(ros, start_node, tmp_path):
                 and topics.get("/custom/energy") == ["cricket_msgs/msg/EnergyState"]
                 and topics.get("/robot/motor_states") == ["cricket_msgs/msg/MotorStates"])
 
-    ros.spin_until(graph_ok, timeout=15, what=f"our nodes and topics in the graph: "
+    # 30 s: once, under an outside load average of 9 on the 2 cores, two starting nodes and
+    # their topics were not all discovered within 15 s (they were on every rerun).
+    ros.spin_until(graph_ok, timeout=30, what=f"our nodes and topics in the graph: "
                    f"{ros.node.get_node_names_and_namespaces()} {ros.node.get_topic_names_and_types()}")
     pubs = ros.node.get_publishers_info_by_topic("/energy_state")
     assert pubs and pubs[0].node_name == "cricket_energy_monitor"
