@@ -18,10 +18,8 @@
       # feet stay put and the first touchdown already stretches the rear legs, so the
       # phase-1 strides are nominal; the phase-2 rear stride is the largest that plans and
       # walks h_t and 2 h_t through the node graph, from the state the robot is in after
-      # pushing at the riser (0.15 m plans at every quarter step to 2 h_t and walks them in
-      # calibration, but fails phase 3 at h_t and refuses 2d at 2 h_t from that state;
-      # docs/gait-tuning.md). A rear pair with no safe pose for its second lift is planned
-      # again at half the stride (climbing.rs).
+      # pushing at the riser (docs/gait-tuning.md, "Strides"). A rear pair with no safe pose
+      # for its second lift is planned again at half the stride (climbing.rs).
       front_stride_phase1_m: 0.005
       front_stride_m: 0.05
       rear_stride_m: 0.1
@@ -52,8 +50,8 @@
       # of the riser. The robot slides more than this on its tracks over a walk, which is why
       # the rest of a whole-body gait is re-planned from the measured state (gait/walk.rs).
       terrain_clearance_m: 0.01
-      # Largest joint acceleration of a swing [rad/s^2] (anywhere along it: one time law over
-      # the whole swing path, gait/swing.rs) and body acceleration of a body move [m/s^2]:
+      # Largest joint acceleration of a swing [rad/s^2] (anywhere along it: one time law along
+      # each straight leg of its path, gait/swing.rs) and body acceleration of a body move [m/s^2]:
       # thesis 9.3 holds the joint accelerations constant between tests, so higher steps take
       # longer. As fast as the sim's PD joints follow with the margin kept.
       joint_acceleration_rad_per_s2: 3.0

@@ -115,7 +115,7 @@ impl MotorParams {
     /// f(x) = max(x, 0): braking (negative mechanical power) is not recovered.
     pub fn drawn_power(&self, joint_torque: f64, joint_speed: f64) -> f64 {
         let i = self.current_for_torque(joint_torque);
-        (joint_torque * joint_speed).max(0.0) + i * i * self.resistance_ohm
+        counted_mechanical_power_w(joint_torque * joint_speed) + i * i * self.resistance_ohm
     }
 }
 
@@ -129,6 +129,12 @@ pub struct OperatingPoint {
     pub speed: f64,
 }
 
+/// The mechanical power a motor is charged for, eq. 6.3's f(τω) = max(τω, 0) [W]: a DC motor
+/// does not store the energy of braking.
+pub fn counted_mechanical_power_w(mechanical_w: f64) -> f64 {
+    mechanical_w.max(0.0)
+}
+
 /// Power drawn from measured armature voltage U [V] and current I [A], by eq. 4.6 / 6.2:
 /// the mechanical part U I − I² R = K_emf θ̇ I = τ θ̇ counts only when positive, the Joule
 /// part I² R always [W]. This is what the energy monitor integrates (thesis 3.3.2: energy is
@@ -136,7 +142,7 @@ pub struct OperatingPoint {
 pub fn drawn_power_from_measurement(voltage: f64, current: f64, resistance_ohm: f64) -> f64 {
     let joule = current * current * resistance_ohm;
     let mechanical = voltage * current - joule;
-    mechanical.max(0.0) + joule
+    counted_mechanical_power_w(mechanical) + joule
 }
 
 /// Energy integral ∫ P dt over timestamped power samples, by the trapezoidal rule.

@@ -477,7 +477,7 @@ mod tests {
     fn swings_start_and_end_at_rest() {
         let (robot, params) = setup();
         let plan = phase_1a(&robot, &params);
-        for seg in plan.segments.iter().filter(|s| matches!(s.motion, crate::gait::plan::Motion::Swing { .. })) {
+        for seg in plan.segments.iter().filter(|s| s.is_swing()) {
             for t in [seg.start_s + 1e-9, seg.start_s + seg.duration_s - 1e-9] {
                 let s = plan.sample(&robot, t).unwrap();
                 for leg in s.qd {

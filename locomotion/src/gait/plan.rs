@@ -42,6 +42,13 @@ pub struct Segment {
     pub(crate) samples: Vec<(f64, [LegAngles; 4])>,
 }
 
+impl Segment {
+    /// A leg move (the other kind is a body move).
+    pub fn is_swing(&self) -> bool {
+        matches!(self.motion, Motion::Swing { .. })
+    }
+}
+
 /// The gait's state at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GaitSample {

@@ -18,7 +18,6 @@
 
 use nalgebra::Point3;
 
-
 use super::GaitError;
 use super::leg::{Closure, LegAngles};
 use super::params::GaitParams;

@@ -256,7 +256,7 @@ fn power(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, ws
                 out.saturated_joint_samples += 1;
             }
             let joule = op.current * op.current * motor.resistance_ohm;
-            let mech = (op.torque * w).max(0.0);
+            let mech = crate::motor::counted_mechanical_power_w(op.torque * w);
             p.mechanical += mech;
             p.joule += joule;
             p.legs[i] += mech + joule;

@@ -89,7 +89,7 @@ impl Walk {
     /// once a rest is planned, then the rest's (AIM 2016 counts the whole-body gait in these:
     /// 11 numbered moves, each after its body shift).
     pub fn leg_moves(&self) -> usize {
-        let swings = |p: &Plan, before: f64| p.segments.iter().filter(|s| s.start_s < before && matches!(s.motion, super::plan::Motion::Swing { .. })).count();
+        let swings = |p: &Plan, before: f64| p.segments.iter().filter(|s| s.start_s < before && s.is_swing()).count();
         match (&self.rest, self.plan.replan_at_s) {
             (Some((_, r)), Some(tr)) => swings(&self.plan, tr - 1e-9) + swings(r, f64::INFINITY),
             _ => swings(&self.plan, f64::INFINITY),
@@ -170,7 +170,7 @@ mod tests {
         assert!((walk.duration_s() - (t_on + rest.duration_s)).abs() < 1e-9);
         assert!((walk.rear_start_s() - (t_on + rest.rear_start_s)).abs() < 1e-9);
         // The rest is the plan's remainder, so the walk has the plan's leg moves.
-        let swings = plan.segments.iter().filter(|s| matches!(s.motion, crate::gait::plan::Motion::Swing { .. })).count();
+        let swings = plan.segments.iter().filter(|s| s.is_swing()).count();
         assert_eq!(walk.leg_moves(), swings);
         assert!(swings > 0);
         let t = t_on + 0.5 * rest.duration_s;

@@ -570,7 +570,7 @@ impl World {
     /// The leg joints' mechanical power summed, each joint's counted as eq. 6.3 counts it,
     /// max(τ ω, 0) (braking is not recovered) [W]: the "power" AIM 2016 plots for its gait.
     pub fn leg_joint_power_w(&self) -> f64 {
-        self.joints.iter().map(|j| (j.op.torque * j.op.speed).max(0.0)).sum()
+        self.joints.iter().map(|j| locomotion::motor::counted_mechanical_power_w(j.op.torque * j.op.speed)).sum()
     }
 
     /// Motor constants in the order of [`Self::motor_states`].
