@@ -3,12 +3,12 @@
 # constants; the gear ratio moves them to the joint side (locomotion/src/motor.rs).
 #
 # The thesis names no motor. The class chosen is a 24 V Maxon RE 40 (150 W, graphite brushes,
-# order no. 148877) on a Maxon GP 42 C planetary gearbox: a common choice for ~30 kg legged
+# order no. 148877) on a Maxon GP 42 C planetary gearbox: a common choice for 20-30 kg legged
 # robots, and strong enough that a leg joint holds a stretched leg horizontal with margin:
-# the flexion joint holding the whole stretched leg (thigh 1.1 kg, shank 1.1 kg, distal 1.6 kg,
-# sprocket 0.2 kg of urdf/cricket.urdf) horizontally needs
-#   g (1.1*0.0665 + 1.1*0.2255 + 1.6*0.4278 + 0.2*0.5376) = 10.9 N m,
-# the leg kind below gives 21.2 N m at its current limit (x1.9). A test checks the figure
+# the flexion joint holding the whole stretched leg (thigh 0.819 kg, shank 0.819 kg, distal
+# 1.191 kg, sprocket 0.149 kg of urdf/cricket.urdf) horizontally needs
+#   g (0.819*0.0665 + 0.819*0.2255 + 1.191*0.4278 + 0.149*0.5376) = 8.13 N m,
+# the leg kind below gives 21.2 N m at its current limit (x2.6). A test checks the figure
 # against the URDF (test `urdf_limits_come_from_the_motors_and_hold_a_stretched_leg` in
 # locomotion/src/kinematics/dh.rs).
 #
@@ -37,7 +37,7 @@
       # Same RE 40 on a 2-stage GP 42 C 26:1: no-load sprocket speed 24 / (26 * 0.0302) =
       # 30.6 rad/s, about 1.5 m/s of belt; current limit 8 A (short-term above the nominal
       # 5.77 A, climbing is intermittent) gives 6.28 N m, 128 N of belt pull at 0.049 m, so
-      # the four tracks (513 N) exceed the 0.87 friction limit of a 30 kg robot (256 N):
+      # the four tracks (513 N) exceed the 0.87 friction limit of the 22.3 kg robot (191 N):
       # traction, not the motors, limits climbing (thesis 9.3).
       track:
         resistance_ohm: 0.299

@@ -11,7 +11,8 @@
       # One wheel's share M of the vehicle mass [kg]. The thesis gives no mass; the load is
       # spread evenly on four wheels (ch. 4 assumption), and 30 kg is the vehicle of the
       # rapier rig measured for this project (shared/notes/platform-facts.md: 10 kg body,
-      # four 5 kg legs), so M = 30 / 4.
+      # four 5 kg legs), so M = 30 / 4. The chapter 4-6 study keeps it although
+      # urdf/cricket.urdf now weighs the author's 22.334 kg: docs/chapter-6-mass.md says why.
       mass_kg: 7.5
       # Inertia I of the rotating wheel about its axle [kg m^2]: the driven track and drums,
       # taken as a thin ring of 1.5 kg at r_w: I = 1.5 * 0.098^2. The thesis gives none.

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2535.226059551827
-      - 2840.780260580836
-      - 2841.6506430701324
+      - 1540.1297748535283
+      - 1667.4205785539548
+      - 1726.5832262240474
       - 0.0
-      - 2738.5061048105017
+      - 1570.8312497209272
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 167.92376278490383
-      - 178.31515733153395
-      - 179.72113663659405
+      - 170.70724890702533
+      - 177.4415880883733
+      - 179.66022361909177
       - 0.0
-      - 188.61030248692407
+      - 185.52442909588459
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013446341735167046
-      - 0.010977996961743576
-      - 0.011206873468554169
+      - 0.01367795159791618
+      - 0.00911366527012696
+      - 0.011309619353884255
       - 0.0
-      - 0.011047217973545517
+      - 0.01032745411900555
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 291.5849808009825
-      - 403.95255002023305
-      - 402.5473930725657
+      - 203.37243686564625
+      - 214.00883279244545
+      - 256.8703099384388
       - 0.0
-      - 435.65662609156607
+      - 246.56624184185716
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 19.152065444433674
-      - 27.51210259659689
-      - 27.3199861359374
+      - 22.04690691413728
+      - 25.22912223791883
+      - 27.32605023338462
       - 0.0
-      - 28.35694635077212
+      - 29.56291052355482
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013446341735167046
-      - 0.010977996961743576
-      - 0.011206873468554169
+      - 0.01367795159791618
+      - 0.00911366527012696
+      - 0.011309619353884255
       - 0.0
-      - 0.011047217973545517
+      - 0.01032745411900555
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.190)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.341 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

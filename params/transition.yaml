@@ -28,7 +28,7 @@
       enabled: true
       # Track (belt) speed while rolling [m/s]. The thesis gives no speed for Cricket in
       # V-REP (the 3-5 m/s of ch. 6 belong to the one-wheel model). 0.2 m/s is a careful
-      # approach speed for a 30 kg tracked robot at a step, inside the 0.25 m/s at which
+      # approach speed for a 22 kg tracked robot at a step, inside the 0.25 m/s at which
       # the rapier rig climbed 0.2 m steps (shared/notes/platform-facts.md).
       rolling_speed_m_per_s: 0.2
       # Backing-up speed in the preparation phase [m/s]: half the rolling speed, a slow,

@@ -28,8 +28,8 @@
       # Share of the stepping phase spent lifting (1 -> 2); the rest pushes forward (2 -> 3).
       lift_time_share: 0.5
       # The part of the body this leg moves in the body moving phase [kg]: "the
-      # corresponding one quarter of the body" (5.2), a quarter of urdf/cricket.urdf's
-      # 10 kg body. Lumped at the hip.
+      # corresponding one quarter of the body" (5.2), a quarter of the 10 kg body of the
+      # 30 kg vehicle the chapter 4-6 study keeps (params/rolling.yaml). Lumped at the hip.
       body_share_mass_kg: 2.5
       # Samples per trajectory segment for the energy integral (composite Simpson, even).
       # The convergence test doubles it and checks the energy moves < 0.1 %.

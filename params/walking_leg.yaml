@@ -18,8 +18,9 @@
       step_distance_rw: 4.0
       # h = 2 r_w, Table 5-2 (step height).
       step_height_rw: 2.0
-      # The thesis gives no masses. Chosen to match urdf/cricket.urdf's 5 kg leg lumped onto
-      # the model's three bodies: link 1 = shoulder 1.0 + thigh 1.1 kg, link 2 = shank 1.1 +
+      # The thesis gives no masses. Chosen to match the 5 kg leg of the 30 kg vehicle the
+      # chapter 4-6 study keeps (params/rolling.yaml, mass_kg), lumped onto the model's three
+      # bodies: link 1 = shoulder 1.0 + thigh 1.1 kg, link 2 = shank 1.1 +
       # distal segment with track module 1.6 kg, wheel = the 0.2 kg sprocket.
       link1_mass_kg: 2.1
       link2_mass_kg: 2.7

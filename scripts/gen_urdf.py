@@ -2,6 +2,8 @@
 # checks that). The URDF's comments carry every number's origin. Run: python3 scripts/gen_urdf.py > urdf/cricket.urdf
 import math
 PI = math.pi
+def g(x):  # a mass or factor as comments show it
+    return f'{x:.5g}'
 def f(x):
     r = repr(float(x))
     return r
@@ -13,12 +15,23 @@ wt = 0.05            # track belt width (chosen)
 belt = 0.01          # belt thickness (chosen) -> sprocket radius h_t/2 - belt
 rs = ht/2 - belt
 # body
-BL, BW, BH, BM = 0.50, 0.20, 0.12, 10.0
+BL, BW, BH = 0.50, 0.20, 0.12
 SX, SY = 0.20, 0.10
-# masses per leg (kg)
-m_sh, m_th, m_sk, m_di, m_sp = 1.0, 1.1, 1.1, 1.6, 0.2
+# Masses: the split is the one chosen first (body 10, per leg shoulder 1.0, thigh 1.1, shank 1.1,
+# distal 1.6, sprocket 0.2: 30 in all, legs 66.7 %), scaled so the robot weighs 22.334 kg, the
+# mass of the thesis author's V-REP model of Cricket (AIM 2016, Fig. 2 label; legs over 60 %
+# there too, and in thesis 7.2). See ../shared/notes/authors-papers.md.
+M_TOTAL = 22.334
+split = dict(body=10.0, sh=1.0, th=1.1, sk=1.1, di=1.6, sp=0.2)
+scale = M_TOTAL / (split['body'] + 4 * (split['sh'] + split['th'] + split['sk'] + split['di'] + split['sp']))
+BM = split['body'] * scale
+m_sh, m_th, m_sk, m_di, m_sp = (split[k] * scale for k in ('sh', 'th', 'sk', 'di', 'sp'))
 r_sh, l_sh = 0.025, 0.08      # shoulder flexion motor housing cylinder
 th_w, th_t = 0.05, 0.04       # thigh / shank section: 0.05 (in-plane) x 0.04 (lateral)
+# Joint ranges: home (thesis 7.2: the centre of every range) and the half-width about it [rad].
+HOME = dict(abduction=0.0, flexion=-PI/4, knee=PI/4, ankle=-PI/2)
+HALF = dict(abduction=PI/4, flexion=PI/2, knee=PI/2, ankle=PI/2)
+def rng(j): return (HOME[j] - HALF[j], HOME[j] + HALF[j])
 # motors (params/motors.yaml)
 KT = 0.0302; UMAX = 24.0
 motors = {
@@ -39,7 +52,7 @@ def cyl_I(m, r, l):  # axis z
 out = []
 w = out.append
 w('<?xml version="1.0"?>')
-w('''<!--
+w(f'''<!--
   Cricket: track-legged quadruped of J. Wang's thesis "Autonomous Locomotion Mode Transition of
   Ground Hybrid Robots" (University of Calgary). Standard URDF tags only (box, cylinder), no meshes.
   Units SI (m, kg, kg m^2, rad, N m, rad/s). Z up, base_link x forward, y left.
@@ -80,11 +93,13 @@ w('''<!--
   [-3pi/4, pi/4] lets a front thigh point 45 deg above horizontal to put a track on a 4 h_t
   step; knee [-pi/4, 3pi/4]; ankle [-pi, 0].
 
-  MASSES (the thesis gives none; chosen, thesis 7.2 says legs are over 60 % of the robot):
-  body 10 kg + 4 legs x 5 kg = 30 kg, legs 66.7 %, like the 30 kg rig of platform-facts.md.
-  Per leg: shoulder 1.0 (flexion actuator, Maxon RE 40 + GP 42 C class, ~0.9 kg, plus bracket),
-  thigh 1.1, shank 1.1 (structure plus the knee / ankle actuators smeared along the segment),
-  distal with track module 1.6 (frame, belt, track actuator), sprocket 0.2 kg.
+  MASSES: 22.334 kg in all, the mass of the thesis author's V-REP model of Cricket (AIM 2016,
+  Fig. 2; the thesis gives none, and says in 7.2 that the legs are over 60 % of the robot).
+  The split is the one first chosen for a 30 kg robot, scaled by 22.334 / 30 = {g(scale)}:
+  body 10 of 30, per leg shoulder 1.0 (flexion actuator, Maxon RE 40 + GP 42 C class, plus
+  bracket), thigh 1.1, shank 1.1 (structure plus the knee / ankle actuators smeared along the
+  segment), distal with track module 1.6 (frame, belt, track actuator), sprocket 0.2, so the
+  legs are 66.7 %: body {g(BM)} kg, a leg {g(m_sh + m_th + m_sk + m_di + m_sp)} kg.
   Every inertia is the closed form of a uniform solid of the link's chosen shape, about its
   centre of mass: box m/12 (y^2+z^2, x^2+z^2, x^2+y^2), cylinder (axis z) m(3r^2+l^2)/12,
   m(3r^2+l^2)/12, m r^2/2. Both are positive and satisfy the triangle inequality.
@@ -108,8 +123,8 @@ w('  <material name="leg_blue"><color rgba="0.2 0.35 0.7 1"/></material>')
 w('  <material name="track_black"><color rgba="0.1 0.1 0.1 1"/></material>')
 Ib = box_I(BM, BL, BW, BH)
 w(f'''
-  <!-- Body: uniform box {BL} x {BW} x {BH} m (chosen: shoulders at its corners, 10 kg as the
-       rig of platform-facts.md); origin at the box centre. -->
+  <!-- Body: uniform box {BL} x {BW} x {BH} m (chosen: shoulders at its corners), {g(BM)} kg (see
+       MASSES in the header); origin at the box centre. -->
   <link name="base_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -150,10 +165,10 @@ for name, fx, sy in legs:
     <parent link="base_link"/>
     <child link="{name}_shoulder"/>
     <axis xyz="0 0 1"/>
-    {lim(-PI/4, PI/4, 'shoulder')}
+    {lim(*rng('abduction'), 'shoulder')}
   </joint>
   <!-- Shoulder (D-H link 1): flexion actuator housing, uniform cylinder r {r_sh} m, l {l_sh} m,
-       {m_sh} kg, coaxial with the flexion axis (-y here, = z2) and reaching {l_sh} m outboard. -->
+       {g(m_sh)} kg, coaxial with the flexion axis (-y here, = z2) and reaching {l_sh} m outboard. -->
   <link name="{name}_shoulder">
     <inertial>
       <origin xyz="0 {f(-l_sh/2)} 0" rpy="{f(PI/2)} 0 0"/>
@@ -172,10 +187,10 @@ for name, fx, sy in legs:
     <parent link="{name}_shoulder"/>
     <child link="{name}_thigh"/>
     <axis xyz="{ax}"/>
-    {lim(-3*PI/4, PI/4, 'shoulder')}
+    {lim(*rng('flexion'), 'shoulder')}
   </joint>
   <!-- Thigh (D-H link 2, "proximal"): from the flexion axis to the knee at (a2, 0, b2); uniform box
-       a2 x {th_w} x {th_t} m, {m_th} kg, centred halfway (a2/2, 0, b2/2). -->
+       a2 x {th_w} x {th_t} m, {g(m_th)} kg, centred halfway (a2/2, 0, b2/2). -->
   <link name="{name}_thigh">
     <inertial>
       <origin xyz="{f(a2/2)} 0 {f(b2/2)}" rpy="0 0 0"/>
@@ -194,9 +209,9 @@ for name, fx, sy in legs:
     <parent link="{name}_thigh"/>
     <child link="{name}_shank"/>
     <axis xyz="{ax}"/>
-    {lim(-PI/4, 3*PI/4, 'knee')}
+    {lim(*rng('knee'), 'knee')}
   </joint>
-  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x {th_w} x {th_t} m, {m_sk} kg,
+  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x {th_w} x {th_t} m, {g(m_sk)} kg,
        centred (a3/2, 0, b3/2). -->
   <link name="{name}_shank">
     <inertial>
@@ -216,9 +231,9 @@ for name, fx, sy in legs:
     <parent link="{name}_shank"/>
     <child link="{name}_distal"/>
     <axis xyz="{ax}"/>
-    {lim(-PI, 0.0, 'ankle')}
+    {lim(*rng('ankle'), 'ankle')}
   </joint>
-  <!-- Distal (D-H link 4) with the track module: {m_di} kg as a uniform box a4 x h_t x {wt} m centred
+  <!-- Distal (D-H link 4) with the track module: {g(m_di)} kg as a uniform box a4 x h_t x {wt} m centred
        (a4/2, 0, b4) (the rounded ends are left out of the inertia). Collision = the track's
        stadium: box a4 x h_t x {wt} plus cylinders r = h_t/2 = {ht/2} at x = 0 and x = a4. -->
   <link name="{name}_distal">
@@ -263,7 +278,7 @@ for name, fx, sy in legs:
     <axis xyz="{tax}"/>
     <limit effort="{f(eff('track'))}" velocity="{f(vel('track'))}"/>
   </joint>
-  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = {f(rs)} m, length {wt} m, {m_sp} kg, on its axis. -->
+  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = {f(rs)} m, length {wt} m, {g(m_sp)} kg, on its axis. -->
   <link name="{name}_sprocket">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -40,11 +40,13 @@
   [-3pi/4, pi/4] lets a front thigh point 45 deg above horizontal to put a track on a 4 h_t
   step; knee [-pi/4, 3pi/4]; ankle [-pi, 0].
 
-  MASSES (the thesis gives none; chosen, thesis 7.2 says legs are over 60 % of the robot):
-  body 10 kg + 4 legs x 5 kg = 30 kg, legs 66.7 %, like the 30 kg rig of platform-facts.md.
-  Per leg: shoulder 1.0 (flexion actuator, Maxon RE 40 + GP 42 C class, ~0.9 kg, plus bracket),
-  thigh 1.1, shank 1.1 (structure plus the knee / ankle actuators smeared along the segment),
-  distal with track module 1.6 (frame, belt, track actuator), sprocket 0.2 kg.
+  MASSES: 22.334 kg in all, the mass of the thesis author's V-REP model of Cricket (AIM 2016,
+  Fig. 2; the thesis gives none, and says in 7.2 that the legs are over 60 % of the robot).
+  The split is the one first chosen for a 30 kg robot, scaled by 22.334 / 30 = 0.74447:
+  body 10 of 30, per leg shoulder 1.0 (flexion actuator, Maxon RE 40 + GP 42 C class, plus
+  bracket), thigh 1.1, shank 1.1 (structure plus the knee / ankle actuators smeared along the
+  segment), distal with track module 1.6 (frame, belt, track actuator), sprocket 0.2, so the
+  legs are 66.7 %: body 7.4447 kg, a leg 3.7223 kg.
   Every inertia is the closed form of a uniform solid of the link's chosen shape, about its
   centre of mass: box m/12 (y^2+z^2, x^2+z^2, x^2+y^2), cylinder (axis z) m(3r^2+l^2)/12,
   m(3r^2+l^2)/12, m r^2/2. Both are positive and satisfy the triangle inequality.
@@ -67,14 +69,14 @@
   <material name="leg_blue"><color rgba="0.2 0.35 0.7 1"/></material>
   <material name="track_black"><color rgba="0.1 0.1 0.1 1"/></material>
 
-  <!-- Body: uniform box 0.5 x 0.2 x 0.12 m (chosen: shoulders at its corners, 10 kg as the
-       rig of platform-facts.md); origin at the box centre. -->
+  <!-- Body: uniform box 0.5 x 0.2 x 0.12 m (chosen: shoulders at its corners), 7.4447 kg (see
+       MASSES in the header); origin at the box centre. -->
   <link name="base_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="10.0"/>
+      <mass value="7.4446666666666665"/>
       <!-- box m/12 (y^2+z^2, x^2+z^2, x^2+y^2) -->
-      <inertia ixx="0.04533333333333334" ixy="0" ixz="0" iyy="0.22033333333333335" iyz="0" izz="0.2416666666666667"/>
+      <inertia ixx="0.033749155555555556" ixy="0" ixz="0" iyy="0.16403082222222223" iyz="0" izz="0.1799127777777778"/>
     </inertial>
     <visual>
       <geometry><box size="0.5 0.2 0.12"/></geometry>
@@ -96,12 +98,12 @@
     <limit lower="-0.7853981633974483" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Shoulder (D-H link 1): flexion actuator housing, uniform cylinder r 0.025 m, l 0.08 m,
-       1.0 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
+       0.74447 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
   <link name="FL_shoulder">
     <inertial>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
-      <mass value="1.0"/>
-      <inertia ixx="0.0006895833333333334" ixy="0" ixz="0" iyy="0.0006895833333333334" iyz="0" izz="0.00031250000000000006"/>
+      <mass value="0.7444666666666666"/>
+      <inertia ixx="0.0005133718055555556" ixy="0" ixz="0" iyy="0.0005133718055555556" iyz="0" izz="0.00023264583333333332"/>
     </inertial>
     <visual>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
@@ -118,12 +120,12 @@
     <limit lower="-2.356194490192345" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Thigh (D-H link 2, "proximal"): from the flexion axis to the knee at (a2, 0, b2); uniform box
-       a2 x 0.05 x 0.04 m, 1.1 kg, centred halfway (a2/2, 0, b2/2). -->
+       a2 x 0.05 x 0.04 m, 0.81891 kg, centred halfway (a2/2, 0, b2/2). -->
   <link name="FL_thigh">
     <inertial>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.001768158333333334" iyz="0" izz="0.001850658333333334"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.001316334940555556" iyz="0" izz="0.001377753440555556"/>
     </inertial>
     <visual>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
@@ -139,13 +141,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-0.7853981633974483" upper="2.356194490192345" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 1.1 kg,
+  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 0.81891 kg,
        centred (a3/2, 0, b3/2). -->
   <link name="FL_shank">
     <inertial>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.003283958333333333" iyz="0" izz="0.0033664583333333337"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.0024447975138888888" iyz="0" izz="0.002506216013888889"/>
     </inertial>
     <visual>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
@@ -161,14 +163,14 @@
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="0.0" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Distal (D-H link 4) with the track module: 1.6 kg as a uniform box a4 x h_t x 0.05 m centred
+  <!-- Distal (D-H link 4) with the track module: 1.1911 kg as a uniform box a4 x h_t x 0.05 m centred
        (a4/2, 0, b4) (the rounded ends are left out of the inertia). Collision = the track's
        stadium: box a4 x h_t x 0.05 plus cylinders r = h_t/2 = 0.049 at x = 0 and x = a4. -->
   <link name="FL_distal">
     <inertial>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
-      <mass value="1.6"/>
-      <inertia ixx="0.0016138666666666668" ixy="0" ixz="0" iyy="0.006763221333333333" iyz="0" izz="0.007710421333333333"/>
+      <mass value="1.1911466666666666"/>
+      <inertia ixx="0.0012014699377777779" ixy="0" ixz="0" iyy="0.005034992841955555" iyz="0" izz="0.005740151668622222"/>
     </inertial>
     <visual>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
@@ -206,12 +208,12 @@
     <axis xyz="0 0 1"/>
     <limit effort="6.2816" velocity="30.565461029037188"/>
   </joint>
-  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.2 kg, on its axis. -->
+  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.14889 kg, on its axis. -->
   <link name="FL_sprocket">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="0.00011771666666666666" ixy="0" ixz="0" iyy="0.00011771666666666666" iyz="0" izz="0.0001521"/>
+      <mass value="0.14889333333333332"/>
+      <inertia ixx="8.763613444444444e-05" ixy="0" ixz="0" iyy="8.763613444444444e-05" iyz="0" izz="0.00011323337999999999"/>
     </inertial>
     <visual>
       <geometry><cylinder radius="0.039" length="0.05"/></geometry>
@@ -230,12 +232,12 @@
     <limit lower="-0.7853981633974483" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Shoulder (D-H link 1): flexion actuator housing, uniform cylinder r 0.025 m, l 0.08 m,
-       1.0 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
+       0.74447 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
   <link name="FR_shoulder">
     <inertial>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
-      <mass value="1.0"/>
-      <inertia ixx="0.0006895833333333334" ixy="0" ixz="0" iyy="0.0006895833333333334" iyz="0" izz="0.00031250000000000006"/>
+      <mass value="0.7444666666666666"/>
+      <inertia ixx="0.0005133718055555556" ixy="0" ixz="0" iyy="0.0005133718055555556" iyz="0" izz="0.00023264583333333332"/>
     </inertial>
     <visual>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
@@ -252,12 +254,12 @@
     <limit lower="-2.356194490192345" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Thigh (D-H link 2, "proximal"): from the flexion axis to the knee at (a2, 0, b2); uniform box
-       a2 x 0.05 x 0.04 m, 1.1 kg, centred halfway (a2/2, 0, b2/2). -->
+       a2 x 0.05 x 0.04 m, 0.81891 kg, centred halfway (a2/2, 0, b2/2). -->
   <link name="FR_thigh">
     <inertial>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.001768158333333334" iyz="0" izz="0.001850658333333334"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.001316334940555556" iyz="0" izz="0.001377753440555556"/>
     </inertial>
     <visual>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
@@ -273,13 +275,13 @@
     <axis xyz="0 0 -1"/>
     <limit lower="-0.7853981633974483" upper="2.356194490192345" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 1.1 kg,
+  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 0.81891 kg,
        centred (a3/2, 0, b3/2). -->
   <link name="FR_shank">
     <inertial>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.003283958333333333" iyz="0" izz="0.0033664583333333337"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.0024447975138888888" iyz="0" izz="0.002506216013888889"/>
     </inertial>
     <visual>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
@@ -295,14 +297,14 @@
     <axis xyz="0 0 -1"/>
     <limit lower="-3.141592653589793" upper="0.0" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Distal (D-H link 4) with the track module: 1.6 kg as a uniform box a4 x h_t x 0.05 m centred
+  <!-- Distal (D-H link 4) with the track module: 1.1911 kg as a uniform box a4 x h_t x 0.05 m centred
        (a4/2, 0, b4) (the rounded ends are left out of the inertia). Collision = the track's
        stadium: box a4 x h_t x 0.05 plus cylinders r = h_t/2 = 0.049 at x = 0 and x = a4. -->
   <link name="FR_distal">
     <inertial>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
-      <mass value="1.6"/>
-      <inertia ixx="0.0016138666666666668" ixy="0" ixz="0" iyy="0.006763221333333333" iyz="0" izz="0.007710421333333333"/>
+      <mass value="1.1911466666666666"/>
+      <inertia ixx="0.0012014699377777779" ixy="0" ixz="0" iyy="0.005034992841955555" iyz="0" izz="0.005740151668622222"/>
     </inertial>
     <visual>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
@@ -340,12 +342,12 @@
     <axis xyz="0 0 -1"/>
     <limit effort="6.2816" velocity="30.565461029037188"/>
   </joint>
-  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.2 kg, on its axis. -->
+  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.14889 kg, on its axis. -->
   <link name="FR_sprocket">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="0.00011771666666666666" ixy="0" ixz="0" iyy="0.00011771666666666666" iyz="0" izz="0.0001521"/>
+      <mass value="0.14889333333333332"/>
+      <inertia ixx="8.763613444444444e-05" ixy="0" ixz="0" iyy="8.763613444444444e-05" iyz="0" izz="0.00011323337999999999"/>
     </inertial>
     <visual>
       <geometry><cylinder radius="0.039" length="0.05"/></geometry>
@@ -364,12 +366,12 @@
     <limit lower="-0.7853981633974483" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Shoulder (D-H link 1): flexion actuator housing, uniform cylinder r 0.025 m, l 0.08 m,
-       1.0 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
+       0.74447 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
   <link name="RL_shoulder">
     <inertial>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
-      <mass value="1.0"/>
-      <inertia ixx="0.0006895833333333334" ixy="0" ixz="0" iyy="0.0006895833333333334" iyz="0" izz="0.00031250000000000006"/>
+      <mass value="0.7444666666666666"/>
+      <inertia ixx="0.0005133718055555556" ixy="0" ixz="0" iyy="0.0005133718055555556" iyz="0" izz="0.00023264583333333332"/>
     </inertial>
     <visual>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
@@ -386,12 +388,12 @@
     <limit lower="-2.356194490192345" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Thigh (D-H link 2, "proximal"): from the flexion axis to the knee at (a2, 0, b2); uniform box
-       a2 x 0.05 x 0.04 m, 1.1 kg, centred halfway (a2/2, 0, b2/2). -->
+       a2 x 0.05 x 0.04 m, 0.81891 kg, centred halfway (a2/2, 0, b2/2). -->
   <link name="RL_thigh">
     <inertial>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.001768158333333334" iyz="0" izz="0.001850658333333334"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.001316334940555556" iyz="0" izz="0.001377753440555556"/>
     </inertial>
     <visual>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
@@ -407,13 +409,13 @@
     <axis xyz="0 0 -1"/>
     <limit lower="-0.7853981633974483" upper="2.356194490192345" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 1.1 kg,
+  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 0.81891 kg,
        centred (a3/2, 0, b3/2). -->
   <link name="RL_shank">
     <inertial>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.003283958333333333" iyz="0" izz="0.0033664583333333337"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.0024447975138888888" iyz="0" izz="0.002506216013888889"/>
     </inertial>
     <visual>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
@@ -429,14 +431,14 @@
     <axis xyz="0 0 -1"/>
     <limit lower="-3.141592653589793" upper="0.0" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Distal (D-H link 4) with the track module: 1.6 kg as a uniform box a4 x h_t x 0.05 m centred
+  <!-- Distal (D-H link 4) with the track module: 1.1911 kg as a uniform box a4 x h_t x 0.05 m centred
        (a4/2, 0, b4) (the rounded ends are left out of the inertia). Collision = the track's
        stadium: box a4 x h_t x 0.05 plus cylinders r = h_t/2 = 0.049 at x = 0 and x = a4. -->
   <link name="RL_distal">
     <inertial>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
-      <mass value="1.6"/>
-      <inertia ixx="0.0016138666666666668" ixy="0" ixz="0" iyy="0.006763221333333333" iyz="0" izz="0.007710421333333333"/>
+      <mass value="1.1911466666666666"/>
+      <inertia ixx="0.0012014699377777779" ixy="0" ixz="0" iyy="0.005034992841955555" iyz="0" izz="0.005740151668622222"/>
     </inertial>
     <visual>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
@@ -474,12 +476,12 @@
     <axis xyz="0 0 1"/>
     <limit effort="6.2816" velocity="30.565461029037188"/>
   </joint>
-  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.2 kg, on its axis. -->
+  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.14889 kg, on its axis. -->
   <link name="RL_sprocket">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="0.00011771666666666666" ixy="0" ixz="0" iyy="0.00011771666666666666" iyz="0" izz="0.0001521"/>
+      <mass value="0.14889333333333332"/>
+      <inertia ixx="8.763613444444444e-05" ixy="0" ixz="0" iyy="8.763613444444444e-05" iyz="0" izz="0.00011323337999999999"/>
     </inertial>
     <visual>
       <geometry><cylinder radius="0.039" length="0.05"/></geometry>
@@ -498,12 +500,12 @@
     <limit lower="-0.7853981633974483" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Shoulder (D-H link 1): flexion actuator housing, uniform cylinder r 0.025 m, l 0.08 m,
-       1.0 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
+       0.74447 kg, coaxial with the flexion axis (-y here, = z2) and reaching 0.08 m outboard. -->
   <link name="RR_shoulder">
     <inertial>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
-      <mass value="1.0"/>
-      <inertia ixx="0.0006895833333333334" ixy="0" ixz="0" iyy="0.0006895833333333334" iyz="0" izz="0.00031250000000000006"/>
+      <mass value="0.7444666666666666"/>
+      <inertia ixx="0.0005133718055555556" ixy="0" ixz="0" iyy="0.0005133718055555556" iyz="0" izz="0.00023264583333333332"/>
     </inertial>
     <visual>
       <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
@@ -520,12 +522,12 @@
     <limit lower="-2.356194490192345" upper="0.7853981633974483" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
   <!-- Thigh (D-H link 2, "proximal"): from the flexion axis to the knee at (a2, 0, b2); uniform box
-       a2 x 0.05 x 0.04 m, 1.1 kg, centred halfway (a2/2, 0, b2/2). -->
+       a2 x 0.05 x 0.04 m, 0.81891 kg, centred halfway (a2/2, 0, b2/2). -->
   <link name="RR_thigh">
     <inertial>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.001768158333333334" iyz="0" izz="0.001850658333333334"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.001316334940555556" iyz="0" izz="0.001377753440555556"/>
     </inertial>
     <visual>
       <origin xyz="0.0665 0 0.051" rpy="0 0 0"/>
@@ -541,13 +543,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-0.7853981633974483" upper="2.356194490192345" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 1.1 kg,
+  <!-- Shank (D-H link 3): knee to ankle at (a3, 0, b3); uniform box a3 x 0.05 x 0.04 m, 0.81891 kg,
        centred (a3/2, 0, b3/2). -->
   <link name="RR_shank">
     <inertial>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
-      <mass value="1.1"/>
-      <inertia ixx="0.0003758333333333334" ixy="0" ixz="0" iyy="0.003283958333333333" iyz="0" izz="0.0033664583333333337"/>
+      <mass value="0.8189133333333334"/>
+      <inertia ixx="0.0002797953888888889" ixy="0" ixz="0" iyy="0.0024447975138888888" iyz="0" izz="0.002506216013888889"/>
     </inertial>
     <visual>
       <origin xyz="0.0925 0 0.00925" rpy="0 0 0"/>
@@ -563,14 +565,14 @@
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="0.0" effort="21.2004" velocity="5.094243504839532"/>
   </joint>
-  <!-- Distal (D-H link 4) with the track module: 1.6 kg as a uniform box a4 x h_t x 0.05 m centred
+  <!-- Distal (D-H link 4) with the track module: 1.1911 kg as a uniform box a4 x h_t x 0.05 m centred
        (a4/2, 0, b4) (the rounded ends are left out of the inertia). Collision = the track's
        stadium: box a4 x h_t x 0.05 plus cylinders r = h_t/2 = 0.049 at x = 0 and x = a4. -->
   <link name="RR_distal">
     <inertial>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
-      <mass value="1.6"/>
-      <inertia ixx="0.0016138666666666668" ixy="0" ixz="0" iyy="0.006763221333333333" iyz="0" izz="0.007710421333333333"/>
+      <mass value="1.1911466666666666"/>
+      <inertia ixx="0.0012014699377777779" ixy="0" ixz="0" iyy="0.005034992841955555" iyz="0" izz="0.005740151668622222"/>
     </inertial>
     <visual>
       <origin xyz="0.1098 0 0.0285" rpy="0 0 0"/>
@@ -608,12 +610,12 @@
     <axis xyz="0 0 -1"/>
     <limit effort="6.2816" velocity="30.565461029037188"/>
   </joint>
-  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.2 kg, on its axis. -->
+  <!-- Sprocket: uniform cylinder r = h_t/2 - 0.01 m belt = 0.039 m, length 0.05 m, 0.14889 kg, on its axis. -->
   <link name="RR_sprocket">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="0.00011771666666666666" ixy="0" ixz="0" iyy="0.00011771666666666666" iyz="0" izz="0.0001521"/>
+      <mass value="0.14889333333333332"/>
+      <inertia ixx="8.763613444444444e-05" ixy="0" ixz="0" iyy="8.763613444444444e-05" iyz="0" izz="0.00011323337999999999"/>
     </inertial>
     <visual>
       <geometry><cylinder radius="0.039" length="0.05"/></geometry>

@@ -378,7 +378,7 @@ mod tests {
             .map(|(l, p)| l.mass * (p * nalgebra::Point3::from(l.com) - nalgebra::Point3::from(axis_point)).dot(&along))
             .sum();
         let torque = 9.81 * moment;
-        assert!(torque > 10.0 && torque < 12.0, "stretched-leg gravity torque {torque} N m");
+        assert!((torque - 8.13).abs() < 0.005, "stretched-leg gravity torque {torque} N m (params/motors.yaml says 8.13)");
         assert!(leg_m.torque_limit() > 1.5 * torque, "{} vs {}", leg_m.torque_limit(), torque);
     }
 

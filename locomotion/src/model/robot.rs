@@ -697,7 +697,7 @@ mod tests {
     }
 
     #[test]
-    fn cricket_urdf_is_a_30_kg_quadruped_with_heavy_legs() {
+    fn cricket_urdf_is_a_22_kg_quadruped_with_heavy_legs() {
         let m = cricket();
         assert_eq!(m.root().name, "base_link");
         assert_eq!(m.movable_joints().len(), 20);
@@ -707,8 +707,9 @@ mod tests {
                 assert!(names.contains(&leg.joint_name(j).as_str()), "{leg} {j:?}");
             }
         }
-        // Masses sum link by link to the URDF header's budget: 10 kg body + 4 x 5 kg legs.
-        assert!((m.total_mass() - 30.0).abs() < 1e-12, "{}", m.total_mass());
+        // Masses sum link by link to the URDF header's budget: 22.334 kg, the author's V-REP
+        // model (AIM 2016).
+        assert!((m.total_mass() - 22.334).abs() < 1e-12, "{}", m.total_mass());
         let legs: f64 = Leg::ALL.iter().map(|&l| m.leg_mass(l).unwrap()).sum();
         assert!(legs / m.total_mass() > 0.6, "legs over 60 % of the robot (thesis 7.2)");
     }
