@@ -85,8 +85,8 @@
       # refused so the PD controller has room to correct.
       joint_limit_guard_rad: 0.02
       # Static joint torques (gait/statics.rs) are computed for every validated sample and
-      # recorded, not enforced: by that model even the h_t plan the sim walks needs
-      # 1.23 x the leg motors' limit (docs/gait-tuning.md). Its gravity is the sim's
+      # recorded, not enforced: by that model the h_t plan needed 1.23 x the leg motors'
+      # limit on the 30 kg robot, which the sim walked (docs/gait-tuning.md). Its gravity is the sim's
       # (params/sim.yaml sim.gravity_m_s2).
       # Gap [m] between the front track tips' rollers and the riser when the whole-body gait
       # starts (thesis Fig. 8-3: "right in the front of the negotiating step"). `cricket

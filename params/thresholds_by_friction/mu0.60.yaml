@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2115.52006910292
-      - 2263.5342974765535
-      - 2447.201315527224
+      - 1306.2426343672662
+      - 1399.763650835829
+      - 1406.5227037840032
       - 0.0
-      - 0.0
+      - 1336.2507202107738
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 166.34432579722377
-      - 172.9595227209
-      - 184.6585993470933
+      - 165.42615608564896
+      - 174.9331551327279
+      - 178.1087463954788
       - 0.0
-      - 0.0
+      - 185.7937023525458
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.01213583154834007
-      - 0.008644876959914624
-      - 0.008717402719324894
+      - 0.012642430569938965
+      - 0.008627396309662121
+      - 0.009137105001041541
       - 0.0
-      - 0.0
+      - 0.01068384590720379
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 250.18739718005077
-      - 332.2912928984449
-      - 381.268173256256
+      - 163.0310987146354
+      - 189.22116743748006
+      - 233.90981215491388
       - 0.0
-      - 0.0
+      - 215.39810444610475
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.884323196547342
-      - 25.735289493962114
-      - 27.150165799953754
+      - 17.378014282743635
+      - 23.536920336281298
+      - 26.94109109028264
       - 0.0
-      - 0.0
+      - 27.313989925697342
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.01213583154834007
-      - 0.008644876959914624
-      - 0.008717402719324894
+      - 0.012642430569938965
+      - 0.008627396309662121
+      - 0.009137105001041541
       - 0.0
-      - 0.0
+      - 0.01068384590720379
       - 0.0
       - 0.0
       - 0.0
@@ -106,7 +106,7 @@
       - true
       - true
       - false
-      - false
+      - true
       - false
       - false
       - false
@@ -120,7 +120,7 @@
       - true
       - true
       - false
-      - false
+      - true
       - false
       - false
       - false
@@ -134,11 +134,11 @@
       - ''
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: the rest of the gait could not be planned at 145.71 s: phase 3: no safe move for body before RR to (0.140, -0.248, 0.245): RL knee would be at 2.351 rad, outside [-0.785, 2.356] rad less the guard'
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - ''
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.196)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.336 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.337 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2300.862649642877
-      - 2564.4279016095593
-      - 2429.8028854926542
+      - 1368.8304227779918
+      - 1497.0582765051502
+      - 1583.2417456807216
       - 0.0
-      - 2376.3133356525373
+      - 1432.897138525685
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 170.02660079044693
-      - 183.01663389470087
-      - 177.53081738606383
+      - 167.18921601227413
+      - 179.54456819175294
+      - 184.61133417861913
       - 0.0
-      - 185.56769692722042
+      - 187.28153451547985
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012607303177169462
-      - 0.008624864105142908
-      - 0.009087890131742507
+      - 0.013020278906242818
+      - 0.00879459614175026
+      - 0.011493593060580945
       - 0.0
-      - 0.010774346534739306
+      - 0.010837325807950122
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 292.5856299684094
-      - 409.5722778532704
-      - 334.21878985351213
+      - 169.61948877728832
+      - 220.5260341112837
+      - 273.41322256861577
       - 0.0
-      - 390.44846888756365
+      - 230.5568166176688
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 21.927790240613774
-      - 31.503397659352174
-      - 26.970696325825998
+      - 18.4929268030356
+      - 27.40784200715032
+      - 32.310156111416575
       - 0.0
-      - 28.72140513036007
+      - 28.175559373588868
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012607303177169462
-      - 0.008624864105142908
-      - 0.009087890131742507
+      - 0.013020278906242818
+      - 0.00879459614175026
+      - 0.011493593060580945
       - 0.0
-      - 0.010774346534739306
+      - 0.010837325807950122
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.171)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.196)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.337 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2439.0596992587043
-      - 2704.654802062637
-      - 2729.3202553467518
+      - 1485.288070871851
+      - 1587.0132144947663
+      - 1647.3941923285317
       - 0.0
-      - 2556.568082760542
+      - 1496.604889221749
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 169.16945831438454
-      - 178.42878248300653
-      - 179.7108832398043
+      - 169.99341088107792
+      - 175.85862108310565
+      - 179.6413014917651
       - 0.0
-      - 186.43999056450133
+      - 183.6756798108031
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013115373722786976
-      - 0.010868489932729538
-      - 0.011366805125670534
+      - 0.013408684199405316
+      - 0.008981162304799253
+      - 0.011285970322651884
       - 0.0
-      - 0.010962922401815796
+      - 0.011015103923927638
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 294.43498749415267
-      - 386.06769776543297
-      - 401.36215215438824
+      - 198.04868179458776
+      - 199.00121312049168
+      - 254.0146544050947
       - 0.0
-      - 421.76742989700597
+      - 230.5923436731805
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 20.406944050752628
-      - 27.66044336147459
-      - 27.317639101699882
+      - 21.95957960457642
+      - 24.29893909822499
+      - 27.323376509460132
       - 0.0
-      - 28.529722004691905
+      - 26.791037496953038
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013115373722786976
-      - 0.010868489932729538
-      - 0.011366805125670534
+      - 0.013408684199405316
+      - 0.008981162304799253
+      - 0.011285970322651884
       - 0.0
-      - 0.010962922401815796
+      - 0.011015103923927638
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.172)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.196)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.336 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2580.646823159253
-      - 2901.0705849023175
-      - 2905.7197991880685
+      - 1567.4923091102498
+      - 1706.1460240608237
+      - 1763.5132223341982
       - 0.0
-      - 2726.34602336221
+      - 1609.1216451947191
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 167.43892055346254
-      - 178.283385713092
-      - 179.7294594923699
+      - 170.31804678194985
+      - 177.42433914198116
+      - 179.6710774294132
       - 0.0
-      - 187.31688284146418
+      - 184.7859781523259
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013585216912828145
-      - 0.011034950748101036
-      - 0.011225864152887576
+      - 0.013782763742909683
+      - 0.009167996061291931
+      - 0.011309675438422933
       - 0.0
-      - 0.009972697521861675
+      - 0.009989914572704556
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 291.645756887272
-      - 413.43181973379114
-      - 407.8113184241447
+      - 205.93034223969676
+      - 216.8831665436885
+      - 260.7356060312261
       - 0.0
-      - 378.7823526453344
+      - 250.05303710206954
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 18.668475363574373
-      - 27.457210227266046
-      - 27.321272388767767
+      - 21.652107683505136
+      - 25.201993206728844
+      - 27.32589741324557
       - 0.0
-      - 28.138584566849232
+      - 29.584805268176183
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013585216912828145
-      - 0.011034950748101036
-      - 0.011225864152887576
+      - 0.013782763742909683
+      - 0.009167996061291931
+      - 0.011309675438422933
       - 0.0
-      - 0.009972697521861675
+      - 0.009989914572704556
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.190)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.341 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

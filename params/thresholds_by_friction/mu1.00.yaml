@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2758.738486452155
-      - 3113.851898043577
-      - 3130.565116543201
+      - 1663.8586822165262
+      - 1780.4753464010728
+      - 1911.5477536577453
       - 0.0
-      - 2954.6514692723695
+      - 1721.797775747804
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 171.73062319367654
-      - 175.864899626433
-      - 179.75777142791242
+      - 168.95461904799708
+      - 168.63132178565436
+      - 179.67689589913505
       - 0.0
-      - 187.18624926599907
+      - 183.68053802688382
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014011262619271285
-      - 0.011222915780098758
-      - 0.01119290962198339
+      - 0.014131864044040614
+      - 0.009379777800162269
+      - 0.011319609616583785
       - 0.0
-      - 0.007782307472832578
+      - 0.009425918943970301
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 291.99821251254616
-      - 421.0996397926406
-      - 439.7618302555279
+      - 207.6454471538866
+      - 164.20660918809995
+      - 284.6918769977224
       - 0.0
-      - 357.6264421011133
+      - 253.8019863204895
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.71187967590066
-      - 25.005166346658882
-      - 27.323029715548387
+      - 20.293456878079894
+      - 16.364220658818766
+      - 27.330797488637103
       - 0.0
-      - 26.273042130758995
+      - 28.902278070859182
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014011262619271285
-      - 0.011222915780098758
-      - 0.01119290962198339
+      - 0.014131864044040614
+      - 0.009379777800162269
+      - 0.011319609616583785
       - 0.0
-      - 0.007782307472832578
+      - 0.009425918943970301
       - 0.0
       - 0.0
       - 0.0
@@ -135,7 +135,7 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'

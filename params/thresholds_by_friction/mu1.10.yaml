@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2965.3834349426375
-      - 3374.387946148301
-      - 3385.077392615332
+      - 1789.6574373944884
+      - 1923.2420264482078
+      - 2032.741469866429
       - 0.0
-      - 3224.863651976143
+      - 1890.5592091212716
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 168.84753526190204
-      - 175.8184872612368
-      - 179.76847896683853
+      - 167.4367463595426
+      - 164.64742891999288
+      - 179.67720999843976
       - 0.0
-      - 189.50440102356887
+      - 186.5032130395218
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014449168994883134
-      - 0.011236847853743138
-      - 0.011039226834475564
+      - 0.014474082155936954
+      - 0.01134483966518891
+      - 0.011198600127253223
       - 0.0
-      - 0.009395650109296737
+      - 0.008866779625952384
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 269.2990580024839
-      - 442.085855705076
-      - 468.6533711525476
+      - 210.16514371247467
+      - 195.1235123303054
+      - 281.9992329383999
       - 0.0
-      - 450.35678961340454
+      - 266.37486900740146
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 16.292851863853457
-      - 24.967494636477255
-      - 27.325752164448346
+      - 18.785363864616613
+      - 16.28608702253169
+      - 27.333331804895522
       - 0.0
-      - 30.177120445941625
+      - 29.285450766420837
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014449168994883134
-      - 0.011236847853743138
-      - 0.011039226834475564
+      - 0.014474082155936954
+      - 0.01134483966518891
+      - 0.011198600127253223
       - 0.0
-      - 0.009395650109296737
+      - 0.008866779625952384
       - 0.0
       - 0.0
       - 0.0
@@ -135,7 +135,7 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'

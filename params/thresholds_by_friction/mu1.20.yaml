@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 3464.7911686059797
-      - 3642.623901756276
-      - 3593.6679618178696
+      - 1908.882730038282
+      - 2198.579376935036
+      - 2241.7551341228213
       - 0.0
-      - 3521.085436727947
+      - 2021.8959462244065
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 180.58036281815532
-      - 176.52589297798374
-      - 177.94992964819062
+      - 166.50234659079925
+      - 174.03066577029094
+      - 179.69374006631892
       - 0.0
-      - 189.29253012838058
+      - 185.616476614325
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014674400181136379
-      - 0.01097964216124105
-      - 0.011455080762343698
+      - 0.014662056864843244
+      - 0.011183204530012232
+      - 0.010546067055482413
       - 0.0
-      - 0.009354578876252255
+      - 0.00999393230813378
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 353.9873147412218
-      - 450.93108711296736
-      - 461.3428737343147
+      - 220.5431966687388
+      - 298.67790170290596
+      - 321.84945945937034
       - 0.0
-      - 456.42313711128963
+      - 282.80390202986814
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 18.492628543965424
-      - 25.639050666170704
-      - 26.655417658000886
+      - 18.46406293563635
+      - 25.644711709554088
+      - 27.33402344288055
       - 0.0
-      - 29.012964594667864
+      - 28.914090126545346
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014674400181136379
-      - 0.01097964216124105
-      - 0.011455080762343698
+      - 0.014662056864843244
+      - 0.011183204530012232
+      - 0.010546067055482413
       - 0.0
-      - 0.009354578876252255
+      - 0.00999393230813378
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 3757.2237270781957
-      - 3976.5577096133625
-      - 3897.1281172042195
+      - 2116.112797951516
+      - 2428.7127745641415
+      - 2430.5240384720787
       - 0.0
-      - 3707.387421934486
+      - 2169.682976300392
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 178.89634381699466
-      - 175.8418785759211
-      - 177.97827670460697
+      - 172.56321468433737
+      - 173.30761828125878
+      - 180.67978130882423
       - 0.0
-      - 185.48383561534447
+      - 184.98651683835905
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014790704402721993
-      - 0.011018609505597006
-      - 0.011577067255626067
+      - 0.014720913870355573
+      - 0.011224118980378284
+      - 0.01118033940404115
       - 0.0
-      - 0.010551184309702156
+      - 0.010021106069499578
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 335.4285176319963
-      - 480.0460480962415
-      - 479.3429490853464
+      - 229.00615660501262
+      - 315.82574351492804
+      - 308.4333208476037
       - 0.0
-      - 493.3734123583913
+      - 303.5268651994045
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 16.14372561938879
-      - 24.93518847218769
-      - 26.665317237662407
+      - 18.291821811648816
+      - 24.934097619400063
+      - 28.342686253517513
       - 0.0
-      - 27.244427074250126
+      - 29.65792349328032
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014790704402721993
-      - 0.011018609505597006
-      - 0.011577067255626067
+      - 0.014720913870355573
+      - 0.011224118980378284
+      - 0.01118033940404115
       - 0.0
-      - 0.010551184309702156
+      - 0.010021106069499578
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 3712.665596666651
-      - 4283.808117281698
-      - 4247.686340079838
+      - 2334.015171570457
+      - 2673.7318713224213
       - 0.0
-      - 3922.3580291923013
+      - 0.0
+      - 2344.1574743753126
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 167.70853250082314
-      - 177.9539585034859
-      - 178.08076675962025
+      - 172.61121965195161
+      - 173.3211709794155
       - 0.0
-      - 184.5847921359947
+      - 0.0
+      - 186.92211540863082
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014823617740433344
-      - 0.011018266284849774
-      - 0.011783448988818786
+      - 0.01453841319191882
+      - 0.01128477573486659
       - 0.0
-      - 0.009862182962719037
+      - 0.0
+      - 0.00999124012868386
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 359.1233086095772
-      - 504.51494725722614
-      - 512.0650501618993
+      - 243.14728828740817
+      - 323.4660867631251
       - 0.0
-      - 515.00701103243
+      - 0.0
+      - 311.3662131504934
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.836615871532473
-      - 24.966456423717005
-      - 26.78111380402231
+      - 18.331483367852343
+      - 24.966939949528665
       - 0.0
-      - 27.16932051828229
+      - 0.0
+      - 29.652257923047785
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014823617740433344
-      - 0.011018266284849774
-      - 0.011783448988818786
+      - 0.01453841319191882
+      - 0.01128477573486659
       - 0.0
-      - 0.009862182962719037
+      - 0.0
+      - 0.00999124012868386
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - ''
+      - 'both gaits: measured stability margin -0.016 m < 0 in phase 3: stopped at 161.34 s'
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 4388.181836563548
-      - 4494.15093337436
-      - 4555.567105015478
+      - 2557.963523478082
+      - 2932.175253752799
+      - 2932.227835545913
       - 0.0
-      - 4133.548414901884
+      - 2467.594641396918
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 180.51682193093143
-      - 165.30696193689235
-      - 177.9890810416689
+      - 172.21733772915422
+      - 173.34058885333832
+      - 183.06564741031488
       - 0.0
-      - 184.09551194114493
+      - 186.67621557603434
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014769213835119399
-      - 0.011002256524697053
-      - 0.011391061102473402
+      - 0.014583567466479153
+      - 0.0112946767020126
+      - 0.009316091143886563
       - 0.0
-      - 0.009910243126461871
+      - 0.010169235028018945
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 451.14238242452393
-      - 394.67768999917826
-      - 544.6551093944636
+      - 251.4890276534893
+      - 341.5715821959966
+      - 356.19225822807357
       - 0.0
-      - 523.476426862213
+      - 318.7252479741078
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.646564389858412
-      - 16.287670306301806
-      - 26.68782214884058
+      - 17.992122448948635
+      - 24.993434336291557
+      - 30.851176279498162
       - 0.0
-      - 27.164291705465473
+      - 29.669237766159114
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014769213835119399
-      - 0.011002256524697053
-      - 0.011391061102473402
+      - 0.014583567466479153
+      - 0.0112946767020126
+      - 0.009316091143886563
       - 0.0
-      - 0.009910243126461871
+      - 0.010169235028018945
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.698, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

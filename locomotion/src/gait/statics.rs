@@ -41,8 +41,9 @@
 //!    current limit ([`MotorParams::torque_limit`], eq. 4.5, `params/motors.yaml` via
 //!    [`GaitRobot::leg_motor`]), gravity the robot's (`params/sim.yaml`). The planner
 //!    records the utilisation of every segment but does not refuse on it: by this model the
-//!    h_t plan the sim walks needs 1.23 τ_max (see `params/gait.yaml`), so a check that
-//!    refused on it would refuse a gait the motors carry.
+//!    h_t plan needed 1.23 τ_max on the 30 kg robot, which the sim walked (0.915 τ_max at
+//!    22.334 kg; docs/gait-tuning.md), so a check that refused on it would refuse a gait the
+//!    motors carry.
 
 use nalgebra::{DMatrix, DVector, Point3, Vector3};
 
