@@ -343,12 +343,66 @@ pub fn rear_body_start(plan: &Plan) -> Option<GaitState> {
 
 /// Plan the rear-body climbing gait (8.3) from `start` (front tips on the step top, rear tips
 /// on the ground before the riser).
+///
+/// A front track that rolling left nose-up on the top (the body pitched over the rear
+/// tracks at the riser, the track resting on its ankle roller) is laid level first
+/// ([`lay_front_tracks_level`]).
 pub fn plan_rear_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, step: Step) -> Result<Plan, GaitError> {
     check_height(robot, &step)?;
-    check_start(robot, &start, &step, true)?;
     let mut pl = Planner::new(robot, params, step, start);
+    lay_front_tracks_level(&mut pl)?;
+    check_start(robot, &pl.state, &step, true)?;
     phase_three(&mut pl)?;
     Ok(pl.into_plan(Gait::RearBody, 0.0))
+}
+
+/// Each front track whose ankle roller rests on the step top (axis within
+/// `START_CONTACT_TOL_M` of it) with its tip roller above it turns about that roller, by
+/// its ankle joint, until the tip roller is on the top too: the state the rear-body gait
+/// starts from (front tracks on the top, thesis 8.3). Rolling leaves the front tracks so:
+/// tilted with the body, which the rear tracks at the foot of the riser pitch nose-up.
+/// Other front tracks are left as they are (the start check then names what is wrong).
+fn lay_front_tracks_level(pl: &mut Planner) -> Result<(), GaitError> {
+    let (robot, step) = (pl.robot, pl.step);
+    let r = robot.roller_radius_m;
+    let top = step.height_m + r;
+    // World height of `leg`'s tip roller axis with its ankle at `a` [m].
+    let tip_z = |pl: &Planner, leg: usize, a: f64| {
+        let mut q = pl.state.q[leg];
+        q[3] = a;
+        (pl.state.body.isometry() * robot.legs[leg].frames(&q).tip).z
+    };
+    for leg in [FL, FR] {
+        let iso = pl.state.body.isometry();
+        let f = robot.legs[leg].frames(&pl.state.q[leg]);
+        let (ankle, tip) = (iso * f.ankle(), iso * f.tip);
+        let on_top = (ankle.z - top).abs() <= START_CONTACT_TOL_M && ankle.x > step.riser_x_m + r;
+        if !on_top || tip.z - top <= START_CONTACT_TOL_M {
+            continue;
+        }
+        // Secant on the ankle angle for tip_z = top: the tip's height is close to linear in
+        // the ankle angle over the few degrees of a body pitch.
+        let (lo, hi) = robot.legs[leg].limits[3];
+        let (mut a0, mut a1) = (pl.state.q[leg][3], pl.state.q[leg][3] + 0.01);
+        let (mut z0, mut z1) = (tip_z(pl, leg, a0) - top, tip_z(pl, leg, a1) - top);
+        for _ in 0..20 {
+            if z1.abs() < 1e-6 || (z1 - z0).abs() < 1e-15 {
+                break;
+            }
+            let a2 = (a1 - z1 * (a1 - a0) / (z1 - z0)).clamp(lo, hi);
+            (a0, z0, a1) = (a1, z1, a2);
+            z1 = tip_z(pl, leg, a1) - top;
+        }
+        if z1.abs() > 1e-4 {
+            return Err(GaitError::BadStart(format!(
+                "{} track stands on its ankle roller on the top, and no ankle angle in its range lays its tip on the top",
+                robot.legs[leg].leg
+            )));
+        }
+        let name = robot.legs[leg].leg;
+        pl.turn_ankle("3", format!("lay the {name} track level on the top"), leg, a1, true)?;
+    }
+    Ok(())
 }
 
 /// The whole-body start of calibration: home pose, level, the front tip rollers
@@ -400,6 +454,50 @@ mod tests {
             other => panic!("expected StepTooHigh, got {other:?}"),
         }
         assert!(matches!(plan_rear_body(&robot, &params, start, step), Err(GaitError::StepTooHigh { .. })));
+    }
+
+    #[test]
+    fn front_tracks_left_nose_up_are_laid_level_about_their_ankle_rollers() {
+        use crate::gait::plan::Motion;
+        let (robot, params, plan) = crate::gait::ht_plan();
+        let level = rear_body_start(&plan).unwrap();
+        let top = plan.step.height_m + robot.roller_radius_m;
+        // The state rolling leaves: each front track turned 0.12 rad nose-up about its ankle
+        // roller, the roller on the top and the tip above it.
+        let tip_z = |s: &GaitState, leg: usize| robot.tips_world(s)[leg].z;
+        let mut tilted = level;
+        for leg in [FL, FR] {
+            let mut up = level;
+            up.q[leg][3] += 0.12;
+            tilted.q[leg][3] += if tip_z(&up, leg) > tip_z(&level, leg) { 0.12 } else { -0.12 };
+            tilted.level[leg] = false;
+            assert!(tip_z(&tilted, leg) > top + 0.02, "tip lifted {}", tip_z(&tilted, leg) - top);
+        }
+        let p = plan_rear_body(&robot, &params, tilted, plan.step).unwrap();
+        let ankle = |s: &crate::gait::GaitSample, leg: usize| s.body.isometry() * robot.legs[leg].frames(&s.q[leg]).ankle();
+        for (k, leg) in [FL, FR].into_iter().enumerate() {
+            let seg = &p.segments[k];
+            assert!(matches!(seg.motion, Motion::Swing { leg: l, in_contact: true, .. } if l == leg), "{:?}", seg.description);
+            assert!(seg.min_margin_m >= params.safety_margin_m, "{}", seg.min_margin_m);
+            // A pivot about the ankle roller: the roller stays where it is, the leg stands.
+            let at = |f: f64| p.sample(&robot, seg.start_s + f * seg.duration_s).unwrap();
+            let a0 = ankle(&at(0.0), leg);
+            for i in 1..=20 {
+                // (The segment's last instant is the next segment's first.)
+                let s = at((i as f64 / 20.0).min(1.0 - 1e-9));
+                assert!(s.stance[leg]);
+                assert!((ankle(&s, leg) - a0).norm() < 1e-9, "ankle roller moved {}", (ankle(&s, leg) - a0).norm());
+            }
+            assert!((tip_z(&seg.end, leg) - top).abs() < 1e-4, "tip {} above the top", tip_z(&seg.end, leg) - top);
+            assert!(seg.end.level[leg]);
+        }
+        // Then the gait goes on as from the front tracks lying on the top.
+        let from_level = plan_rear_body(&robot, &params, level, plan.step).unwrap();
+        assert_eq!(p.segments.len(), from_level.segments.len() + 2);
+        // Not laid: a front track whose ankle roller is off the top too is refused by the start check.
+        let mut off = tilted;
+        off.body.z += 0.02;
+        assert!(matches!(plan_rear_body(&robot, &params, off, plan.step), Err(GaitError::BadStart(_))));
     }
 
     #[test]

@@ -22,7 +22,10 @@ use super::terrain::Step;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Motion {
     Body { from: BodyPose, to: BodyPose },
-    Swing { leg: usize, knots: Vec<LegAngles>, durations: Vec<f64>, trajectories: Vec<[Quintic; 4]> },
+    /// `in_contact`: the leg keeps its contact while it moves (a track turning about an end
+    /// roller that stays down): it counts as standing, and its rollers that touch the
+    /// terrain as support.
+    Swing { leg: usize, knots: Vec<LegAngles>, durations: Vec<f64>, trajectories: Vec<[Quintic; 4]>, in_contact: bool },
 }
 
 /// One move of the plan.
@@ -200,9 +203,9 @@ impl Plan {
             }
         };
         let stance = match &seg.motion {
-            Motion::Swing { leg, .. } => {
+            Motion::Swing { leg, in_contact, .. } => {
                 let mut s = seg.start.stance;
-                s[*leg] = false;
+                s[*leg] = *in_contact;
                 s
             }
             _ => seg.start.stance,

@@ -268,7 +268,6 @@ impl<'a> Planner<'a> {
 
     /// Validate a swing of `leg` to world `target` from the current state.
     fn try_swing(&self, phase: &'static str, description: &str, leg: usize, target: &Point3<f64>) -> Result<Segment, GaitError> {
-        let p = self.params;
         let no = |what: String| GaitError::NoSafeMove { phase, what: format!("{description}: {what}") };
         let via = self.swing_via(leg, target);
         let inv = self.state.body.isometry().inverse();
@@ -296,11 +295,23 @@ impl<'a> Planner<'a> {
             let landing = k + 1 == points.len();
             knots.push(self.solve_knot(leg, &(inv * v), &prev, &self.state.body, landing).map_err(|e| no(e.to_string()))?);
         }
+        self.swing_segment(phase, description, leg, knots, &rests, false)
+    }
+
+    /// The validated segment of `leg` moving through joint-space `knots` (the first is its
+    /// present angles), resting at the knots listed in `rests`, the body and the other legs
+    /// holding: timed by [`super::swing::timed_swing`], every `check_step_s` within the joint
+    /// ranges, the margin at least the safety margin, nothing in the terrain. The margin is
+    /// the other legs' contacts', and with `in_contact` also those of the moving leg's end
+    /// rollers that touch the terrain (a track turning about a roller that stays down).
+    fn swing_segment(&self, phase: &'static str, description: &str, leg: usize, knots: Vec<LegAngles>, rests: &[usize], in_contact: bool) -> Result<Segment, GaitError> {
+        let p = self.params;
+        let no = |what: String| GaitError::NoSafeMove { phase, what: format!("{description}: {what}") };
         // One time law between corners, its peak joint acceleration the gait's limit (knot k of
         // `knots` is point k - 1: the first knot is the start).
-        let (durations, trajectories) = super::swing::timed_swing(&knots, &rests, p.joint_acceleration_rad_per_s2).map_err(|e| no(e.to_string()))?;
+        let (durations, trajectories) = super::swing::timed_swing(&knots, rests, p.joint_acceleration_rad_per_s2).map_err(|e| no(e.to_string()))?;
         let mut stance = self.state.stance;
-        stance[leg] = false;
+        stance[leg] = in_contact;
         let total: f64 = durations.iter().sum();
         let mut min_margin = f64::INFINITY;
         let mut q = self.state.q;
@@ -342,10 +353,25 @@ impl<'a> Planner<'a> {
             duration_s: total,
             start: self.state,
             end,
-            motion: Motion::Swing { leg, knots, durations, trajectories },
+            motion: Motion::Swing { leg, knots, durations, trajectories, in_contact },
             min_margin_m: min_margin,
             samples: Vec::new(),
         })
+    }
+
+    /// `leg` turns its ankle to `ankle_rad` [rad], the body and the other legs holding. The
+    /// track pivots about its ankle roller, whose axis is the ankle joint's, so a track
+    /// resting on that roller keeps its contact, and the margin counts it (the tip roller
+    /// too once it touches). `level`: the track ends level.
+    pub fn turn_ankle(&mut self, phase: &'static str, description: String, leg: usize, ankle_rad: f64, level: bool) -> Result<(), GaitError> {
+        let mut to = self.state.q[leg];
+        to[3] = ankle_rad;
+        let mut s = self.swing_segment(phase, &description, leg, vec![self.state.q[leg], to], &[1], true)?;
+        s.end.level[leg] = level;
+        self.t += s.duration_s;
+        self.state = s.end;
+        self.segments.push(s);
+        Ok(())
     }
 
     /// Candidate body poses around the current one, with their quick checks: stance IK,
