@@ -352,8 +352,37 @@ pub fn plan_rear_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, 
     let mut pl = Planner::new(robot, params, step, start);
     lay_front_tracks_level(&mut pl)?;
     check_start(robot, &pl.state, &step, true)?;
+    lay_rear_tracks_level(&mut pl)?;
     phase_three(&mut pl)?;
     Ok(pl.into_plan(Gait::RearBody, 0.0))
+}
+
+/// Each rear track that stands on its tip roller on the ground with its ankle end raised
+/// more than `TILT_TOL` (rolling leaves them so, ankle rollers pushed up the foot of the
+/// riser) turns about the tip roller until it lies level, as the rear tracks of the
+/// whole-body gait's phase 3 do. Standing tilted, the rear legs hold their ankles, and every
+/// body move before a rear lift then swings those raised ankle ends down into the ground.
+fn lay_rear_tracks_level(pl: &mut Planner) -> Result<(), GaitError> {
+    /// Ankle end above the tip by more than this share of the track length [-] (0.6 deg).
+    const TILT_TOL: f64 = 0.01;
+    /// IK knots along the turn: a few degrees in eight parts.
+    const KNOTS: usize = 8;
+    let robot = pl.robot;
+    for leg in [RL, RR] {
+        let iso = pl.state.body.isometry();
+        let f = robot.legs[leg].frames(&pl.state.q[leg]);
+        let (ankle, tip) = (iso * f.ankle(), iso * f.tip);
+        if pl.state.level[leg] || (ankle.z - tip.z) / (ankle - tip).norm() <= TILT_TOL {
+            continue;
+        }
+        let name = robot.legs[leg].leg;
+        if let Err(e) = pl.level_about_tip("3", format!("lay the {name} track level on the ground"), leg, KNOTS) {
+            if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
+                eprintln!("rear track left tilted: {e}");
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Each front track whose ankle roller rests on the step top (axis within
@@ -498,6 +527,47 @@ mod tests {
         let mut off = tilted;
         off.body.z += 0.02;
         assert!(matches!(plan_rear_body(&robot, &params, off, plan.step), Err(GaitError::BadStart(_))));
+    }
+
+    #[test]
+    fn rear_tracks_left_tilted_are_laid_level_about_their_tip_rollers() {
+        use crate::gait::leg::Closure;
+        use crate::gait::plan::Motion;
+        let (robot, params, plan) = crate::gait::ht_plan();
+        let level = rear_body_start(&plan).unwrap();
+        // Rolling's rear tracks: each stands on its tip roller, its ankle end raised 0.08 of
+        // the track length (4.6 deg), the tip where the level one's is.
+        let mut tilted = level;
+        let inv = level.body.isometry().inverse();
+        for leg in [RL, RR] {
+            let tip = inv * robot.tips_world(&level)[leg];
+            let closure = Closure::Sloped { body_pitch: level.body.pitch, ankle_rise: 0.08 };
+            tilted.q[leg] = robot.legs[leg].solve(&tip, &level.q[leg], closure, params.joint_limit_guard_rad).unwrap();
+            tilted.level[leg] = false;
+        }
+        let p = plan_rear_body(&robot, &params, tilted, plan.step).unwrap();
+        for (k, leg) in [RL, RR].into_iter().enumerate() {
+            let seg = &p.segments[k];
+            assert!(matches!(seg.motion, Motion::Swing { leg: l, in_contact: true, .. } if l == leg), "{:?}", seg.description);
+            assert!(seg.min_margin_m >= params.safety_margin_m, "{}", seg.min_margin_m);
+            let tip0 = robot.tips_world(&seg.start)[leg];
+            let mut worst: f64 = 0.0;
+            for i in 0..=40 {
+                let s = p.sample(&robot, seg.start_s + (i as f64 / 40.0).min(1.0 - 1e-9) * seg.duration_s).unwrap();
+                assert!(s.stance[leg]);
+                let tip = s.body.isometry() * robot.legs[leg].frames(&s.q[leg]).tip;
+                worst = worst.max((tip - tip0).norm());
+            }
+            // IK at the knots, joint-space quintics between them: the tip roller keeps its
+            // contact to micrometres, well inside the margin's 1 mm contact tolerance.
+            assert!(worst < 2e-5, "tip moved {worst} m");
+            let e = &seg.end;
+            let f = robot.legs[leg].frames(&e.q[leg]);
+            let (a, t) = (e.body.isometry() * f.ankle(), e.body.isometry() * f.tip);
+            assert!((a.z - t.z).abs() < 1e-6 && e.level[leg], "ankle end {} above the tip", a.z - t.z);
+        }
+        let from_level = plan_rear_body(&robot, &params, level, plan.step).unwrap();
+        assert_eq!(p.segments.len(), from_level.segments.len() + 2);
     }
 
     #[test]

@@ -374,6 +374,37 @@ impl<'a> Planner<'a> {
         Ok(())
     }
 
+    /// `leg`'s track, standing on its tip roller with its ankle end raised, turns about that
+    /// roller until it lies level, the body and the other legs holding: the leg's angles by
+    /// IK with the tip held where it is and the ankle end's rise taken down in `knots` equal
+    /// parts, so the tip stays within micrometres of its contact between them (the margin
+    /// counts it all along).
+    pub fn level_about_tip(&mut self, phase: &'static str, description: String, leg: usize, knots: usize) -> Result<(), GaitError> {
+        let w = &self.robot.legs[leg];
+        let pitch = self.state.body.pitch;
+        let inv = self.state.body.isometry().inverse();
+        let tip = inv * self.world_tips()[leg];
+        let f = w.frames(&self.state.q[leg]);
+        let iso = self.state.body.isometry();
+        let (a, t) = (iso * f.ankle(), iso * f.tip);
+        let rise = (a.z - t.z) / (a - t).norm();
+        let guard = self.params.joint_limit_guard_rad;
+        let mut path = vec![self.state.q[leg]];
+        for k in 1..=knots.max(1) {
+            let ankle_rise = rise * (1.0 - k as f64 / knots.max(1) as f64);
+            let prev = *path.last().unwrap();
+            let closure = if k == knots.max(1) { Closure::Level { body_pitch: pitch } } else { Closure::Sloped { body_pitch: pitch, ankle_rise } };
+            path.push(w.solve(&tip, &prev, closure, guard).map_err(|e| GaitError::NoSafeMove { phase, what: format!("{description}: {e}") })?);
+        }
+        let n = path.len() - 1;
+        let mut s = self.swing_segment(phase, &description, leg, path, &[n], true)?;
+        s.end.level[leg] = true;
+        self.t += s.duration_s;
+        self.state = s.end;
+        self.segments.push(s);
+        Ok(())
+    }
+
     /// Candidate body poses around the current one, with their quick checks: stance IK,
     /// swing knots reachable, margin of the other three feet, terrain. Returns (cost,
     /// margin, pose) in grid order (pitch, y, x, z). The grid's (pitch, y, x) columns are
