@@ -344,9 +344,10 @@ pub fn rear_body_start(plan: &Plan) -> Option<GaitState> {
 /// Plan the rear-body climbing gait (8.3) from `start` (front tips on the step top, rear tips
 /// on the ground before the riser).
 ///
-/// A front track that rolling left nose-up on the top (the body pitched over the rear
-/// tracks at the riser, the track resting on its ankle roller) is laid level first
-/// ([`lay_front_tracks_level`]).
+/// Tracks that rolling left tilted are laid level first: a front track nose-up on the top
+/// (the body pitched over the rear tracks at the riser, the track resting on its ankle
+/// roller; [`lay_front_tracks_level`]), then a rear track on its tip roller with its ankle
+/// end pushed up the riser ([`lay_rear_tracks_level`]).
 pub fn plan_rear_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, step: Step) -> Result<Plan, GaitError> {
     check_height(robot, &step)?;
     let mut pl = Planner::new(robot, params, step, start);
