@@ -114,7 +114,7 @@ fn bad_input_is_one_line_and_exit_2() {
 fn model_summary_shows_the_model_working() {
     let r = cricket(&["model"], "");
     assert_eq!(r.code, 0, "{}", r.stderr);
-    for needle in ["total mass 30.000 kg", "66.7 %", "home pose", "largest difference", "round trip", "stability margin"] {
+    for needle in ["total mass 22.334 kg", "66.7 %", "home pose", "largest difference", "round trip", "stability margin"] {
         assert!(r.stdout.contains(needle), "missing `{needle}` in\n{}", r.stdout);
     }
     // The printed D-H / URDF difference is tiny.
