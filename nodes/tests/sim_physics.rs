@@ -292,22 +292,36 @@ fn dropping_covered_roller_contacts_keeps_the_physics() {
 fn a_roller_on_the_riser_keeps_its_contacts() {
     let s = spec(0.098);
     let mut w = World::new(&s).unwrap();
-    run(&mut w, 1500, |w, k| {
+    let drive = |w: &mut World, k: usize| {
         if k % 5 == 0 {
             w.hold_joints();
             w.set_belt_speed_all(0.25).unwrap();
         }
-    });
-    let on_riser: Vec<_> = w.contact_list().into_iter().filter(|c| c.belt && c.on_step && c.normal_out[0] > 0.9).collect();
-    let push: f64 = on_riser.iter().map(|c| -c.impulse_n_s[0]).sum::<f64>() / s.sim.time_step_s;
+    };
+    run(&mut w, 1400, drive);
+    // Pressed against the riser the contacts come and go from step to step (the solver's
+    // impulses alternate between the two front tracks: 63 and 78 of these 100 steps), so the
+    // last 100 steps are counted. A roller contact the hook dropped would never be there.
+    let (mut steps_with, mut push_sum) = ([0usize; 2], 0.0);
+    for k in 1400..1500 {
+        run(&mut w, 1, |w, _| drive(w, k));
+        let on_riser: Vec<_> = w.contact_list().into_iter().filter(|c| c.belt && c.on_step && c.normal_out[0] > 0.9).collect();
+        for (l, n) in steps_with.iter_mut().enumerate() {
+            if on_riser.iter().any(|c| c.leg == Some(l)) {
+                *n += 1;
+            }
+        }
+        push_sum += on_riser.iter().map(|c| -c.impulse_n_s[0]).sum::<f64>() / s.sim.time_step_s;
+    }
+    let push = push_sum / 100.0;
     // The rollers' surfaces are the robot's front-most points: they stop at the riser (a
     // dropped roller contact would let them pass into it until the box's end face met it,
     // one roller radius on).
     let front = w.robot_extent().1[0];
     let (riser_x, _, _) = w.step_geometry();
-    println!("{} belt contacts on the riser, pushing {push:.1} N; front-most point {:.4} m from the riser", on_riser.len(), front - riser_x);
+    println!("steps of 100 with a riser contact (FL, FR) {steps_with:?}, pushing {push:.1} N on average; front-most point {:.4} m from the riser", front - riser_x);
     assert!(front - riser_x < 0.002, "the rollers stop at the riser: {} m past it", front - riser_x);
-    assert!([0, 1].iter().all(|l| on_riser.iter().any(|c| c.leg == Some(*l))), "both front rollers on the riser: {on_riser:?}");
+    assert!(steps_with.iter().all(|&n| n >= 25), "both front rollers on the riser: {steps_with:?} of 100 steps");
     assert!(push > 10.0, "they carry the push: {push} N");
 }
 
