@@ -378,8 +378,11 @@ fn lay_rear_tracks_level(pl: &mut Planner) -> Result<(), GaitError> {
         }
         let name = robot.legs[leg].leg;
         if let Err(e) = pl.level_about_tip("3", format!("lay the {name} track level on the ground"), leg, KNOTS) {
+            // Out of the leg's reach with the tip held (the body stands too high and too
+            // pitched): the track keeps its slope in the world while the body moves.
+            pl.state.slope[leg] = (ankle.z - tip.z) / (ankle - tip).norm();
             if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
-                eprintln!("rear track left tilted: {e}");
+                eprintln!("rear track left tilted at slope {:.3}: {e}", pl.state.slope[leg]);
             }
         }
     }
@@ -572,6 +575,40 @@ mod tests {
     }
 
     #[test]
+    fn a_rear_track_left_at_a_slope_keeps_it_while_the_body_moves() {
+        use crate::gait::leg::Closure;
+        let (robot, params, plan) = crate::gait::ht_plan();
+        let level = rear_body_start(&plan).unwrap();
+        let slope = 0.1;
+        let mut start = level;
+        let inv = level.body.isometry().inverse();
+        for leg in [RL, RR] {
+            let tip = inv * robot.tips_world(&level)[leg];
+            let closure = Closure::Sloped { body_pitch: level.body.pitch, ankle_rise: slope };
+            start.q[leg] = robot.legs[leg].solve(&tip, &level.q[leg], closure, params.joint_limit_guard_rad).unwrap();
+            start.level[leg] = false;
+            start.slope[leg] = slope;
+        }
+        assert_eq!(start.closure(RL, 0.2), Closure::Sloped { body_pitch: 0.2, ankle_rise: slope });
+        let mut pl = Planner::new(&robot, &params, plan.step, start);
+        let to = crate::gait::BodyPose { z: start.body.z - 0.02, pitch: start.body.pitch - 0.05, ..start.body };
+        pl.body_move("3", "lower and pitch down".into(), to).unwrap();
+        let p = pl.into_plan(Gait::RearBody, 0.0);
+        let seg = &p.segments[0];
+        for i in 0..=10 {
+            let s = p.sample(&robot, (i as f64 / 10.0) * seg.duration_s).unwrap();
+            for leg in [RL, RR] {
+                let f = robot.legs[leg].frames(&s.q[leg]);
+                let (a, t) = (s.body.isometry() * f.ankle(), s.body.isometry() * f.tip);
+                assert!(((a.z - t.z) / (a - t).norm() - slope).abs() < 1e-6, "slope {} at {i}", (a.z - t.z) / (a - t).norm());
+                assert!((t - robot.tips_world(&start)[leg]).norm() < 1e-6, "tip moved at {i}");
+            }
+        }
+        // The next move starts from the same slopes.
+        assert_eq!(seg.end.slope, start.slope);
+    }
+
+    #[test]
     fn a_start_with_a_track_against_the_riser_is_refused() {
         let (robot, params) = setup();
         let mut start = whole_body_start(&robot, &params, 1.0);
@@ -617,7 +654,7 @@ mod tests {
         let mut t = 0.0;
         while t <= plan.duration_s {
             let s = plan.sample(&robot, t).unwrap();
-            let state = GaitState { body: s.body, q: s.q, stance: s.stance, level: [true; 4] };
+            let state = GaitState { body: s.body, q: s.q, stance: s.stance, level: [true; 4], slope: [0.0; 4] };
             let tips = robot.tips_world(&state);
             let m = second_method_margin(&model, &robot, &s, &step);
             assert!(m >= params.safety_margin_m - 1e-6, "t {t}: margin {m}");

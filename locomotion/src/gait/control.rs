@@ -77,7 +77,7 @@ pub fn measured_state(robot: &GaitRobot, m: &Measured) -> Result<GaitState, Gait
         let axis = iso.rotation * (frames[i].links[3].rotation * Vector3::x());
         axis.z.abs() < LEVEL_TOL
     });
-    Ok(GaitState { body, q, stance: [true; 4], level })
+    Ok(GaitState { body, q, stance: [true; 4], level, slope: [0.0; 4] })
 }
 
 /// What a measured robot stands on: every end roller that rests on the terrain (within 1 cm)

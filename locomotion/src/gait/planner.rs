@@ -343,6 +343,7 @@ impl<'a> Planner<'a> {
         let mut q_end = self.state.q;
         q_end[leg] = *knots.last().unwrap();
         let mut end = GaitState { q: q_end, ..self.state };
+        end.slope[leg] = 0.0;
         if let Some(ankle_rise) = self.land_ankle_rise {
             end.level[leg] = ankle_rise == 0.0;
         }

@@ -55,14 +55,26 @@ pub struct GaitState {
     pub q: [LegAngles; 4],
     /// Which legs stand (their tips fixed in the world).
     pub stance: [bool; 4],
-    /// Which legs keep their track level ([`Closure::Level`]); the others hold the ankle.
+    /// Which legs keep their track level ([`Closure::Level`]); the others hold the ankle,
+    /// or keep the slope of `slope`.
     pub level: [bool; 4],
+    /// A leg that is not level and has a slope here keeps its track at that slope in the
+    /// world ([`Closure::Sloped`]: the ankle end's rise over the track length [-]); 0: it
+    /// holds its ankle. A rear track rolling left tilted keeps its slope so while the body
+    /// moves (see `climbing::lay_rear_tracks_level`).
+    pub slope: [f64; 4],
 }
 
 impl GaitState {
     /// The IK closure of leg `i` at body pitch `pitch` [rad].
     pub fn closure(&self, i: usize, pitch: f64) -> Closure {
-        if self.level[i] { Closure::Level { body_pitch: pitch } } else { Closure::HeldAnkle }
+        if self.level[i] {
+            Closure::Level { body_pitch: pitch }
+        } else if self.slope[i] != 0.0 {
+            Closure::Sloped { body_pitch: pitch, ankle_rise: self.slope[i] }
+        } else {
+            Closure::HeldAnkle
+        }
     }
 }
 
@@ -156,6 +168,7 @@ impl GaitRobot {
             q: [0, 1, 2, 3].map(|i| self.legs[i].home),
             stance: [true; 4],
             level: [true; 4],
+            slope: [0.0; 4],
         }
     }
 
