@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 10430000000
+    nanoseconds: 36890000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 154
+  message_count: 543
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -58,7 +58,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 24
+    message_count: 77
   - topic_metadata:
       name: /energy_state
       type: cricket_msgs/msg/EnergyState
@@ -80,7 +80,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 26
+    message_count: 81
   - topic_metadata:
       name: /gait_command
       type: cricket_msgs/msg/GaitCommand
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 1
+    message_count: 65
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -146,7 +146,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 22
+    message_count: 75
   - topic_metadata:
       name: /locomotion_mode
       type: cricket_msgs/msg/LocomotionMode
@@ -190,7 +190,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 2
+    message_count: 3
   - topic_metadata:
       name: /odom
       type: nav_msgs/msg/Odometry
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 22
+    message_count: 75
   - topic_metadata:
       name: /robot_description
       type: std_msgs/msg/String
@@ -316,7 +316,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 26
+    message_count: 28
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -360,7 +360,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 0
+    message_count: 55
   - topic_metadata:
       name: /tf
       type: tf2_msgs/msg/TFMessage
@@ -382,7 +382,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 22
+    message_count: 75
   - topic_metadata:
       name: /tf_static
       type: tf2_msgs/msg/TFMessage
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 10430000000
-    message_count: 154
+      nanoseconds: 36890000000
+    message_count: 543
   custom_data: null
   ros_distro: jazzy

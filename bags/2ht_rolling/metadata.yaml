@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 13580000000
+    nanoseconds: 13520000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 177
+  message_count: 176
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -382,7 +382,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 29
+    message_count: 28
   - topic_metadata:
       name: /tf_static
       type: tf2_msgs/msg/TFMessage
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 13580000000
-    message_count: 177
+      nanoseconds: 13520000000
+    message_count: 176
   custom_data: null
   ros_distro: jazzy

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 194010000000
+    nanoseconds: 194020000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2742
+  message_count: 2748
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -58,7 +58,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 391
+    message_count: 392
   - topic_metadata:
       name: /energy_state
       type: cricket_msgs/msg/EnergyState
@@ -80,7 +80,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 395
+    message_count: 396
   - topic_metadata:
       name: /gait_command
       type: cricket_msgs/msg/GaitCommand
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 413
+    message_count: 412
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -316,7 +316,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 25
+    message_count: 30
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 194010000000
-    message_count: 2742
+      nanoseconds: 194020000000
+    message_count: 2748
   custom_data: null
   ros_distro: jazzy
