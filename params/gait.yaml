@@ -85,9 +85,9 @@
       # refused so the PD controller has room to correct.
       joint_limit_guard_rad: 0.02
       # Static joint torques (gait/statics.rs) are computed for every validated sample and
-      # recorded, not enforced: by that model the h_t plan needed 1.23 x the leg motors'
-      # limit on the 30 kg robot, which the sim walked (docs/gait-tuning.md). Its gravity is the sim's
-      # (params/sim.yaml sim.gravity_m_s2).
+      # recorded, not enforced: the model misses belt loads on the step edge and has asked
+      # more than the limit of a plan the sim walked (docs/gait-tuning.md, "Static torques").
+      # Its gravity is the sim's (params/sim.yaml sim.gravity_m_s2).
       # Gap [m] between the front track tips' rollers and the riser when the whole-body gait
       # starts (thesis Fig. 8-3: "right in the front of the negotiating step"). `cricket
       # calibrate` places the robot so; the gait node uses the measured gap. As close as the

@@ -300,8 +300,8 @@ fn a_roller_on_the_riser_keeps_its_contacts() {
     };
     run(&mut w, 1400, drive);
     // Pressed against the riser the contacts come and go from step to step (the solver's
-    // impulses alternate between the two front tracks: 63 and 78 of these 100 steps), so the
-    // last 100 steps are counted. A roller contact the hook dropped would never be there.
+    // impulses alternate between the two front tracks), so the last 100 steps are counted.
+    // A roller contact the hook dropped would never be there.
     let (mut steps_with, mut push_sum) = ([0usize; 2], 0.0);
     for k in 1400..1500 {
         run(&mut w, 1, |w, _| drive(w, k));

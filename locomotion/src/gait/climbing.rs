@@ -353,7 +353,7 @@ pub fn plan_rear_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, 
     let mut pl = Planner::new(robot, params, step, start);
     lay_front_tracks_level(&mut pl)?;
     check_start(robot, &pl.state, &step, true)?;
-    lay_rear_tracks_level(&mut pl)?;
+    lay_rear_tracks_level(&mut pl);
     phase_three(&mut pl)?;
     Ok(pl.into_plan(Gait::RearBody, 0.0))
 }
@@ -363,30 +363,27 @@ pub fn plan_rear_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, 
 /// riser) turns about the tip roller until it lies level, as the rear tracks of the
 /// whole-body gait's phase 3 do. Standing tilted, the rear legs hold their ankles, and every
 /// body move before a rear lift then swings those raised ankle ends down into the ground.
-fn lay_rear_tracks_level(pl: &mut Planner) -> Result<(), GaitError> {
+fn lay_rear_tracks_level(pl: &mut Planner) {
     /// Ankle end above the tip by more than this share of the track length [-] (0.6 deg).
     const TILT_TOL: f64 = 0.01;
     /// IK knots along the turn: a few degrees in eight parts.
     const KNOTS: usize = 8;
     let robot = pl.robot;
     for leg in [RL, RR] {
-        let iso = pl.state.body.isometry();
-        let f = robot.legs[leg].frames(&pl.state.q[leg]);
-        let (ankle, tip) = (iso * f.ankle(), iso * f.tip);
-        if pl.state.level[leg] || (ankle.z - tip.z) / (ankle - tip).norm() <= TILT_TOL {
+        let rise = robot.ankle_rise(&pl.state, leg);
+        if pl.state.level[leg] || rise <= TILT_TOL {
             continue;
         }
         let name = robot.legs[leg].leg;
         if let Err(e) = pl.level_about_tip("3", format!("lay the {name} track level on the ground"), leg, KNOTS) {
             // Out of the leg's reach with the tip held (the body stands too high and too
             // pitched): the track keeps its slope in the world while the body moves.
-            pl.state.slope[leg] = (ankle.z - tip.z) / (ankle - tip).norm();
+            pl.state.slope[leg] = rise;
             if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
                 eprintln!("rear track left tilted at slope {:.3}: {e}", pl.state.slope[leg]);
             }
         }
     }
-    Ok(())
 }
 
 /// Each front track whose ankle roller rests on the step top (axis within
@@ -433,7 +430,7 @@ fn lay_front_tracks_level(pl: &mut Planner) -> Result<(), GaitError> {
             )));
         }
         let name = robot.legs[leg].leg;
-        pl.turn_ankle("3", format!("lay the {name} track level on the top"), leg, a1, true)?;
+        pl.turn_ankle_to_level("3", format!("lay the {name} track level on the top"), leg, a1)?;
     }
     Ok(())
 }

@@ -148,10 +148,15 @@ impl<'a> Planner<'a> {
     /// Validate and add a body move to `to`. Returns the segment's smallest margin.
     pub fn body_move(&mut self, phase: &'static str, description: String, to: BodyPose) -> Result<(), GaitError> {
         let seg = self.try_body_move(phase, description, to)?;
-        self.t += seg.duration_s;
-        self.state = seg.end;
-        self.segments.push(seg);
+        self.accept(seg);
         Ok(())
+    }
+
+    /// Append a validated segment: the plan goes on from its end.
+    fn accept(&mut self, s: Segment) {
+        self.t += s.duration_s;
+        self.state = s.end;
+        self.segments.push(s);
     }
 
     fn try_body_move(&self, phase: &'static str, description: String, to: BodyPose) -> Result<Segment, GaitError> {
@@ -363,15 +368,13 @@ impl<'a> Planner<'a> {
     /// `leg` turns its ankle to `ankle_rad` [rad], the body and the other legs holding. The
     /// track pivots about its ankle roller, whose axis is the ankle joint's, so a track
     /// resting on that roller keeps its contact, and the margin counts it (the tip roller
-    /// too once it touches). `level`: the track ends level.
-    pub fn turn_ankle(&mut self, phase: &'static str, description: String, leg: usize, ankle_rad: f64, level: bool) -> Result<(), GaitError> {
+    /// too once it touches). The track ends level.
+    pub fn turn_ankle_to_level(&mut self, phase: &'static str, description: String, leg: usize, ankle_rad: f64) -> Result<(), GaitError> {
         let mut to = self.state.q[leg];
         to[3] = ankle_rad;
         let mut s = self.swing_segment(phase, &description, leg, vec![self.state.q[leg], to], &[1], true)?;
-        s.end.level[leg] = level;
-        self.t += s.duration_s;
-        self.state = s.end;
-        self.segments.push(s);
+        s.end.level[leg] = true;
+        self.accept(s);
         Ok(())
     }
 
@@ -383,26 +386,20 @@ impl<'a> Planner<'a> {
     pub fn level_about_tip(&mut self, phase: &'static str, description: String, leg: usize, knots: usize) -> Result<(), GaitError> {
         let w = &self.robot.legs[leg];
         let pitch = self.state.body.pitch;
-        let inv = self.state.body.isometry().inverse();
-        let tip = inv * self.world_tips()[leg];
-        let f = w.frames(&self.state.q[leg]);
-        let iso = self.state.body.isometry();
-        let (a, t) = (iso * f.ankle(), iso * f.tip);
-        let rise = (a.z - t.z) / (a - t).norm();
+        let tip = self.state.body.isometry().inverse() * self.world_tips()[leg];
+        let rise = self.robot.ankle_rise(&self.state, leg);
         let guard = self.params.joint_limit_guard_rad;
+        let n = knots.max(1);
         let mut path = vec![self.state.q[leg]];
-        for k in 1..=knots.max(1) {
-            let ankle_rise = rise * (1.0 - k as f64 / knots.max(1) as f64);
+        for k in 1..=n {
+            let ankle_rise = rise * (1.0 - k as f64 / n as f64);
             let prev = *path.last().unwrap();
-            let closure = if k == knots.max(1) { Closure::Level { body_pitch: pitch } } else { Closure::Sloped { body_pitch: pitch, ankle_rise } };
+            let closure = if k == n { Closure::Level { body_pitch: pitch } } else { Closure::Sloped { body_pitch: pitch, ankle_rise } };
             path.push(w.solve(&tip, &prev, closure, guard).map_err(|e| GaitError::NoSafeMove { phase, what: format!("{description}: {e}") })?);
         }
-        let n = path.len() - 1;
         let mut s = self.swing_segment(phase, &description, leg, path, &[n], true)?;
         s.end.level[leg] = true;
-        self.t += s.duration_s;
-        self.state = s.end;
-        self.segments.push(s);
+        self.accept(s);
         Ok(())
     }
 
@@ -554,9 +551,7 @@ impl<'a> Planner<'a> {
                         if let Some(s) = body {
                             self.segments.push(s);
                         }
-                        self.t += sw.duration_s;
-                        self.state = sw.end;
-                        self.segments.push(sw);
+                        self.accept(sw);
                         return Ok(());
                     }
                     Err(e) => {
@@ -627,9 +622,7 @@ impl<'a> Planner<'a> {
             tried += 1;
             match self.try_body_move(phase, "settle the body over the four tracks".into(), pose) {
                 Ok(s) => {
-                    self.t += s.duration_s;
-                    self.state = s.end;
-                    self.segments.push(s);
+                    self.accept(s);
                     return Ok(());
                 }
                 Err(e) => last = Some(e),

@@ -160,6 +160,15 @@ impl GaitRobot {
         self.total_mass
     }
 
+    /// How far leg `i`'s track's ankle end stands above its tip in the world, over the
+    /// track length [-] (the sine of its slope; 0 level): [`Closure::Sloped`]'s `ankle_rise`.
+    pub fn ankle_rise(&self, s: &GaitState, i: usize) -> f64 {
+        let iso = s.body.isometry();
+        let f = self.legs[i].frames(&s.q[i]);
+        let (a, t) = (iso * f.ankle(), iso * f.tip);
+        (a.z - t.z) / (a - t).norm()
+    }
+
     /// The home state on flat ground: home joints, body level at the home height, body
     /// origin at world x = `x` [m], all four legs standing.
     pub fn home_state(&self, x: f64) -> GaitState {

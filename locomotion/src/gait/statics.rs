@@ -40,10 +40,9 @@
 //! 3. Utilisation |τ_j| / τ_max with τ_max = n K_t I_max the leg motor's joint torque at its
 //!    current limit ([`MotorParams::torque_limit`], eq. 4.5, `params/motors.yaml` via
 //!    [`GaitRobot::leg_motor`]), gravity the robot's (`params/sim.yaml`). The planner
-//!    records the utilisation of every segment but does not refuse on it: by this model the
-//!    h_t plan needed 1.23 τ_max on the 30 kg robot, which the sim walked (0.915 τ_max at
-//!    22.334 kg; docs/gait-tuning.md), so a check that refused on it would refuse a gait the
-//!    motors carry.
+//!    records the utilisation of every segment but does not refuse on it: the model misses
+//!    the load a level track's belt puts on the step edge, and it asked more than the limit
+//!    of a plan the sim walked within it (docs/gait-tuning.md, "Static torques").
 
 use nalgebra::{DMatrix, DVector, Point3, Vector3};
 
