@@ -65,6 +65,19 @@ fn fk_and_ik_round_trip_through_the_command_line() {
         for (n, v) in names.iter().zip(q) {
             assert!((chosen[n].as_f64().unwrap() - v).abs() < 1e-9, "{n}: {ik}");
         }
+        // And through the track-slope case at this pose's track slope (body level: up = z;
+        // the track direction is frame 5's x, column 0 of the rotation).
+        let rise = -out["rotation"][2][0].as_f64().unwrap();
+        let ik = ok(
+            &["kinematics", "ik", "--leg", leg, "--input", "-"],
+            &json!({"target": p, "case": "track-slope", "rise": rise, "seed": qmap}),
+        );
+        let sols = ik["solutions"].as_array().unwrap();
+        assert!((2..=8).contains(&sols.len()), "{ik}");
+        assert!(sols.iter().all(|s| s["position_error_m"].as_f64().unwrap() < 1e-9), "{ik}");
+        for (n, v) in names.iter().zip(q) {
+            assert!((ik["chosen"]["q"][n].as_f64().unwrap() - v).abs() < 1e-9, "{n}: {ik}");
+        }
     }
     // Arrays in, arrays out; the default URDF equals an explicit --urdf.
     let urdf = default_urdf_path();
@@ -92,6 +105,8 @@ fn bad_input_is_one_line_and_exit_2() {
     fails(&ik, r#"{"target": [5, 0, 0]}"#, "out of the leg's workspace");
     fails(&ik, r#"{"target": [0.5, 0.2, -0.3], "case": "sideways"}"#, "unknown case");
     fails(&ik, r#"{"target": [0.5, 0.2, -0.3], "case": "zero-abduction"}"#, "abduction 0");
+    fails(&ik, r#"{"target": [0.5, 0.2, -0.3], "case": "track-slope", "rise": 2}"#, "no track direction");
+    fails(&ik, r#"{"target": [0.5, 0.2, -0.3], "case": "track-slope", "ankle": 0}"#, "takes `up` and `rise`");
     // Straight up above the shoulder at full stretch: reachable only beyond the limits.
     let up = urdf_tip(Leg::FL, [0.0, -std::f64::consts::PI, 0.0, -std::f64::consts::FRAC_PI_2, 0.0]);
     fails(&ik, &json!({"target": up}).to_string(), "joint limits");

@@ -11,6 +11,14 @@
 //!   the belt parallel to the ground θ1 = 0). Then the tip must lie in the plane
 //!   p_y = −(b2 + b3 + b4) of frame 1, the ankle is a4 back along the track, and the
 //!   thigh and shank solve a planar two-link problem: up to 2 solutions.
+//! - [`IkCase::TrackSlope`]: the track's direction d (ankle to tip, D-H x5 =
+//!   (c1 c234, s1 c234, s234) in frame 1) at a given slope to a given "up" u, d · u = −rise:
+//!   the gait's level track ("the track belt face are always parallel to the ground", 8.2;
+//!   rise 0) with the abduction free. θ1 comes from eq. UU as in the first case (the
+//!   lateral offsets lie along the parallel axes, whatever the other joints); with θ1 known
+//!   the condition reads A cos ψ + B sin ψ = −rise in ψ = θ2 + θ3 + θ4 (A = c1 u_x + s1 u_y,
+//!   B = u_z), two roots; each puts the ankle a4 back along the track and leaves the planar
+//!   two-link problem of the second case: up to 8 solutions.
 //!
 //! The thesis's printed formulas (θ1 = 2 atan(...), θ2 = atan(k / ±√...) − atan(m / n)) are
 //! the same solutions; here every angle comes from `atan2` so that all quadrants are right and
@@ -43,7 +51,169 @@ pub enum IkCase {
     /// Abduction at 0 and the track pitch q2 + q3 + q4 = `track_pitch` (joint values, rad);
     /// −π/2 is a track parallel to the ground with the body level (`params/robot.yaml`).
     ZeroAbduction { track_pitch: f64 },
+    /// The track (ankle to tip) has d · `up` = −`rise` [-], `up` a unit vector in the body
+    /// frame (world up for a pitched body): rise 0 is a track level in the world, rise > 0 a
+    /// track whose ankle end is higher than its tip.
+    TrackSlope { up: Vector3<f64>, rise: f64 },
 }
+
+/// Why a target has no closed-form solution: cheap to make (the gait's body-pose search
+/// meets it at most poses it tries); [`solve`] words it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NoSolution {
+    /// Distance [m] from the flexion axis beyond the stretched reach `max` [m].
+    TooFar { d: f64, max: f64 },
+    /// Distance [m] from the flexion axis inside the folded reach `min` [m].
+    TooNear { d: f64, min: f64 },
+    /// The wrist on the flexion axis: any flexion reaches it.
+    OnFlexionAxis,
+    /// Distance [m] from the abduction axis less than the lateral offset b2 + b3 + b4 [m].
+    InsideOffset { rho: f64, offset: f64 },
+    /// With abduction 0 the tip stays `offset` [m] off the abduction axis's plane; the
+    /// target is `off` [m] off it.
+    OffPlane { offset: f64, off: f64 },
+    /// No track direction in the leg plane has the asked slope: |rise| above the largest
+    /// `max` [-] the plane allows.
+    NoSlope { rise: f64, max: f64 },
+    /// A link of the planar pair has no length [m].
+    ZeroLink { l1: f64, l2: f64 },
+    /// A non-finite target, ankle, pitch or direction.
+    NotFinite,
+    /// The D-H table lacks Table 7-1's structure or the axes' signs do not allow the case.
+    Structure,
+}
+
+impl NoSolution {
+    fn into_error(self, leg: &DhLeg, target: &Vector3<f64>, case: IkCase) -> KinematicsError {
+        use KinematicsError as E;
+        match self {
+            NoSolution::TooFar { d, max } => E::Unreachable(format!("{d:.6} m from the flexion axis, the leg reaches {max:.6} m")),
+            NoSolution::TooNear { d, min } => E::Unreachable(format!("{d:.6} m from the flexion axis, the leg folds no closer than {min:.6} m")),
+            NoSolution::OnFlexionAxis => E::Singular("the target is on the flexion axis: any flexion reaches it".into()),
+            NoSolution::ZeroLink { l1, l2 } => E::Singular(format!("a link of the planar pair has length {l1} / {l2}")),
+            NoSolution::InsideOffset { rho, offset } => {
+                E::Unreachable(format!("{rho:.6} m from the abduction axis, less than the leg's lateral offset {offset:.6} m"))
+            }
+            NoSolution::OffPlane { offset, off } => {
+                E::Unreachable(format!("with abduction 0 the tip stays {offset:.6} m off the abduction axis's plane, the target is {off:.6} m off"))
+            }
+            NoSolution::NoSlope { rise, max } => E::Unreachable(format!("no track direction in the leg plane has slope {rise:.6}, at most {max:.6}")),
+            NoSolution::NotFinite => E::NonFiniteTarget(format!("[{}, {}, {}] with {case:?}", target.x, target.y, target.z)),
+            NoSolution::Structure => match leg.params.check_cricket_structure() {
+                Err(e) => e,
+                Ok(()) => E::NotDh {
+                    joint: leg.joint_names[1].clone(),
+                    why: "flexion, knee and ankle axes must point the same way for a track pitch".into(),
+                },
+            },
+        }
+    }
+}
+
+/// At most this many solutions: 2 abduction roots × 2 track directions × 2 knee signs.
+pub const MAX_SOLUTIONS: usize = 8;
+
+/// A branch's name parts: abduction root, track direction (only [`IkCase::TrackSlope`]),
+/// knee sign (D-H: + or − relative bend).
+type BranchParts = (&'static str, &'static str, usize);
+
+/// Every branch's D-H angles θ1..θ4 for the tip at `p` in D-H frame 1 [m], without
+/// allocating; returns how many of `out` are filled.
+fn branches(leg: &DhLeg, p: &Vector3<f64>, case: IkCase, out: &mut [([f64; 4], BranchParts); MAX_SOLUTIONS]) -> Result<usize, NoSolution> {
+    if !p.iter().all(|v| v.is_finite()) {
+        return Err(NoSolution::NotFinite);
+    }
+    if leg.params.check_cricket_structure().is_err() {
+        return Err(NoSolution::Structure);
+    }
+    let (a2, a3, a4) = (leg.params.a[1], leg.params.a[2], leg.params.a[3]);
+    let bsum = leg.params.lateral_offset();
+    let mut n = 0;
+    // Eq. UU: ρ sin(θ1 − φ) = b2 + b3 + b4 with ρ, φ the polar form of (p_x, p_y).
+    let abduction_roots = || -> Result<[(&'static str, f64); 2], NoSolution> {
+        let rho = p.x.hypot(p.y);
+        if rho < bsum - REACH_TOL {
+            return Err(NoSolution::InsideOffset { rho, offset: bsum });
+        }
+        let phi = p.y.atan2(p.x);
+        let delta = (bsum / rho).clamp(-1.0, 1.0).asin();
+        Ok([("A", phi + delta), ("B", phi + PI - delta)])
+    };
+    match case {
+        IkCase::FixedAnkle { ankle } => {
+            if !ankle.is_finite() {
+                return Err(NoSolution::NotFinite);
+            }
+            let t4 = leg.signs[3] * ankle;
+            // Shank + track as one link: a3 + a4 e^{iθ4} = L e^{iβ}.
+            let (lx, ly) = (a3 + a4 * t4.cos(), a4 * t4.sin());
+            let l = lx.hypot(ly);
+            let beta = ly.atan2(lx);
+            for (name, t1) in abduction_roots()? {
+                // Eq. ZZ: in-plane reach; eq. VV row 3: height.
+                let reach = p.x * t1.cos() + p.y * t1.sin();
+                for (knee, (t2, g)) in two_link(reach, p.z, a2, l)?.into_iter().enumerate() {
+                    out[n] = ([t1, t2, g - beta, t4], (name, "", knee));
+                    n += 1;
+                }
+            }
+        }
+        IkCase::ZeroAbduction { track_pitch } => {
+            if !track_pitch.is_finite() {
+                return Err(NoSolution::NotFinite);
+            }
+            if leg.signs[1] != leg.signs[2] || leg.signs[2] != leg.signs[3] {
+                return Err(NoSolution::Structure);
+            }
+            // Eq. TT with θ1 = 0: p_y = −(b2 + b3 + b4), p_x = R, p_z = Z.
+            if (p.y + bsum).abs() > REACH_TOL {
+                return Err(NoSolution::OffPlane { offset: bsum, off: -p.y });
+            }
+            let psi = leg.signs[1] * track_pitch;
+            let (wx, wz) = (p.x - a4 * psi.cos(), p.z - a4 * psi.sin());
+            for (knee, (t2, t3)) in two_link(wx, wz, a2, a3)?.into_iter().enumerate() {
+                out[n] = ([0.0, t2, t3, psi - t2 - t3], ("0", "", knee));
+                n += 1;
+            }
+        }
+        IkCase::TrackSlope { up, rise } => {
+            if !(up.iter().all(|v| v.is_finite()) && rise.is_finite()) {
+                return Err(NoSolution::NotFinite);
+            }
+            let u = leg.mount.rotation.inverse() * up;
+            let mut last = None;
+            for (name, t1) in abduction_roots()? {
+                let (s1, c1) = t1.sin_cos();
+                // A cos ψ + B sin ψ = ρ cos(ψ − φ) = −rise.
+                let (a, b) = (c1 * u.x + s1 * u.y, u.z);
+                let rho = a.hypot(b);
+                if rho < rise.abs() - REACH_TOL || rho < REACH_TOL {
+                    last = Some(NoSolution::NoSlope { rise, max: rho });
+                    continue;
+                }
+                let (phi, gap) = (b.atan2(a), (-rise / rho).clamp(-1.0, 1.0).acos());
+                let reach = p.x * c1 + p.y * s1;
+                for (track, psi) in [("1", phi + gap), ("2", phi - gap)] {
+                    let (wx, wz) = (reach - a4 * psi.cos(), p.z - a4 * psi.sin());
+                    match two_link(wx, wz, a2, a3) {
+                        Ok(sols) => {
+                            for (knee, (t2, t3)) in sols.into_iter().enumerate() {
+                                out[n] = ([t1, t2, t3, psi - t2 - t3], (name, track, knee));
+                                n += 1;
+                            }
+                        }
+                        Err(e) => last = Some(e),
+                    }
+                }
+            }
+            if n == 0 {
+                return Err(last.unwrap_or(NoSolution::NotFinite));
+            }
+        }
+    }
+    Ok(n)
+}
+
 
 /// One inverse kinematics solution.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,26 +235,20 @@ fn wrap(a: f64) -> f64 {
 }
 
 /// Planar two-link: find (φ1, γ) with x + i y = l1 e^{iφ1} + l2 e^{i(φ1+γ)}, both signs of γ.
-fn two_link(x: f64, y: f64, l1: f64, l2: f64) -> Result<[(f64, f64); 2], KinematicsError> {
+fn two_link(x: f64, y: f64, l1: f64, l2: f64) -> Result<[(f64, f64); 2], NoSolution> {
+    if l1 <= 0.0 || l2 <= 0.0 {
+        return Err(NoSolution::ZeroLink { l1, l2 });
+    }
     let d2 = x * x + y * y;
     let d = d2.sqrt();
-    if l1 <= 0.0 || l2 <= 0.0 {
-        return Err(KinematicsError::Singular(format!("a link of the planar pair has length {l1} / {l2}")));
-    }
     if d > l1 + l2 + REACH_TOL {
-        return Err(KinematicsError::Unreachable(format!(
-            "{d:.6} m from the flexion axis, the leg reaches {:.6} m",
-            l1 + l2
-        )));
+        return Err(NoSolution::TooFar { d, max: l1 + l2 });
     }
     if d < (l1 - l2).abs() - REACH_TOL {
-        return Err(KinematicsError::Unreachable(format!(
-            "{d:.6} m from the flexion axis, the leg folds no closer than {:.6} m",
-            (l1 - l2).abs()
-        )));
+        return Err(NoSolution::TooNear { d, min: (l1 - l2).abs() });
     }
     if d < REACH_TOL {
-        return Err(KinematicsError::Singular("the target is on the flexion axis: any flexion reaches it".into()));
+        return Err(NoSolution::OnFlexionAxis);
     }
     let c = ((d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
     let g = c.acos();
@@ -126,75 +290,39 @@ fn knee_labels(leg: &DhLeg) -> [&'static str; 2] {
 /// Solutions outside the joint limits are returned too, flagged; an unreachable or singular
 /// target is an error.
 pub fn solve(leg: &DhLeg, target: &Vector3<f64>, case: IkCase) -> Result<Vec<IkSolution>, KinematicsError> {
-    if !target.iter().all(|v| v.is_finite()) {
-        return Err(KinematicsError::NonFiniteTarget(format!("[{}, {}, {}]", target.x, target.y, target.z)));
-    }
-    leg.params.check_cricket_structure()?;
     let p = (leg.mount.inverse() * Point3::from(*target)).coords;
-    let (a2, a3, a4) = (leg.params.a[1], leg.params.a[2], leg.params.a[3]);
-    let bsum = leg.params.lateral_offset();
-    // (θ1, θ2, θ3, θ4) in D-H angles, with a branch name.
-    let mut raw: Vec<([f64; 4], String)> = Vec::new();
-    match case {
-        IkCase::FixedAnkle { ankle } => {
-            if !ankle.is_finite() {
-                return Err(KinematicsError::NonFiniteTarget(format!("ankle {ankle}")));
-            }
-            let t4 = leg.signs[3] * ankle;
-            // Eq. UU: ρ sin(θ1 − φ) = b2 + b3 + b4 with ρ, φ the polar form of (p_x, p_y).
-            let rho = p.x.hypot(p.y);
-            if rho < bsum - REACH_TOL {
-                return Err(KinematicsError::Unreachable(format!(
-                    "{rho:.6} m from the abduction axis, less than the leg's lateral offset {bsum:.6} m"
-                )));
-            }
-            let phi = p.y.atan2(p.x);
-            let delta = (bsum / rho).clamp(-1.0, 1.0).asin();
-            // Shank + track as one link: a3 + a4 e^{iθ4} = L e^{iβ}.
-            let (lx, ly) = (a3 + a4 * t4.cos(), a4 * t4.sin());
-            let l = lx.hypot(ly);
-            let beta = ly.atan2(lx);
-            for (name, t1) in [("A", phi + delta), ("B", phi + PI - delta)] {
-                // Eq. ZZ: in-plane reach; eq. VV row 3: height.
-                let reach = p.x * t1.cos() + p.y * t1.sin();
-                for (sign, (t2, g)) in knee_labels(leg).iter().zip(two_link(reach, p.z, a2, l)?) {
-                    raw.push(([t1, t2, g - beta, t4], format!("abduction {name}, knee {sign}")));
-                }
-            }
-        }
-        IkCase::ZeroAbduction { track_pitch } => {
-            if !track_pitch.is_finite() {
-                return Err(KinematicsError::NonFiniteTarget(format!("track pitch {track_pitch}")));
-            }
-            if leg.signs[1] != leg.signs[2] || leg.signs[2] != leg.signs[3] {
-                return Err(KinematicsError::NotDh {
-                    joint: leg.joint_names[1].clone(),
-                    why: "flexion, knee and ankle axes must point the same way for a track pitch".into(),
-                });
-            }
-            // Eq. TT with θ1 = 0: p_y = −(b2 + b3 + b4), p_x = R, p_z = Z.
-            if (p.y + bsum).abs() > REACH_TOL {
-                return Err(KinematicsError::Unreachable(format!(
-                    "with abduction 0 the tip stays {bsum:.6} m off the abduction axis's plane, the target is {:.6} m off",
-                    -p.y
-                )));
-            }
-            let psi = leg.signs[1] * track_pitch;
-            let (wx, wz) = (p.x - a4 * psi.cos(), p.z - a4 * psi.sin());
-            for (sign, (t2, t3)) in knee_labels(leg).iter().zip(two_link(wx, wz, a2, a3)?) {
-                raw.push(([0.0, t2, t3, psi - t2 - t3], format!("abduction 0, knee {sign}")));
-            }
-        }
-    }
+    let mut raw = [([0.0; 4], ("", "", 0)); MAX_SOLUTIONS];
+    let n = branches(leg, &p, case, &mut raw).map_err(|e| e.into_error(leg, target, case))?;
+    let labels = knee_labels(leg);
     let mut out: Vec<IkSolution> = Vec::new();
-    for (theta, branch) in raw {
-        let (q, within_limits) = into_range(leg, leg.joint_values(&theta));
+    for (theta, (abduction, track, knee)) in &raw[..n] {
+        let (q, within_limits) = into_range(leg, leg.joint_values(theta));
         let dup = out.iter().any(|s| s.q.iter().zip(&q).all(|(a, b)| wrap(a - b).abs() < SAME_TOL));
         if !dup {
-            out.push(IkSolution { q, within_limits, branch });
+            let track = if track.is_empty() { String::new() } else { format!(", track {track}") };
+            out.push(IkSolution { q, within_limits, branch: format!("abduction {abduction}{track}, knee {}", labels[*knee]) });
         }
     }
     Ok(out)
+}
+
+/// The solution nearest to `seed` (joint values [rad]; the Euclidean norm of the wrapped
+/// differences), each joint value within π of the seed's: the branch a motion that started
+/// at `seed` continues on. Limits are not applied; `target` is in D-H frame 1 [m] (the body
+/// frame target through `leg.mount`'s inverse). Allocation-free.
+pub fn nearest(leg: &DhLeg, target_in_shoulder: &Vector3<f64>, case: IkCase, seed: &[f64; 4]) -> Result<[f64; 4], NoSolution> {
+    let mut raw = [([0.0; 4], ("", "", 0)); MAX_SOLUTIONS];
+    let n = branches(leg, target_in_shoulder, case, &mut raw)?;
+    let mut best = (f64::INFINITY, *seed);
+    for (theta, _) in &raw[..n] {
+        let v = leg.joint_values(theta);
+        let q: [f64; 4] = std::array::from_fn(|k| seed[k] + wrap(v[k] - seed[k]));
+        let d: f64 = (0..4).map(|k| (q[k] - seed[k]).powi(2)).sum();
+        if d < best.0 {
+            best = (d, q);
+        }
+    }
+    Ok(best.1)
 }
 
 /// The solution within the joint limits nearest to `seed` (joint values, rad; distance is the

@@ -6,10 +6,12 @@
 //! `"position_urdf"` (the same point along the URDF chain), `"dh_urdf_difference_m"`,
 //! `"position_shoulder"` (in D-H frame 1), `"rotation"` (frame 5 in the body frame)`}`.
 //!
-//! `ik` input: `{"target": [x, y, z]` (body frame, m), `"case": "fixed-ankle" | "zero-abduction"`
-//! (default fixed-ankle, thesis Appendix C; aliases theta4 / theta1), `"ankle"` (rad, for
-//! fixed-ankle, default `robot.ik_fixed_ankle_rad`), `"track_pitch"` (rad, q2 + q3 + q4 for
-//! zero-abduction, default `robot.ik_level_track_pitch_rad`), `"seed": {joint: rad}` (default
+//! `ik` input: `{"target": [x, y, z]` (body frame, m), `"case": "fixed-ankle" | "zero-abduction"
+//! | "track-slope"` (default fixed-ankle, thesis Appendix C; aliases theta4 / theta1), `"ankle"`
+//! (rad, for fixed-ankle, default `robot.ik_fixed_ankle_rad`), `"track_pitch"` (rad, q2 + q3 +
+//! q4 for zero-abduction, default `robot.ik_level_track_pitch_rad`), `"up"` ([x, y, z], world
+//! up in the body frame, default [0, 0, 1]) and `"rise"` (the track's ankle end above its tip
+//! over its length, default 0: level) for track-slope, `"seed": {joint: rad}` (default
 //! the home pose)`}`, or an array. Output: `{"leg", "case", "target", "solutions": [{"q",
 //! "branch", "within_limits", "position_error_m"}], "chosen": {...}}`: every branch, and the
 //! one within the limits nearest to the seed. No solution within the limits is an error.
@@ -44,8 +46,9 @@ enum Sub {
     /// All joint solutions for a tip target (Appendix C), and the one chosen.
     ///
     /// Input: {"target": [x, y, z] (m, body frame), "case": "fixed-ankle" (default) |
-    /// "zero-abduction", "ankle": rad (fixed-ankle; default -pi/2), "track_pitch": rad
-    /// (zero-abduction, q2+q3+q4; default -pi/2 = track level), "seed": {joint: rad}
+    /// "zero-abduction" | "track-slope", "ankle": rad (fixed-ankle; default -pi/2),
+    /// "track_pitch": rad (zero-abduction, q2+q3+q4; default -pi/2 = track level), "up":
+    /// [x, y, z] and "rise" (track-slope; default [0, 0, 1] and 0), "seed": {joint: rad}
     /// (default home pose)}, or an array. Output: {"solutions": [{"q", "branch",
     /// "within_limits", "position_error_m"}], "chosen": the solution within the limits nearest
     /// the seed, "case", "target", "leg"}. No solution within the limits: exit 2.
@@ -179,7 +182,7 @@ pub fn ik_defaults() -> Result<(f64, f64), CliError> {
 
 fn ik_one(lk: &LegKinematics, state: &Value) -> Result<Value, CliError> {
     let obj = state.as_object().ok_or_else(|| CliError("each ik input must be an object with `target`".into()))?;
-    check_fields(obj, &["target", "case", "ankle", "track_pitch", "seed"])?;
+    check_fields(obj, &["target", "case", "ankle", "track_pitch", "up", "rise", "seed"])?;
     let target = obj.get("target").ok_or_else(|| CliError("missing field `target`".into()))?;
     let arr = target.as_array().filter(|a| a.len() == 3).ok_or_else(|| CliError("`target` must be [x, y, z] (m)".into()))?;
     let target = Vector3::new(number(&arr[0], "target[0]")?, number(&arr[1], "target[1]")?, number(&arr[2], "target[2]")?);
@@ -202,7 +205,22 @@ fn ik_one(lk: &LegKinematics, state: &Value) -> Result<Value, CliError> {
             }
             IkCase::ZeroAbduction { track_pitch: opt("track_pitch", pitch0)? }
         }
-        other => return Err(CliError(format!("unknown case `{other}` (fixed-ankle or zero-abduction)"))),
+        "track-slope" => {
+            if obj.contains_key("ankle") || obj.contains_key("track_pitch") {
+                return Err(CliError("case track-slope takes `up` and `rise`, not `ankle` or `track_pitch`".into()));
+            }
+            // World up in the body frame (a level body by default) and the track's slope.
+            let up = match obj.get("up") {
+                None => Vector3::z(),
+                Some(v) => {
+                    let a = v.as_array().filter(|a| a.len() == 3).ok_or_else(|| CliError("`up` must be [x, y, z]".into()))?;
+                    let u = Vector3::new(number(&a[0], "up[0]")?, number(&a[1], "up[1]")?, number(&a[2], "up[2]")?);
+                    u.try_normalize(1e-12).ok_or_else(|| CliError("`up` must not be zero".into()))?
+                }
+            };
+            IkCase::TrackSlope { up, rise: opt("rise", 0.0)? }
+        }
+        other => return Err(CliError(format!("unknown case `{other}` (fixed-ankle, zero-abduction or track-slope)"))),
     };
     let home: [f64; 4] = std::array::from_fn(|k| {
         let (lo, hi) = lk.dh.limits[k];
@@ -225,6 +243,7 @@ fn ik_one(lk: &LegKinematics, state: &Value) -> Result<Value, CliError> {
     match case {
         IkCase::FixedAnkle { ankle } => case_json.insert("fixed-ankle", json!({"ankle": ankle})),
         IkCase::ZeroAbduction { track_pitch } => case_json.insert("zero-abduction", json!({"track_pitch": track_pitch})),
+        IkCase::TrackSlope { up, rise } => case_json.insert("track-slope", json!({"up": vec3(&up), "rise": rise})),
     };
     Ok(json!({
         "leg": lk.dh.leg.name(),
