@@ -469,6 +469,45 @@ mod tests {
     }
 
     #[test]
+    fn track_slope_every_branch_returns_the_target_at_its_slope() {
+        // Targets and slopes made by the URDF chain at random poses, "up" a pitched body's
+        // world up: every branch reaches the target with the track (the distal link's x) at
+        // the slope, and the generating pose is among them.
+        let (m, p) = setup();
+        let mut rng = StdRng::seed_from_u64(14);
+        let mut worst: f64 = 0.0;
+        let mut counts = [0usize; MAX_SOLUTIONS + 1];
+        for leg in Leg::ALL {
+            let dh = DhLeg::from_model(&m, leg, p).unwrap();
+            let chain = m.leg(leg).unwrap();
+            let mut fk = ChainFk::new(&chain);
+            let mut distal_x = |q: &[f64; 4]| {
+                let poses = fk.compute(&chain, &Isometry3::identity(), &[q[0], q[1], q[2], q[3], 0.0]).unwrap();
+                poses[3].rotation * Vector3::x()
+            };
+            for _ in 0..300 {
+                let q = random_q(&mut rng, &dh);
+                let pitch: f64 = rng.random_range(-0.4..0.4);
+                let up = Vector3::new(pitch.sin(), 0.0, pitch.cos());
+                let rise = -distal_x(&q).dot(&up);
+                let target = urdf_tip(&m, leg, &q);
+                let sols = solve(&dh, &target, IkCase::TrackSlope { up, rise }).unwrap();
+                counts[sols.len()] += 1;
+                for s in &sols {
+                    worst = worst.max((urdf_tip(&m, leg, &s.q) - target).norm());
+                    assert!((distal_x(&s.q).dot(&up) + rise).abs() < 1e-12, "{leg} {}", s.branch);
+                }
+                assert!(sols.iter().any(|s| close(&s.q, &q)), "{leg}: {q:?} not among {sols:?}");
+                let p1 = (dh.mount.inverse() * Point3::from(target)).coords;
+                assert!(close(&nearest(&dh, &p1, IkCase::TrackSlope { up, rise }, &q).unwrap(), &q));
+            }
+        }
+        assert!(worst < 1e-9, "FK(IK(p)) off by {worst} m");
+        // Generic targets have several branches (abduction roots x track directions x knees).
+        assert!(counts[..2].iter().sum::<usize>() == 0 && counts[4..].iter().sum::<usize>() > 600, "{counts:?}");
+    }
+
+    #[test]
     fn home_pose_tip_is_solved_by_both_cases() {
         // The home pose has abduction 0 and ankle −π/2: both cases must find it.
         let (m, p) = setup();
@@ -494,6 +533,11 @@ mod tests {
         let fixed = IkCase::FixedAnkle { ankle: -FRAC_PI_2 };
         let far = shoulder + Vector3::new(0.0, 0.3, -2.0);
         assert!(matches!(solve(&dh, &far, fixed), Err(KinematicsError::Unreachable(_))));
+        let level = IkCase::TrackSlope { up: Vector3::z(), rise: 0.0 };
+        assert!(matches!(solve(&dh, &far, level), Err(KinematicsError::Unreachable(_))));
+        // Steeper than vertical: no track direction has it.
+        let e = solve(&dh, &urdf_tip(&m, Leg::FL, &[0.0, -0.7, 0.7, -FRAC_PI_2]), IkCase::TrackSlope { up: Vector3::z(), rise: 1.2 }).unwrap_err();
+        assert!(e.to_string().contains("no track direction"), "{e}");
         // On the abduction axis: closer than the lateral offset b2 + b3 + b4.
         let on_axis = shoulder + Vector3::new(0.05, 0.0, 0.0);
         let e = solve(&dh, &on_axis, fixed).unwrap_err();

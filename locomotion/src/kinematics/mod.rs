@@ -4,7 +4,8 @@
 //! - [`chain_fk`]: forward kinematics along any [`crate::model::SerialChain`], every link's
 //!   pose, allocation-free with a preallocated workspace;
 //! - [`frames`]: every joint's child-in-parent pose for a joint state (the tf tree);
-//! - [`ik`]: closed-form inverse kinematics of Appendix C (θ4 fixed, θ1 = 0), all branches.
+//! - [`ik`]: closed-form inverse kinematics of Appendix C (θ4 fixed, θ1 = 0) and its
+//!   generalisation to a track at a given world slope (the gait's level belt), all branches.
 pub mod chain_fk;
 pub mod dh;
 pub mod frames;
