@@ -35,6 +35,14 @@ const PITCH_COST_M_PER_RAD: f64 = 0.3;
 const HEIGHT_COST: f64 = 1.0;
 /// Longest piece of a swing's Cartesian path between two IK knots [m].
 const SWING_PIECE_M: f64 = 0.04;
+/// Via points closer than this [m] are one: the tip of a leg solved by iterations sits up
+/// to their tolerance (1e-8 m) off its target, and a via point that repeats the start must
+/// not add a piece and a rest to the swing.
+const SAME_POINT_M: f64 = 1e-6;
+/// A path leg within this of a whole number of pieces is that many pieces [-]: the lift is
+/// the swing clearance, equal to the piece length, and round-off in the start tip must not
+/// decide whether it is cut in one piece or two.
+const SWING_PIECE_ROUNDING: f64 = 1e-6;
 /// How many ranked candidates are fully validated before a move is declared impossible.
 const MAX_VALIDATED_CANDIDATES: usize = 40;
 
@@ -284,10 +292,10 @@ impl<'a> Planner<'a> {
         let mut rests = Vec::new();
         let mut last = self.world_tips()[leg];
         for v in &via {
-            if (v - last).norm() < 1e-9 {
+            if (v - last).norm() < SAME_POINT_M {
                 continue;
             }
-            let n = ((v - last).norm() / SWING_PIECE_M).ceil().max(1.0) as usize;
+            let n = ((v - last).norm() / SWING_PIECE_M - SWING_PIECE_ROUNDING).ceil().max(1.0) as usize;
             for k in 1..=n {
                 points.push(last + (v - last) * (k as f64 / n as f64));
             }
