@@ -11,21 +11,35 @@
 //!   the value the ankle has when the closure is taken), the track pivoting on its tip.
 //!
 //! The forward kinematics are the URDF chain of [`RobotModel::leg_locked_track`] (so this
-//! file holds no geometry of its own). The inverse kinematics are solved by damped Newton
-//! iterations on that chain from a starting guess (the previous solution along a motion),
-//! which picks the branch continuous with the motion; the closed form of Appendix C gives
-//! the same points (its branches are the other solutions). A solution outside a joint's
-//! range (less a guard) is refused.
+//! file holds no geometry of its own). The inverse kinematics are the closed forms of
+//! Appendix C ([`crate::kinematics::ik`]): the held ankle is its θ4-fixed case, a level or
+//! sloped track its [`IkCase::TrackSlope`] generalisation; of their up to 8 branches the one
+//! nearest the starting guess (the previous solution along a motion) is taken, the branch
+//! continuous with the motion. Where the guess is far from every branch (a planner trying
+//! body poses from the present angles), Levenberg-Marquardt iterations from it decide, as
+//! before the closed form was used: they find the branch a motion from the guess reaches.
+//! The D-H table of the closed form (`params/robot.yaml`) is checked against the URDF chain
+//! when the leg is built. A solution outside a joint's range (less a guard) is refused.
 
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 
+use crate::kinematics::dh::{DhLeg, DhParams};
+use crate::kinematics::ik::{self, IkCase};
 use crate::model::{JointKind, Leg, LegJoint, ModelError, RobotModel, SerialChain};
 
 use super::GaitError;
 
-/// Newton iteration limit and tolerance [m] of the tip IK.
+/// Iteration limit and tolerance [m] of the Levenberg-Marquardt tip IK.
 const IK_MAX_ITER: usize = 100;
 const IK_TOL_M: f64 = 1e-8;
+/// A closed-form solution this close to the guess in every joint [rad] is taken without
+/// iterating: it is where the iterations from the guess converge, bar a singular pose
+/// (where any point of a family within their tolerance is as good). Chosen and checked in
+/// `docs/gait-tuning.md`, "Planning speed": every plan the same to 1e-4 s with or without it.
+const DIRECT_RAD: f64 = 0.05;
+/// Largest tip difference [m] allowed between the D-H table and the URDF chain when a leg
+/// is built: round-off of the two products (the kinematics tests find 1e-15).
+const DH_MATCH_TOL_M: f64 = 1e-9;
 
 /// The four joints (abduction, flexion, knee, ankle) of a leg [rad].
 pub type LegAngles = [f64; 4];
@@ -44,9 +58,14 @@ pub enum Closure {
     Sloped { body_pitch: f64, ankle_rise: f64 },
 }
 
+/// World up in the frame of a body pitched by `pitch` [rad] (nose up > 0):
+/// R_y(−pitch)ᵀ ẑ = (sin pitch, 0, cos pitch).
+fn world_up(pitch: f64) -> Vector3<f64> {
+    Vector3::new(pitch.sin(), 0.0, pitch.cos())
+}
+
 /// What a closure's residual needs that does not change along one solve: world up in the
-/// body frame, R_y(−pitch)ᵀ ẑ = (sin pitch, 0, cos pitch); the held ankle [rad]; the track
-/// length [m].
+/// body frame ([`world_up`]); the held ankle [rad]; the track length [m].
 struct ClosureTerms {
     closure: Closure,
     up: Vector3<f64>,
@@ -57,7 +76,7 @@ struct ClosureTerms {
 impl ClosureTerms {
     fn new(closure: Closure, held: f64, track_len: f64) -> Self {
         let up = match closure {
-            Closure::Level { body_pitch } | Closure::Sloped { body_pitch, .. } => Vector3::new(body_pitch.sin(), 0.0, body_pitch.cos()),
+            Closure::Level { body_pitch } | Closure::Sloped { body_pitch, .. } => world_up(body_pitch),
             Closure::HeldAnkle => Vector3::zeros(),
         };
         ClosureTerms { closure, up, held, track_len }
@@ -75,10 +94,9 @@ pub struct WalkingLeg {
     pub limits: [(f64, f64); 4],
     /// Home values [rad] (centre of every range, thesis 7.2).
     pub home: LegAngles,
-    /// The abduction joint's origin in the body frame [m] and a bound on the tip's distance
-    /// from it [m]: every link offset after it plus the tip's (triangle inequality; rotations
-    /// keep lengths). A target further away is refused before the iterations.
-    reach: (Point3<f64>, f64),
+    /// The leg through Table 7-1, for the closed-form IK; and body -> D-H frame 1.
+    dh: DhLeg,
+    shoulder_from_body: Isometry3<f64>,
 }
 
 /// Frames of a leg for given angles, in the body frame.
@@ -108,7 +126,9 @@ impl LegFrames {
 }
 
 impl WalkingLeg {
-    pub fn new(model: &RobotModel, leg: Leg) -> Result<Self, GaitError> {
+    /// The leg `leg` of `model`, its inverse kinematics through the D-H table `dh` (thesis
+    /// Table 7-1, `robot.dh` of `params/robot.yaml`), which must describe the same chain.
+    pub fn new(model: &RobotModel, leg: Leg, dh: DhParams) -> Result<Self, GaitError> {
         let chain = model.leg_locked_track(leg).map_err(GaitError::Model)?;
         if chain.dof() != 4 {
             return Err(GaitError::Model(ModelError::NotAChain {
@@ -130,9 +150,24 @@ impl WalkingLeg {
             JointKind::Revolute { lower, upper } => 0.5 * (lower + upper),
             JointKind::Continuous => 0.0,
         });
-        let base = Point3::from(chain.links[0].origin.translation.vector);
-        let span = chain.links.iter().skip(1).map(|l| l.origin.translation.vector.norm()).sum::<f64>() + tip_in_distal.norm();
-        Ok(WalkingLeg { leg, chain, tip_in_distal, limits, home, reach: (base, span) })
+        let bad_dh = |why: String| GaitError::Geometry(format!("{leg}: the D-H table of params/robot.yaml {why}"));
+        let dh = DhLeg::from_model(model, leg, dh).map_err(|e| bad_dh(format!("does not fit the URDF: {e}")))?;
+        let shoulder_from_body = dh.mount.inverse();
+        let w = WalkingLeg { leg, chain, tip_in_distal, limits, home, dh, shoulder_from_body };
+        // The closed form must invert this chain: compare the two tips over the ranges.
+        for k in 0..=8 {
+            let f = k as f64 / 8.0;
+            let q: LegAngles = std::array::from_fn(|i| {
+                let (lo, hi) = w.limits[i];
+                let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
+                lo + (hi - lo) * ((f + 0.3 * i as f64) % 1.0)
+            });
+            let d = w.dh.tip_in_body(&q).map_err(|e| bad_dh(e.to_string()))? - w.tip(&q).coords;
+            if d.norm() > DH_MATCH_TOL_M {
+                return Err(bad_dh(format!("puts the tip {:.3e} m off the URDF chain's at {q:?}", d.norm())));
+            }
+        }
+        Ok(w)
     }
 
     /// The chain (for masses and centres of mass).
@@ -142,23 +177,10 @@ impl WalkingLeg {
 
     /// Link frames and tip in the body frame for angles `q` [rad].
     pub fn frames(&self, q: &LegAngles) -> LegFrames {
-        self.frames_from(0, &[Isometry3::identity(); 4], &self.rotations(q))
-    }
-
-    /// Each joint's rotation for angles `q` [rad].
-    fn rotations(&self, q: &LegAngles) -> [UnitQuaternion<f64>; 4] {
-        std::array::from_fn(|i| UnitQuaternion::from_axis_angle(&self.chain.links[i].axis, q[i]))
-    }
-
-    /// Frames with joint rotations `rots`, the links before `first` taken as they are in
-    /// `prefix` (link frames of an earlier evaluation; unused for `first` = 0): the IK's
-    /// Jacobian columns redo only the links a joint moves, with the same products as
-    /// [`Self::frames`].
-    fn frames_from(&self, first: usize, prefix: &[Isometry3<f64>; 4], rots: &[UnitQuaternion<f64>; 4]) -> LegFrames {
-        let mut links = *prefix;
-        let mut t = if first == 0 { Isometry3::identity() } else { prefix[first - 1] };
-        for (i, l) in self.chain.links.iter().enumerate().skip(first) {
-            t = t * l.origin * rots[i];
+        let mut links = [Isometry3::identity(); 4];
+        let mut t = Isometry3::identity();
+        for (i, l) in self.chain.links.iter().enumerate().take(4) {
+            t = t * l.origin * UnitQuaternion::from_axis_angle(&l.axis, q[i]);
             links[i] = t;
         }
         let tip = links[3] * Point3::from(self.tip_in_distal);
@@ -185,63 +207,70 @@ impl WalkingLeg {
         nalgebra::Vector4::new(e.x, e.y, e.z, c)
     }
 
-    /// [`Self::residual`] at `q`, its frames computed.
-    fn residual_at(&self, q: &LegAngles, target: &Point3<f64>, k: &ClosureTerms) -> nalgebra::Vector4<f64> {
-        self.residual(&self.frames(q), q, target, k)
+    /// [`Self::residual`] at `q`, with the frames it was computed from.
+    fn residual_at(&self, q: &LegAngles, target: &Point3<f64>, k: &ClosureTerms) -> (nalgebra::Vector4<f64>, LegFrames) {
+        let f = self.frames(q);
+        (self.residual(&f, q, target, k), f)
     }
 
-    /// Angles that put the tip at `target` (body frame) [m] under `closure`, starting from
-    /// `guess` [rad] (Newton iterations with a forward-difference Jacobian). Refused when
-    /// out of reach or when the solution is within `guard` [rad] of a joint limit.
-    pub fn solve(&self, target: &Point3<f64>, guess: &LegAngles, closure: Closure, guard: f64) -> Result<LegAngles, GaitError> {
-        if !(target.coords.iter().all(|v| v.is_finite())) {
-            return Err(GaitError::NotFinite("tip target"));
+    /// The residual's Jacobian in the joint angles at frames `f` (4×4; rows as
+    /// [`Self::residual`]). Joint i turns everything after it about its axis a_i through its
+    /// origin p_i (both in the body frame): the tip moves by a_i × (tip − p_i) per radian and
+    /// the distal axis d by a_i × d, so the track's closure changes by (a_i × d) · up.
+    fn jacobian(&self, f: &LegFrames, k: &ClosureTerms) -> nalgebra::Matrix4<f64> {
+        let d = f.links[3].rotation * Vector3::x();
+        let mut j = nalgebra::Matrix4::zeros();
+        for (i, l) in self.chain.links.iter().enumerate().take(4) {
+            let a = f.links[i].rotation * l.axis.into_inner();
+            let dtip = a.cross(&(f.tip - f.links[i].translation.vector).coords);
+            let dc = match k.closure {
+                Closure::Level { .. } | Closure::Sloped { .. } => k.track_len * a.cross(&d).dot(&k.up),
+                Closure::HeldAnkle => {
+                    if i == 3 {
+                        0.2
+                    } else {
+                        0.0
+                    }
+                }
+            };
+            j.set_column(i, &nalgebra::Vector4::new(dtip.x, dtip.y, dtip.z, dc));
         }
-        // Out of the chain's span no iteration can converge: the same refusal, without them
-        // (most body poses a planner's grid search tries are such).
-        if (target - self.reach.0).norm() > self.reach.1 {
-            return Err(GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] });
-        }
+        j
+    }
+
+    /// Levenberg-Marquardt iterations on the four conditions from `guess` [rad] with the
+    /// analytic Jacobian: where they converge is the solution a motion from `guess`
+    /// continues to, also when `guess` is far from every solution.
+    fn iterate(&self, target: &Point3<f64>, guess: &LegAngles, closure: Closure) -> Result<LegAngles, GaitError> {
         let k = ClosureTerms::new(closure, guess[3], self.tip_in_distal.norm());
         let mut q = *guess;
         let mut converged = false;
-        let h = 1e-6;
         // Levenberg-Marquardt on the 4 conditions: robust near the workspace boundary, where
         // plain Newton steps overshoot.
-        let mut r = self.residual_at(&q, target, &k);
+        let (mut r, mut f) = self.residual_at(&q, target, &k);
         let mut lambda = 1e-4;
         for _ in 0..IK_MAX_ITER {
             if r.norm() < IK_TOL_M {
                 converged = true;
                 break;
             }
-            // Forward differences: column c moves joint c only, so the links before it and
-            // the other joints' rotations are those of `q`.
-            let mut j = nalgebra::Matrix4::zeros();
-            let rots = self.rotations(&q);
-            let base = self.frames_from(0, &[Isometry3::identity(); 4], &rots);
-            for c in 0..4 {
-                let mut qc = q;
-                qc[c] += h;
-                let mut rc = rots;
-                rc[c] = UnitQuaternion::from_axis_angle(&self.chain.links[c].axis, qc[c]);
-                let fc = self.frames_from(c, &base.links, &rc);
-                j.set_column(c, &((self.residual(&fc, &qc, target, &k) - r) / h));
-            }
+            let j = self.jacobian(&f, &k);
             let jt = j.transpose();
+            let (jtj, g) = (jt * j, -(jt * r));
             let mut improved = false;
             for _ in 0..8 {
-                let a = jt * j + nalgebra::Matrix4::identity() * lambda;
-                let Some(dq) = a.lu().solve(&(-(jt * r))) else { break };
+                // J^T J + λ I is symmetric positive definite for λ > 0.
+                let Some(dq) = (jtj + nalgebra::Matrix4::identity() * lambda).cholesky().map(|c| c.solve(&g)) else { break };
                 let scale = (0.3 / dq.amax().max(1e-300)).min(1.0);
                 let mut qn = q;
                 for k in 0..4 {
                     qn[k] += scale * dq[k];
                 }
-                let rn = self.residual_at(&qn, target, &k);
+                let (rn, fnew) = self.residual_at(&qn, target, &k);
                 if rn.iter().all(|v| v.is_finite()) && rn.norm() < r.norm() {
                     q = qn;
                     r = rn;
+                    f = fnew;
                     lambda = (lambda / 3.0).max(1e-12);
                     improved = true;
                     break;
@@ -258,9 +287,30 @@ impl WalkingLeg {
         if !converged {
             return Err(GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] });
         }
+        Ok(q)
+    }
+
+    /// Angles that put the tip at `target` (body frame) [m] under `closure`, continuing
+    /// from `guess` [rad]. The closed form first: no branch, no solution (refused without
+    /// iterating, as most poses a planner's grid search tries are); its branch nearest the
+    /// guess, if within [`DIRECT_RAD`]; else the iterations from the guess decide. Refused
+    /// when out of reach or when the solution is within `guard` [rad] of a joint limit.
+    pub fn solve(&self, target: &Point3<f64>, guess: &LegAngles, closure: Closure, guard: f64) -> Result<LegAngles, GaitError> {
+        if !(target.coords.iter().all(|v| v.is_finite())) {
+            return Err(GaitError::NotFinite("tip target"));
+        }
+        let case = match closure {
+            Closure::Level { body_pitch } => IkCase::TrackSlope { up: world_up(body_pitch), rise: 0.0 },
+            Closure::Sloped { body_pitch, ankle_rise } => IkCase::TrackSlope { up: world_up(body_pitch), rise: ankle_rise },
+            Closure::HeldAnkle => IkCase::FixedAnkle { ankle: guess[3] },
+        };
+        let p = (self.shoulder_from_body * target).coords;
+        let near = ik::nearest(&self.dh, &p, case, guess)
+            .map_err(|_| GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] })?;
+        let q = if (0..4).all(|k| (near[k] - guess[k]).abs() <= DIRECT_RAD) { near } else { self.iterate(target, guess, closure)? };
         for k in 0..4 {
             let (lo, hi) = self.limits[k];
-            if q[k] < lo + guard || q[k] > hi - guard {
+            if !(q[k] >= lo + guard && q[k] <= hi - guard) {
                 return Err(GaitError::JointLimit {
                     leg: self.leg,
                     joint: ["abduction", "flexion", "knee", "ankle"][k],
@@ -283,52 +333,107 @@ mod tests {
         RobotModel::from_urdf_file(&default_urdf_path()).unwrap()
     }
 
+    fn dh() -> DhParams {
+        DhParams::load_default().unwrap()
+    }
+
     #[test]
-    fn the_reach_bound_holds_every_tip_and_refuses_only_beyond_it() {
-        // Soundness of the early refusal: over a grid of joint values across every range
-        // (including the straightened leg, where the bound is nearly met), no tip lies beyond
-        // the bound; a target just beyond it is refused as unreachable.
+    fn from_a_nearby_guess_the_ik_returns_the_pose_that_made_the_target() {
+        // Second method: targets made by the URDF chain's forward kinematics at random
+        // poses across the ranges, seeded a little off each pose, under each closure the
+        // pose satisfies. The answer must reach the target under the closure (by the chain's
+        // FK) and be no farther from the guess than the pose that made it; it is that pose
+        // unless another branch is as near (two track slopes meet where the track is as
+        // steep as the leg plane allows).
         let m = model();
+        let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(21);
+        let (mut same, mut all) = (0, 0);
         for leg in Leg::ALL {
-            let w = WalkingLeg::new(&m, leg).unwrap();
-            let (base, span) = w.reach;
-            let mut far: f64 = 0.0;
-            let at = |k: usize, i: usize| w.limits[k].0 + (w.limits[k].1 - w.limits[k].0) * i as f64 / 8.0;
-            for a in 0..=8 {
-                for b in 0..=8 {
-                    for c in 0..=8 {
-                        for d in 0..=8 {
-                            far = far.max((w.tip(&[at(0, a), at(1, b), at(2, c), at(3, d)]) - base).norm());
-                        }
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
+            for _ in 0..200 {
+                let q: LegAngles = std::array::from_fn(|k| rand::Rng::random_range(&mut rng, w.limits[k].0 + 0.05..w.limits[k].1 - 0.05));
+                let guess: LegAngles = std::array::from_fn(|k| q[k] + rand::Rng::random_range(&mut rng, -0.02..0.02));
+                let f = w.frames(&q);
+                let d = f.links[3].rotation * Vector3::x();
+                // The body pitch at which this track is level: d · (sin p, 0, cos p) = 0.
+                let pitch = (-d.z).atan2(d.x);
+                let up = world_up;
+                let rise = -d.dot(&up(0.1));
+                let held = [guess[0], guess[1], guess[2], q[3]];
+                for (closure, g, u, r) in [
+                    (Closure::Level { body_pitch: pitch }, guess, up(pitch), 0.0),
+                    (Closure::Sloped { body_pitch: 0.1, ankle_rise: rise }, guess, up(0.1), rise),
+                    (Closure::HeldAnkle, held, Vector3::zeros(), 0.0),
+                ] {
+                    let s = w.solve(&f.tip, &g, closure, 0.0).unwrap();
+                    let fs = w.frames(&s);
+                    assert!((fs.tip - f.tip).norm() < 1e-9, "{leg} {closure:?}: tip off by {}", (fs.tip - f.tip).norm());
+                    match closure {
+                        Closure::HeldAnkle => assert_eq!(s[3], q[3]),
+                        _ => assert!(((fs.links[3].rotation * Vector3::x()).dot(&u) + r).abs() < 1e-12, "{leg} {closure:?}"),
                     }
+                    let dist = |a: &LegAngles| (0..4).map(|k| (a[k] - g[k]).powi(2)).sum::<f64>();
+                    assert!(dist(&s) <= dist(&q) + 1e-12, "{leg} {closure:?}: {s:?} farther than {q:?}");
+                    all += 1;
+                    same += s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9) as usize;
                 }
             }
-            assert!(far <= span && far > 0.9 * span, "{leg}: farthest tip {far} m, bound {span} m");
-            let out = base + (w.tip(&w.home) - base).normalize() * (span + 1e-3);
-            assert!(matches!(w.solve(&out, &w.home, Closure::HeldAnkle, 0.0), Err(GaitError::Unreachable { .. })));
+        }
+        assert!(same as f64 > 0.98 * all as f64, "{same} of {all} returned the pose that made the target");
+    }
+
+    #[test]
+    fn a_dh_table_off_the_urdf_is_refused() {
+        // The closed form would put the tip 1 mm off where the chain's FK says it is.
+        let mut p = dh();
+        p.a[2] += 1e-3;
+        let e = WalkingLeg::new(&model(), Leg::RL, p).unwrap_err().to_string();
+        assert!(e.contains("RL") && e.contains("off the URDF chain"), "{e}");
+    }
+
+    #[test]
+    fn out_of_reach_and_out_of_range_targets_are_refused() {
+        let m = model();
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
+            let shoulder = Point3::from(w.dh.mount.translation.vector);
+            // Beyond the stretched leg.
+            let out = shoulder + (w.tip(&w.home) - shoulder).normalize() * 0.7;
+            for closure in [Closure::HeldAnkle, Closure::Level { body_pitch: 0.0 }] {
+                assert!(matches!(w.solve(&out, &w.home, closure, 0.0), Err(GaitError::Unreachable { .. })), "{leg} {closure:?}");
+            }
+            // Steeper than any track can stand: no direction in the leg plane has the slope.
+            assert!(matches!(w.solve(&w.tip(&w.home), &w.home, Closure::Sloped { body_pitch: 0.0, ankle_rise: 1.5 }, 0.0), Err(GaitError::Unreachable { .. })));
+            // Reachable, but only with the knee within the guard of its limit.
+            let mut q = w.home;
+            q[2] = w.limits[2].1 - 0.01;
+            let e = w.solve(&w.tip(&q), &q, Closure::HeldAnkle, 0.02).unwrap_err();
+            assert!(matches!(e, GaitError::JointLimit { joint: "knee", .. }), "{leg}: {e}");
         }
     }
 
     #[test]
-    fn frames_redone_from_a_joint_on_equal_the_full_forward_kinematics() {
-        // The IK's Jacobian columns reuse the links before the moved joint: every link frame
-        // (not only the tip) must be the one the full chain gives.
+    fn the_analytic_jacobian_is_the_central_difference_of_the_residual() {
+        // Second method: central differences of the residual (error O(h²) ≈ 1e-12), for every
+        // closure, at poses away from home on every leg.
         let m = model();
+        let target = Point3::new(0.3, -0.2, -0.25);
         for leg in Leg::ALL {
-            let w = WalkingLeg::new(&m, leg).unwrap();
-            let q = [0.2, w.home[1] - 0.3, w.home[2] + 0.4, w.home[3] - 0.2];
-            let base = w.frames(&q);
-            for first in 0..4 {
-                let mut q2 = q;
-                for k in first..4 {
-                    q2[k] += 0.1 * (k + 1) as f64;
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
+            for q in [[0.2, w.home[1] - 0.3, w.home[2] + 0.4, w.home[3] - 0.2], [-0.35, w.home[1] + 0.5, w.home[2] - 0.7, w.home[3] + 0.6]] {
+                for closure in [Closure::Level { body_pitch: 0.15 }, Closure::Sloped { body_pitch: -0.2, ankle_rise: 0.4 }, Closure::HeldAnkle] {
+                    let k = ClosureTerms::new(closure, q[3] - 0.1, w.tip_in_distal.norm());
+                    let j = w.jacobian(&w.frames(&q), &k);
+                    let h = 1e-6;
+                    for c in 0..4 {
+                        let (mut qp, mut qm) = (q, q);
+                        qp[c] += h;
+                        qm[c] -= h;
+                        let col = (w.residual_at(&qp, &target, &k).0 - w.residual_at(&qm, &target, &k).0) / (2.0 * h);
+                        let err = (col - j.column(c)).amax();
+                        assert!(err < 1e-8, "{leg} {closure:?} joint {c}: {err:e} ({col} vs {})", j.column(c));
+                    }
                 }
-                let got = w.frames_from(first, &base.links, &w.rotations(&q2));
-                let want = w.frames(&q2);
-                for i in 0..4 {
-                    assert!((got.links[i].to_homogeneous() - want.links[i].to_homogeneous()).norm() < 1e-12, "{leg} from {first}: link {i}");
-                }
-                assert!((got.tip - want.tip).norm() < 1e-12 && (got.ankle() - want.ankle()).norm() < 1e-12);
             }
         }
     }
@@ -340,7 +445,7 @@ mod tests {
         let q = m.home_pose();
         let poses = m.link_poses(&q, &Isometry3::identity()).unwrap();
         for leg in Leg::ALL {
-            let w = WalkingLeg::new(&m, leg).unwrap();
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
             let sprocket = m.link_idx(&leg.link_name("sprocket")).unwrap();
             let expected = poses[sprocket] * Point3::origin();
             let got = w.tip(&w.home);
@@ -354,7 +459,7 @@ mod tests {
         // tip axis h_t/2 = 0.049 above that; tip x = 0.2 + a2 sin(pi/4) + a4.
         let m = model();
         for leg in Leg::ALL {
-            let w = WalkingLeg::new(&m, leg).unwrap();
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
             let p = w.tip(&w.home);
             let x = leg.longitudinal_sign() * (0.2 + 0.133 * std::f64::consts::FRAC_1_SQRT_2 + 0.2196);
             assert!((p.x - x).abs() < 1e-9, "{leg} x {}", p.x);
@@ -370,7 +475,7 @@ mod tests {
         let m = model();
         let robot = urdf_rs::read_file(default_urdf_path()).unwrap();
         for leg in Leg::ALL {
-            let w = WalkingLeg::new(&m, leg).unwrap();
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
             let distal = leg.link_name("distal");
             let cyl: Vec<Vector3<f64>> = robot
                 .links
@@ -409,7 +514,7 @@ mod tests {
     fn ik_inverts_fk_and_refuses_what_is_out_of_reach() {
         let m = model();
         for leg in Leg::ALL {
-            let w = WalkingLeg::new(&m, leg).unwrap();
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
             // Held ankle: a pose with the ankle off home is recovered from a guess holding it.
             let q = [0.1, w.home[1] + 0.2, w.home[2] - 0.15, w.home[3] + 0.1];
             let p = w.tip(&q);

@@ -126,7 +126,8 @@ impl GaitRobot {
     pub fn from_urdf_file(path: &Path) -> Result<Self, GaitError> {
         let model = RobotModel::from_urdf_file(path).map_err(GaitError::Model)?;
         let (roller, half) = urdf_collision_sizes(path, &model.root().name, &Leg::FL.link_name("distal"))?;
-        let legs = [Leg::FL, Leg::FR, Leg::RL, Leg::RR].map(|l| WalkingLeg::new(&model, l));
+        let dh = crate::kinematics::dh::DhParams::load_default().map_err(|e| GaitError::Geometry(format!("params/robot.yaml: {e}")))?;
+        let legs = [Leg::FL, Leg::FR, Leg::RL, Leg::RR].map(|l| WalkingLeg::new(&model, l, dh));
         let [a, b, c, d] = legs;
         let legs = [a?, b?, c?, d?];
         let root = model.root();
