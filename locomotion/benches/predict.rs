@@ -1,9 +1,9 @@
 //! Speed of the walking-energy prediction (issue 19: at most 5 ms for the prediction of one
 //! height, 100 ms with the planning). The h_t whole-body plan of `params/gait.yaml` (77
-//! moves, 165.9 s) is planned once outside the measurement; measured: the whole prediction
-//! (one sample every 10 ms control period: about 20,000), and the two parts of one sample
-//! that dominate it, the plan's sample (inverse kinematics of the standing legs) and the
-//! statics solve of its stance.
+//! moves, 148.6 s) is planned once outside the measurement; measured: its planning, the
+//! whole prediction (one sample every 10 ms control period: about 14,900), and the two parts
+//! of one sample that dominate it, the plan's sample (inverse kinematics of the standing
+//! legs) and the statics solve of its stance.
 use criterion::{Criterion, criterion_group, criterion_main};
 use locomotion::gait::predict::{PredictConfig, predict};
 use locomotion::gait::statics::static_load;
@@ -16,6 +16,9 @@ fn bench(c: &mut Criterion) {
     let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
     let mut g = c.benchmark_group("predict");
     g.sample_size(10);
+    g.bench_function("planning the h_t gait", |b| {
+        b.iter(|| std::hint::black_box(plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap().duration_s))
+    });
     g.bench_function("whole h_t plan", |b| b.iter(|| std::hint::black_box(predict(&robot, &plan, &cfg).unwrap().total_j)));
     g.finish();
     // A body move of phase 2 (four legs standing, every one solved by IK each sample).
