@@ -140,8 +140,11 @@ impl Throttle {
         if self.frequency_hz == 0.0 {
             return false;
         }
-        // The 1e-9 keeps t = k/f (within float error) in interval k.
-        let k = (t_s * self.frequency_hz + 1e-9).floor() as i64;
+        // The slack keeps t = k/f in interval k: sim time is a sum of steps, which after
+        // 100 s lies up to about 1e-9 s below k/f (1e-9 of an interval was too little: /tf
+        // fell one control period behind /joint_states from 99.5 s on). 1e-6 of an interval
+        // is 50 ns at 20 Hz, far below a control period.
+        let k = (t_s * self.frequency_hz + 1e-6).floor() as i64;
         let due = self.last != Some(k);
         self.last = Some(k);
         due
@@ -289,6 +292,14 @@ mod tests {
         let mut off = Throttle::new(0.0).unwrap();
         assert!(!(0..30).any(|k| off.due(k as f64 * 0.01)));
         assert!(Throttle::new(f64::NAN).is_err() && Throttle::new(-1.0).is_err());
+        // Instants that are a running sum of 2 ms steps, as the sim's clock is, up to 300 s:
+        // every 25th step (each 50 ms) is taken, none other.
+        let mut r = Throttle::new(20.0).unwrap();
+        let mut t = 0.0;
+        for k in 0..150_000 {
+            assert_eq!(r.due(t), k % 25 == 0, "step {k} at t = {t:.12} s");
+            t += 0.002;
+        }
     }
 
     #[test]
