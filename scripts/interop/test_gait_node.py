@@ -342,10 +342,11 @@ def test_start_before_any_joint_state_is_refused(gait):
     assert gait.targets == [] and gait.gait_node.alive()
 
 
-# A step the planner searches long for before refusing it (every body pose of phase 1a: about
-# 8 s in a debug build, 1 s in a release one), under the legs' reach so the height check
-# passes it on to the search.
-LONG_SEARCH_M = 0.6
+# A step the planner searches long for: 2 h_t, whose whole-body plan takes about 1 s in a
+# debug build and 0.8 s in a release one (the longest of the heights it plans; a refused
+# height is refused within 0.01-0.4 s since the leg IK went closed-form), well after the
+# ABORT sent 0.3 s in.
+LONG_SEARCH_M = 0.196
 
 
 def test_abort_while_planning_is_heard_and_the_plan_dropped(gait):
@@ -362,7 +363,7 @@ def test_abort_while_planning_is_heard_and_the_plan_dropped(gait):
     # its loop answers the refusal first, seconds later, and then has nothing to abort).
     assert s.message == "aborted", f"first FAILED: {s.message!r} after {took:.2f} s"
     assert took < 1.0, f"the abort took {took:.2f} s"
-    # The search's result, when it comes, is dropped: no refusal, no target, still answering.
+    # The search's result, when it comes, is dropped: no plan run, no target, still answering.
     gait.ros.spin_for(3.0)
     assert [x.message for x in gait.status if failed(x)] == ["aborted"], [x.message for x in gait.status]
     still_idle_and_answering(gait)
