@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 13800000000
+    nanoseconds: 13570000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 177
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 13800000000
+      nanoseconds: 13570000000
     message_count: 177
   custom_data: null
   ros_distro: jazzy
