@@ -30,7 +30,7 @@ use super::GaitError;
 use super::params::GaitParams;
 use super::plan::Plan;
 use super::planner::Planner;
-use super::robot::{GaitRobot, GaitState};
+use super::robot::{GaitRobot, GaitState, TrackHold};
 use super::terrain::Step;
 
 const FL: usize = 0;
@@ -371,16 +371,16 @@ fn lay_rear_tracks_level(pl: &mut Planner) {
     let robot = pl.robot;
     for leg in [RL, RR] {
         let rise = robot.ankle_rise(&pl.state, leg);
-        if pl.state.level[leg] || rise <= TILT_TOL {
+        if pl.state.level(leg) || rise <= TILT_TOL {
             continue;
         }
         let name = robot.legs[leg].leg;
         if let Err(e) = pl.level_about_tip("3", format!("lay the {name} track level on the ground"), leg, KNOTS) {
             // Out of the leg's reach with the tip held (the body stands too high and too
             // pitched): the track keeps its slope in the world while the body moves.
-            pl.state.slope[leg] = rise;
+            pl.state.track[leg] = TrackHold::Sloped(rise);
             if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
-                eprintln!("rear track left tilted at slope {:.3}: {e}", pl.state.slope[leg]);
+                eprintln!("rear track left tilted at slope {rise:.3}: {e}");
             }
         }
     }
@@ -500,7 +500,7 @@ mod tests {
             let mut up = level;
             up.q[leg][3] += 0.12;
             tilted.q[leg][3] += if tip_z(&up, leg) > tip_z(&level, leg) { 0.12 } else { -0.12 };
-            tilted.level[leg] = false;
+            tilted.track[leg] = TrackHold::Ankle;
             assert!(tip_z(&tilted, leg) > top + 0.02, "tip lifted {}", tip_z(&tilted, leg) - top);
         }
         let p = plan_rear_body(&robot, &params, tilted, plan.step).unwrap();
@@ -519,7 +519,7 @@ mod tests {
                 assert!((ankle(&s, leg) - a0).norm() < 1e-9, "ankle roller moved {}", (ankle(&s, leg) - a0).norm());
             }
             assert!((tip_z(&seg.end, leg) - top).abs() < 1e-4, "tip {} above the top", tip_z(&seg.end, leg) - top);
-            assert!(seg.end.level[leg]);
+            assert!(seg.end.level(leg));
         }
         // Then the gait goes on as from the front tracks lying on the top.
         let from_level = plan_rear_body(&robot, &params, level, plan.step).unwrap();
@@ -544,7 +544,7 @@ mod tests {
             let tip = inv * robot.tips_world(&level)[leg];
             let closure = Closure::Sloped { body_pitch: level.body.pitch, ankle_rise: 0.08 };
             tilted.q[leg] = robot.legs[leg].solve(&tip, &level.q[leg], closure, params.joint_limit_guard_rad).unwrap();
-            tilted.level[leg] = false;
+            tilted.track[leg] = TrackHold::Ankle;
         }
         let p = plan_rear_body(&robot, &params, tilted, plan.step).unwrap();
         for (k, leg) in [RL, RR].into_iter().enumerate() {
@@ -565,7 +565,7 @@ mod tests {
             let e = &seg.end;
             let f = robot.legs[leg].frames(&e.q[leg]);
             let (a, t) = (e.body.isometry() * f.ankle(), e.body.isometry() * f.tip);
-            assert!((a.z - t.z).abs() < 1e-6 && e.level[leg], "ankle end {} above the tip", a.z - t.z);
+            assert!((a.z - t.z).abs() < 1e-6 && e.level(leg), "ankle end {} above the tip", a.z - t.z);
         }
         let from_level = plan_rear_body(&robot, &params, level, plan.step).unwrap();
         assert_eq!(p.segments.len(), from_level.segments.len() + 2);
@@ -583,8 +583,7 @@ mod tests {
             let tip = inv * robot.tips_world(&level)[leg];
             let closure = Closure::Sloped { body_pitch: level.body.pitch, ankle_rise: slope };
             start.q[leg] = robot.legs[leg].solve(&tip, &level.q[leg], closure, params.joint_limit_guard_rad).unwrap();
-            start.level[leg] = false;
-            start.slope[leg] = slope;
+            start.track[leg] = TrackHold::Sloped(slope);
         }
         assert_eq!(start.closure(RL, 0.2), Closure::Sloped { body_pitch: 0.2, ankle_rise: slope });
         let mut pl = Planner::new(&robot, &params, plan.step, start);
@@ -602,7 +601,7 @@ mod tests {
             }
         }
         // The next move starts from the same slopes.
-        assert_eq!(seg.end.slope, start.slope);
+        assert_eq!(seg.end.track, start.track);
     }
 
     #[test]
@@ -651,7 +650,7 @@ mod tests {
         let mut t = 0.0;
         while t <= plan.duration_s {
             let s = plan.sample(&robot, t).unwrap();
-            let state = GaitState { body: s.body, q: s.q, stance: s.stance, level: [true; 4], slope: [0.0; 4] };
+            let state = GaitState { body: s.body, q: s.q, stance: s.stance, track: [TrackHold::Level; 4] };
             let tips = robot.tips_world(&state);
             let m = second_method_margin(&model, &robot, &s, &step);
             assert!(m >= params.safety_margin_m - 1e-6, "t {t}: margin {m}");
@@ -717,7 +716,7 @@ mod tests {
         assert_eq!(phases[phases.len() - 2..], ["3", "end"]);
         assert!(plan.rear_start_s > 0.0 && plan.rear_start_s < plan.duration_s);
         // h_t needs no tilted rear step: every track stands level all along.
-        assert!(plan.segments.iter().all(|s| s.end.level == [true; 4]));
+        assert!(plan.segments.iter().all(|s| s.end.track == [TrackHold::Level; 4]));
         // The rear-body gait from the state at phase 3 is the whole-body gait's tail.
         let rear_start = rear_body_start(&plan).unwrap();
         let rear = plan_rear_body(&robot, &params, rear_start, step).unwrap();
@@ -768,7 +767,7 @@ mod tests {
             assert!((tip.z - r).abs() < 1e-6, "leg {i} tip z {}", tip.z);
             assert!(((ankle.z - tip.z) / len - params.rear_tilt_rad.sin()).abs() < 1e-6, "leg {i} slope");
             assert!(ankle.x <= step.riser_x_m - r, "leg {i} ankle roller at {}", ankle.x);
-            assert!(!pl.state.level[i] && pl.state.stance[i]);
+            assert!(!pl.state.level(i) && pl.state.stance[i]);
         }
         rear_lifts(&mut pl, true).unwrap();
         let plan = pl.into_plan(Gait::WholeBody, 0.0);
@@ -787,7 +786,7 @@ mod tests {
         }
         // All four tracks end level on the top, each with an end roller past the edge.
         let end = plan.final_state();
-        assert_eq!(end.level, [true; 4]);
+        assert_eq!(end.track, [TrackHold::Level; 4]);
         let frames = robot.frames(&end.q);
         let iso = end.body.isometry();
         for (i, f) in frames.iter().enumerate() {

@@ -11,7 +11,7 @@ use crate::model::LegJoint;
 use super::GaitError;
 use super::leg::LegAngles;
 use super::plan::GaitSample;
-use super::robot::{BodyPose, GaitRobot, GaitState};
+use super::robot::{BodyPose, GaitRobot, GaitState, TrackHold};
 use super::terrain::Step;
 
 /// Tolerance [m] for "this end roller rests on the terrain" in a measured state (the sim's
@@ -77,7 +77,8 @@ pub fn measured_state(robot: &GaitRobot, m: &Measured) -> Result<GaitState, Gait
         let axis = iso.rotation * (frames[i].links[3].rotation * Vector3::x());
         axis.z.abs() < LEVEL_TOL
     });
-    Ok(GaitState { body, q, stance: [true; 4], level, slope: [0.0; 4] })
+    let track = level.map(|l| if l { TrackHold::Level } else { TrackHold::Ankle });
+    Ok(GaitState { body, q, stance: [true; 4], track })
 }
 
 /// What a measured robot stands on: every end roller that rests on the terrain (within 1 cm)

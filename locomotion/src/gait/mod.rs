@@ -34,7 +34,7 @@ pub mod walk;
 pub use climbing::{plan_rear_body, plan_whole_body, plan_whole_body_rest, rear_body_start, whole_body_start};
 pub use params::GaitParams;
 pub use plan::{GaitSample, Plan};
-pub use robot::{BodyPose, GaitRobot, GaitState};
+pub use robot::{BodyPose, GaitRobot, GaitState, TrackHold};
 pub use run::{GaitRun, Verdict};
 pub use terrain::Step;
 pub use walk::Walk;

@@ -22,7 +22,7 @@ use super::GaitError;
 use super::leg::{Closure, LegAngles};
 use super::params::GaitParams;
 use super::plan::{Motion, Segment, TIME_LAW_PEAK_ACC, time_law};
-use super::robot::{BodyPose, GaitRobot, GaitState};
+use super::robot::{BodyPose, GaitRobot, GaitState, TrackHold};
 use super::terrain::Step;
 
 /// Weight of pitch against translation in the body-move cost [m/rad]: about the distance
@@ -128,7 +128,7 @@ impl<'a> Planner<'a> {
                 return first;
             }
         }
-        if landing && self.state.level[leg] {
+        if landing && self.state.level(leg) {
             return first;
         }
         let (lo, hi) = w.limits[3];
@@ -356,10 +356,12 @@ impl<'a> Planner<'a> {
         let mut q_end = self.state.q;
         q_end[leg] = *knots.last().unwrap();
         let mut end = GaitState { q: q_end, ..self.state };
-        end.slope[leg] = 0.0;
-        if let Some(ankle_rise) = self.land_ankle_rise {
-            end.level[leg] = ankle_rise == 0.0;
-        }
+        // A track set down at a slope holds its ankle from there; one set down level stays level.
+        end.track[leg] = match (self.land_ankle_rise, end.track[leg]) {
+            (Some(rise), _) if rise == 0.0 => TrackHold::Level,
+            (Some(_), _) | (None, TrackHold::Sloped(_)) => TrackHold::Ankle,
+            (None, hold) => hold,
+        };
         Ok(Segment {
             phase,
             description: description.to_string(),
@@ -381,7 +383,7 @@ impl<'a> Planner<'a> {
         let mut to = self.state.q[leg];
         to[3] = ankle_rad;
         let mut s = self.swing_segment(phase, &description, leg, vec![self.state.q[leg], to], &[1], true)?;
-        s.end.level[leg] = true;
+        s.end.track[leg] = TrackHold::Level;
         self.accept(s);
         Ok(())
     }
@@ -406,7 +408,7 @@ impl<'a> Planner<'a> {
             path.push(w.solve(&tip, &prev, closure, guard).map_err(|e| GaitError::NoSafeMove { phase, what: format!("{description}: {e}") })?);
         }
         let mut s = self.swing_segment(phase, &description, leg, path, &[n], true)?;
-        s.end.level[leg] = true;
+        s.end.track[leg] = TrackHold::Level;
         self.accept(s);
         Ok(())
     }
@@ -576,7 +578,7 @@ impl<'a> Planner<'a> {
             let tips = self.world_tips();
             eprintln!("gait debug: phase {phase} {description} failed at body {:?}", self.state.body);
             for (i, t) in tips.iter().enumerate() {
-                eprintln!("  {} tip ({:.3}, {:.3}, {:.3}) q {:?} level {}", self.robot.legs[i].leg, t.x, t.y, t.z, self.state.q[i], self.state.level[i]);
+                eprintln!("  {} tip ({:.3}, {:.3}, {:.3}) q {:?} track {:?}", self.robot.legs[i].leg, t.x, t.y, t.z, self.state.q[i], self.state.track[i]);
             }
             let mut counts = std::collections::BTreeMap::new();
             for pitch_free in [false, true] {

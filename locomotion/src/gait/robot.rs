@@ -55,26 +55,37 @@ pub struct GaitState {
     pub q: [LegAngles; 4],
     /// Which legs stand (their tips fixed in the world).
     pub stance: [bool; 4],
-    /// Which legs keep their track level ([`Closure::Level`]); the others hold the ankle,
-    /// or keep the slope of `slope`.
-    pub level: [bool; 4],
-    /// A leg that is not level and has a slope here keeps its track at that slope in the
-    /// world ([`Closure::Sloped`]: the ankle end's rise over the track length [-]); 0: it
-    /// holds its ankle. A rear track rolling left tilted keeps its slope so while the body
-    /// moves (see `climbing::lay_rear_tracks_level`).
-    pub slope: [f64; 4],
+    /// How each leg's track is held while the body moves.
+    pub track: [TrackHold; 4],
+}
+
+/// How a leg's track is held while the body moves: the fourth condition of its IK.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TrackHold {
+    /// Level in the world ([`Closure::Level`]; thesis 8.2: "the track belt face are always
+    /// parallel to the ground").
+    Level,
+    /// At a slope in the world, the ankle end above the tip by this share of the track
+    /// length [-] ([`Closure::Sloped`]): a rear track that rolling left tilted and that its leg
+    /// cannot lay level (`climbing::lay_rear_tracks_level`).
+    Sloped(f64),
+    /// The ankle joint held ([`Closure::HeldAnkle`]).
+    Ankle,
 }
 
 impl GaitState {
     /// The IK closure of leg `i` at body pitch `pitch` [rad].
     pub fn closure(&self, i: usize, pitch: f64) -> Closure {
-        if self.level[i] {
-            Closure::Level { body_pitch: pitch }
-        } else if self.slope[i] != 0.0 {
-            Closure::Sloped { body_pitch: pitch, ankle_rise: self.slope[i] }
-        } else {
-            Closure::HeldAnkle
+        match self.track[i] {
+            TrackHold::Level => Closure::Level { body_pitch: pitch },
+            TrackHold::Sloped(ankle_rise) => Closure::Sloped { body_pitch: pitch, ankle_rise },
+            TrackHold::Ankle => Closure::HeldAnkle,
         }
+    }
+
+    /// Leg `i` keeps its track level.
+    pub fn level(&self, i: usize) -> bool {
+        self.track[i] == TrackHold::Level
     }
 }
 
@@ -177,8 +188,7 @@ impl GaitRobot {
             body: BodyPose { x, y: 0.0, z: self.home_body_height_m, pitch: 0.0 },
             q: [0, 1, 2, 3].map(|i| self.legs[i].home),
             stance: [true; 4],
-            level: [true; 4],
-            slope: [0.0; 4],
+            track: [TrackHold::Level; 4],
         }
     }
 

@@ -119,7 +119,7 @@ impl GaitRun {
 pub fn plan_start(gait: Gait, robot: &GaitRobot, params: &GaitParams, step: Step, measured: &Measured) -> Result<Plan, GaitError> {
     let start = control::measured_state(robot, measured)?;
     if std::env::var_os("CRICKET_GAIT_DEBUG").is_some() {
-        eprintln!("gait debug: start body {:?} level {:?}", start.body, start.level);
+        eprintln!("gait debug: start body {:?} tracks {:?}", start.body, start.track);
         for (i, t) in robot.tips_world(&start).iter().enumerate() {
             let gap = step.riser_x_m - robot.roller_radius_m - t.x;
             eprintln!("  {} tip ({:.4}, {:.4}, {:.4}) gap to riser {gap:.4} q {:?}", robot.legs[i].leg, t.x, t.y, t.z, start.q[i]);

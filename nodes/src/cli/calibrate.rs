@@ -223,7 +223,7 @@ pub fn approach(h: f64, friction: Friction, robot: &GaitRobot, params: &GaitPara
     }
     let (j, b) = measured(&w);
     let mut start = control::measured_state(robot, &Measured { joints: &j, body: b })?;
-    start.level = [true; 4];
+    start.track = [locomotion::gait::TrackHold::Level; 4];
     Ok(Ok((w, start, step)))
 }
 
