@@ -71,14 +71,13 @@ pub fn measured_state(robot: &GaitRobot, m: &Measured) -> Result<GaitState, Gait
     let q = angles(robot, m)?;
     let t = m.body.translation.vector;
     let body = BodyPose { x: t.x, y: t.y, z: t.z, pitch: pitch_of(&m.body.rotation) };
-    let iso = body.isometry();
-    let frames = robot.frames(&q);
-    let level = [0, 1, 2, 3].map(|i| {
-        let axis = iso.rotation * (frames[i].links[3].rotation * Vector3::x());
-        axis.z.abs() < LEVEL_TOL
-    });
-    let track = level.map(|l| if l { TrackHold::Level } else { TrackHold::Ankle });
-    Ok(GaitState { body, q, stance: [true; 4], track })
+    let mut s = GaitState { body, q, stance: [true; 4], track: [TrackHold::Ankle; 4] };
+    for i in 0..4 {
+        if robot.ankle_rise(&s, i).abs() < LEVEL_TOL {
+            s.track[i] = TrackHold::Level;
+        }
+    }
+    Ok(s)
 }
 
 /// What a measured robot stands on: every end roller that rests on the terrain (within 1 cm)

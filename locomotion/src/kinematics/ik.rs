@@ -214,7 +214,6 @@ fn branches(leg: &DhLeg, p: &Vector3<f64>, case: IkCase, out: &mut [([f64; 4], B
     Ok(n)
 }
 
-
 /// One inverse kinematics solution.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkSolution {

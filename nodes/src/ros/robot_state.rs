@@ -141,9 +141,8 @@ impl Throttle {
             return false;
         }
         // The slack keeps t = k/f in interval k: sim time is a sum of steps, which after
-        // 100 s lies up to about 1e-9 s below k/f (1e-9 of an interval was too little: /tf
-        // fell one control period behind /joint_states from 99.5 s on). 1e-6 of an interval
-        // is 50 ns at 20 Hz, far below a control period.
+        // 100 s lies up to about 1e-9 s below k/f. 1e-6 of an interval (50 ns at 20 Hz)
+        // covers that and stays far below a control period.
         let k = (t_s * self.frequency_hz + 1e-6).floor() as i64;
         let due = self.last != Some(k);
         self.last = Some(k);
