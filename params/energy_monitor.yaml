@@ -28,3 +28,9 @@ cricket_energy_monitor:
     # negotiate`, whose summary needs the one at the end of the negotiation, so 1000
     # (about a second of a reader's lag; ~0.5 MB).
     energy_state_depth: 1000
+    # Lockstep (`cricket negotiate`): how long [s, wall] a motor state waits for the
+    # negotiation events it counts (`MotorStates.events_published`) before it is integrated
+    # anyway, with a warning (that run is not reproducible). The sim sends a period's events
+    # just before its motor state, so they take milliseconds; only a lost one waits this
+    # long. 10 s: far beyond any delay seen, short beside a stuck run's 120 s input wait.
+    lockstep_input_wait_s: 10.0

@@ -16,11 +16,12 @@
     # lost; the sim would wait its lockstep_wait_s), and keeps a real-time sim's watchdog
     # fed. 50 ms: 5 control periods of the sim (params/sim.yaml, 10 ms).
     cmd_keepalive_s: 0.05
-    # Lockstep (`cricket negotiate`): how long [s, wall] the node waits for the energy state
-    # and gait status of the previous period before it answers the next one anyway (with a
-    # warning: that run is not reproducible). The gait node plans a whole gait (seconds of
-    # wall time, more on a loaded machine) before its first answer, so 120 s: only a dead
-    # or stuck node reaches it (and `cricket negotiate` reports a dead one by name).
+    # Lockstep (`cricket negotiate`): how long [s, wall] the node waits for a period's inputs
+    # (its events, the energy state of the period before, the gait status of the period)
+    # before it answers it anyway (with a warning: that run is not reproducible). The gait
+    # node plans a whole gait (seconds of wall time, more on a loaded machine) before its
+    # first answer, so 120 s: only a dead or stuck node reaches it (and `cricket negotiate`
+    # reports a dead one by name).
     lockstep_input_wait_s: 120.0
     transition:
       # Switching on. `cricket negotiate --no-transition` sets it false: rolling only, the

@@ -9,12 +9,15 @@
 //!    publishers and subscriptions of its topics) has matched, so no reader misses its first
 //!    state.
 //! 2. Each control period k the sim publishes, stamped t_k, the period's negotiation events
-//!    first, then motor states, joint states, odometry and /clock.
-//! 3. The energy monitor answers every motor state with an energy state of the same stamp.
+//!    first, then motor states (which count the events sent so far), joint states, odometry
+//!    and /clock.
+//! 3. The energy monitor answers every motor state with an energy state of the same stamp,
+//!    once it holds the events that motor state counts.
 //!    While a gait walks, the gait node answers every joint state after its START with the
 //!    joint targets and then the gait status of that stamp ([`StateHistory`]).
 //! 4. The transition node closes period k with exactly one `cmd_vel`, once it holds the
-//!    inputs that period needs ([`Scheduler`]): the energy state of t_{k-1} (one period of
+//!    inputs that period needs ([`Scheduler`]): the events its motor state counts, the
+//!    energy state of t_{k-1} (one period of
 //!    decision latency keeps the monitor off the critical path) and, while the gait walks,
 //!    its status of t_k. The sim steps only on that answer (`lockstep_pipelined`: the
 //!    answer to t_k drives the period after, a one-period actuation delay the gait node
@@ -22,8 +25,13 @@
 //! 5. A node that lacks a period's inputs for its wall-clock wait (`lockstep_wait_s`,
 //!    `lockstep_input_wait_s`) warns and goes on; that run is not reproducible.
 //!
-//! Events are sparse and not waited for by stamp, so the transition node and the energy
-//! monitor match the events writer before their first period.
+//! Events are sparse, so no reader can wait for them by stamp, and DDS keeps the order of
+//! one topic's messages, not across topics: under load an event of period k has reached
+//! the transition node after the odometry of k. So every motor state counts the events the
+//! sim sent up to its period (`MotorStates.events_published`) and a reader acts on a period
+//! only once it holds that many events ([`EventOrder`]); the transition node reads the
+//! motor states for that count alone. Both readers also match the events writer before their
+//! first period, so no event waits for a writer's heartbeat to be resent.
 use std::collections::VecDeque;
 
 use crate::transition::Input;
@@ -34,6 +42,82 @@ enum Rank {
     Event,
     Gait,
     Energy,
+}
+
+/// The sim's order of events and the messages that count them, restored: DDS orders each
+/// topic's messages, not across topics. Every event comes out after the messages published
+/// before it and before the first message that counts it. The energy monitor holds its
+/// events and motor states here: an event applied before the motor state of the period
+/// before would have opened its window one period early (seen under load: a stall timed
+/// from 1.51 s for a FRONT_REACHED of 1.52 s). The transition node's [`Scheduler`] holds
+/// only the motor states' stamps.
+#[derive(Debug)]
+pub struct EventOrder<E, M> {
+    events: VecDeque<E>,
+    /// Held, oldest first: (events counted up to it, the message).
+    messages: VecDeque<(u32, M)>,
+    /// Events that came out (or were given up).
+    released: u64,
+}
+
+/// What comes out of an [`EventOrder`] next.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Next<E, M> {
+    Event(E),
+    Message(M),
+}
+
+impl<E, M> Default for EventOrder<E, M> {
+    fn default() -> Self {
+        Self { events: VecDeque::new(), messages: VecDeque::new(), released: 0 }
+    }
+}
+
+impl<E, M> EventOrder<E, M> {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// An event came in.
+    pub fn event(&mut self, e: E) {
+        self.events.push_back(e);
+    }
+
+    /// A message that counts `published` events sent up to it (its own period's included).
+    pub fn push(&mut self, published: u32, m: M) {
+        self.messages.push_back((published, m));
+    }
+
+    /// The next event or message in the sim's order, if it is known: an event waits for the
+    /// message that counts it, a message for the events it counts.
+    pub fn pop(&mut self) -> Option<Next<E, M>> {
+        let counted = u64::from(self.messages.front()?.0);
+        if self.released >= counted {
+            return self.messages.pop_front().map(|m| Next::Message(m.1));
+        }
+        let e = self.events.pop_front()?;
+        self.released += 1;
+        Some(Next::Event(e))
+    }
+
+    /// The oldest message stops waiting (the reader's wall-clock wait ran out; call it when
+    /// `pop` gives nothing): the events it counts that are not in are given up, so later
+    /// messages do not wait for them again.
+    pub fn give_up(&mut self) {
+        if let Some(&(counted, _)) = self.messages.front() {
+            self.released = self.released.max(u64::from(counted));
+        }
+    }
+
+    /// The oldest held message.
+    pub fn front(&self) -> Option<&M> {
+        self.messages.front().map(|m| &m.1)
+    }
+
+    /// Whether a message waits for its events.
+    pub fn waiting(&self) -> bool {
+        !self.messages.is_empty()
+    }
 }
 
 /// The transition node's lockstep inputs, held until the period they belong to can be
@@ -50,6 +134,10 @@ pub struct Scheduler {
     previous_s: Option<f64>,
     /// The gait node answers every period after a START until its DONE/FAILED status.
     gait_walks: bool,
+    /// Stamps of the motor states, each released once the events it counts are in.
+    counted: EventOrder<(), f64>,
+    /// The newest released stamp: every event up to it is in.
+    events_complete_s: Option<f64>,
 }
 
 impl Scheduler {
@@ -65,6 +153,28 @@ impl Scheduler {
 
     pub fn event(&mut self, t_s: f64, input: Input) {
         self.pending.push((t_s, Rank::Event, input, false));
+        self.counted.event(());
+        self.release();
+    }
+
+    /// An event that was refused (an unknown code): not fed, but counted, as the sim did.
+    pub fn event_refused(&mut self) {
+        self.counted.event(());
+        self.release();
+    }
+
+    /// A motor state of `t_s` counted `published` events sent up to it.
+    pub fn events_published(&mut self, t_s: f64, published: u32) {
+        self.counted.push(published, t_s);
+        self.release();
+    }
+
+    fn release(&mut self) {
+        while let Some(n) = self.counted.pop() {
+            if let Next::Message(t) = n {
+                self.events_complete_s = Some(self.events_complete_s.map_or(t, |c| c.max(t)));
+            }
+        }
     }
 
     /// A gait status; `terminal`: DONE or FAILED (the gait's last answer). Only a status of
@@ -102,18 +212,24 @@ impl Scheduler {
         let Some(&(t_k, _)) = self.odometry.front() else { return false };
         let terminal_in = self.pending.iter().any(|p| p.3);
         self.step_seen
+            && self.events_complete_s.is_some_and(|c| c >= t_k)
             && self.previous_s.is_none_or(|prev| self.newest_energy_s.is_some_and(|e| e >= prev))
             && (!self.gait_walks || self.newest_gait_s.is_some_and(|g| g >= t_k) || terminal_in)
     }
 
     /// Closes the oldest waiting period, whether or not [`Scheduler::ready`] (the node's
-    /// wall-clock wait decides when to go on without its inputs): feeds `feed(t_s, t_k, input)`
+    /// wall-clock wait decides when to go on without its inputs; the events counted up to t_k
+    /// are then no longer waited for): feeds `feed(t_s, t_k, input)`
     /// the step description (first period only), the events and gait status stamped up to
     /// t_k and the energy states up to t_{k-1}, each at its own stamp, in stamp order
     /// (events, gait status, energy on equal stamps), then the period's odometry at t_k.
     /// `feed` returns whether the input made the machine start a gait. Returns t_k.
     pub fn close_period(&mut self, mut feed: impl FnMut(f64, f64, Input) -> bool) -> Option<f64> {
         let (t_k, x_k) = self.odometry.pop_front()?;
+        while self.counted.front().is_some_and(|&t| t <= t_k) {
+            self.counted.give_up();
+            self.release();
+        }
         if let Some(s) = self.step.take() {
             feed(t_k, t_k, s);
         }
@@ -263,29 +379,104 @@ mod tests {
     /// the energy of the first in.
     fn walking(s: &mut Scheduler) {
         s.step(step());
-        s.odometry(0.0, 0.0);
+        period(s, 0.0, 0.0);
         close(s, |i| matches!(i, Input::Odometry { .. }));
-        s.odometry(0.01, 0.0);
+        period(s, 0.01, 0.0);
         s.energy(0.0, energy(1.0));
+    }
+    /// The sim's motor state of `t` (no events sent) and odometry `x`.
+    fn period(s: &mut Scheduler, t: f64, x: f64) {
+        s.events_published(t, 0);
+        s.odometry(t, x);
     }
 
     #[test]
     fn a_period_waits_for_the_step_and_the_energy_of_the_period_before() {
         let mut s = Scheduler::new();
         s.odometry(0.0, 0.0);
-        assert!(s.has_period() && !s.ready(), "no step description yet");
         s.step(step());
+        assert!(s.has_period() && !s.ready(), "no motor state yet: the events it counts are unknown");
+        s.events_published(0.0, 0);
         assert!(s.ready(), "the first period needs no energy");
         assert_eq!(close(&mut s, none), vec![(0.0, step()), (0.0, Input::Odometry { x_m: 0.0 })]);
-        s.odometry(0.01, 0.001);
+        period(&mut s, 0.01, 0.001);
         assert!(!s.ready(), "needs the energy of 0.00");
         s.energy(0.01, energy(2.0)); // early: the energy of this very period
         assert!(s.ready());
         s.energy(0.0, energy(1.0));
         // The energy of t_k waits for the next period: one period of decision latency.
         assert_eq!(close(&mut s, none), vec![(0.0, energy(1.0)), (0.01, Input::Odometry { x_m: 0.001 })]);
-        s.odometry(0.02, 0.002);
+        period(&mut s, 0.02, 0.002);
         assert_eq!(close(&mut s, none)[0], (0.01, energy(2.0)));
+    }
+
+    #[test]
+    fn an_event_that_arrives_after_its_periods_odometry_is_still_fed_before_it() {
+        // Seen under load: FRONT_REACHED of 1.52 s reached the transition node after the
+        // odometry of 1.52 s, so the stall check started from the next position.
+        let mut s = Scheduler::new();
+        s.step(step());
+        period(&mut s, 0.0, 0.0);
+        close(&mut s, none);
+        s.events_published(0.01, 1); // the motor state: one event was sent up to 0.01
+        s.odometry(0.01, 0.001);
+        s.energy(0.0, energy(1.0));
+        assert!(!s.ready(), "the event counted by the motor state is not in");
+        s.event(0.01, Input::Event(NegotiationEvent::FrontReached));
+        assert!(s.ready());
+        let fed = close(&mut s, none);
+        assert_eq!(fed[1..], [(0.01, Input::Event(NegotiationEvent::FrontReached)), (0.01, Input::Odometry { x_m: 0.001 })]);
+        // Counts are totals: the next period waits for nothing more.
+        s.events_published(0.02, 1);
+        s.odometry(0.02, 0.002);
+        s.energy(0.01, energy(2.0));
+        assert!(s.ready());
+    }
+
+    #[test]
+    fn an_event_given_up_after_the_wait_is_not_waited_for_again() {
+        let mut s = Scheduler::new();
+        s.step(step());
+        s.events_published(0.0, 1);
+        s.odometry(0.0, 0.0);
+        assert!(!s.ready());
+        close(&mut s, none); // the node's wait ran out
+        s.events_published(0.01, 1);
+        s.odometry(0.01, 0.0);
+        s.energy(0.0, energy(1.0));
+        assert!(s.ready(), "the lost event holds up only its own period");
+        // It comes after all: fed with the next period, at its own stamp.
+        s.event(0.0, Input::Event(NegotiationEvent::FrontReached));
+        assert_eq!(close(&mut s, none)[0], (0.0, Input::Event(NegotiationEvent::FrontReached)));
+    }
+
+    #[test]
+    fn events_and_messages_come_out_in_the_order_the_sim_sent_them() {
+        use Next::{Event as E, Message as M};
+        let mut o = EventOrder::new();
+        // Sent: a (0 events), event 1, b (1), c (1), event 2, d (2). Received: event 1 and 2
+        // first, then the messages.
+        o.event(1);
+        o.event(2);
+        assert_eq!(o.pop(), None, "an event waits for the message that counts it");
+        o.push(0, "a");
+        o.push(1, "b");
+        o.push(1, "c");
+        assert_eq!(o.pop(), Some(M("a")), "a was sent before event 1");
+        assert_eq!((o.pop(), o.pop(), o.pop()), (Some(E(1)), Some(M("b")), Some(M("c"))));
+        assert_eq!(o.pop(), None, "event 2 waits for d");
+        o.push(2, "d");
+        assert_eq!((o.pop(), o.pop(), o.pop()), (Some(E(2)), Some(M("d")), None));
+        assert!(!o.waiting());
+        // A message that counts an event not in waits, until it is given up.
+        o.push(3, "e");
+        o.push(4, "f");
+        assert!(o.waiting() && o.pop().is_none());
+        o.give_up();
+        assert_eq!(o.pop(), Some(M("e")));
+        assert_eq!(o.pop(), None, "f waits for its own event");
+        o.event(4);
+        assert_eq!((o.pop(), o.pop()), (Some(E(4)), Some(M("f"))));
     }
 
     #[test]
@@ -303,11 +494,11 @@ mod tests {
         assert!(matches!(fed[0].1, Input::Event(_)) && matches!(fed[1].1, Input::Energy(_)));
         assert_eq!(fed[2].1, gait(false));
         // The terminal status ends the gait's answers: the next period needs none.
-        s.odometry(0.02, 0.0);
+        period(&mut s, 0.02, 0.0);
         s.energy(0.01, energy(2.0));
         s.gait(0.02, gait(true), true);
         close(&mut s, none);
-        s.odometry(0.03, 0.0);
+        period(&mut s, 0.03, 0.0);
         s.energy(0.02, energy(3.0));
         assert!(s.ready(), "no gait status needed after DONE");
     }
@@ -328,13 +519,13 @@ mod tests {
     fn a_period_can_be_closed_unready_and_nothing_is_lost() {
         let mut s = Scheduler::new();
         s.step(step());
-        s.odometry(0.0, 0.0);
+        period(&mut s, 0.0, 0.0);
         close(&mut s, none);
-        s.odometry(0.01, 0.0);
+        period(&mut s, 0.01, 0.0);
         assert!(!s.ready());
         assert_eq!(close(&mut s, none), vec![(0.01, Input::Odometry { x_m: 0.0 })], "nothing was due");
         s.energy(0.0, energy(1.0)); // late: fed with the next period, at its own stamp
-        s.odometry(0.02, 0.0);
+        period(&mut s, 0.02, 0.0);
         assert_eq!(close(&mut s, none)[0], (0.0, energy(1.0)));
         assert!(s.close_period(|_, _, _| false).is_none());
     }

@@ -16,3 +16,9 @@ float64[] current
 float64[] torque
 # Joint-side speed [rad/s] (a track motor: the drive sprocket speed).
 float64[] speed
+
+# NegotiationEvent messages the publisher has sent up to this sample, those stamped at or
+# before it included (0 from a publisher that sends no events, such as motor drivers). DDS
+# keeps the order of one topic's messages, not across topics: a lockstep reader acts on this
+# sample only once it holds that many events.
+uint32 events_published

@@ -6,7 +6,7 @@ use crate::std_msgs::Header;
 
 ros_message! {
     /// Per-motor voltage [V], current [A], joint torque [N m] and speed [rad/s], parallel to
-    /// `name`.
+    /// `name`; and how many negotiation events precede the sample (the lockstep's order).
     pub struct MotorStates = ("cricket_msgs/msg/MotorStates", "../msg/MotorStates.msg") {
         pub header: Header,
         pub name: Vec<String>,
@@ -14,6 +14,7 @@ ros_message! {
         pub current: Vec<f64>,
         pub torque: Vec<f64>,
         pub speed: Vec<f64>,
+        pub events_published: u32,
     }
     consts {}
 }

@@ -45,10 +45,12 @@ fn motor_states_arrays_are_length_prefixed() {
         current: vec![3.0, 4.0],
         torque: vec![5.0, 6.0],
         speed: vec![7.0, 8.0],
+        events_published: 9,
     };
     let b = round_trip(&m);
     // header 8 + len 4 + "\0" 1 = 13; names: pad 16, count 4, "a\0" (4+2) -> 26, pad 28,
     // "bc\0" (4+3) -> 35; voltage: pad 36, count 4 -> 40, 2 doubles -> 56; three more arrays
-    // of count 4 + pad 4 + 16 = 24 each -> 128.
-    assert_eq!(b.len(), 128);
+    // of count 4 + pad 4 + 16 = 24 each -> 128; the event count 4 -> 132.
+    assert_eq!(b.len(), 132);
+    assert_eq!(&b[128..132], &9u32.to_le_bytes());
 }

@@ -1,14 +1,15 @@
 //! The real `cricket_transition` binary in lockstep (`lockstep:=true`, as `cricket negotiate`
-//! runs it) does not answer its first period before its `negotiation_events` reader has
-//! matched a writer. Events are sparse, so the node cannot wait for them by stamp; an event
-//! that reached the reader before that match would only come after the writer's next
-//! heartbeat, periods late. One such run of `cricket negotiate` stopped a period early
-//! (11.51 s instead of 11.52 s: the stall timer never took FRONT_REACHED).
+//! runs it) answers a period only once it holds the events the period's motor state counts,
+//! and not before its `negotiation_events` reader has matched a writer. DDS orders messages
+//! per topic only: under load a FRONT_REACHED reached the node after the odometry of its
+//! period, and the stall check of a rolling-only h_t run started from the next position
+//! (two runs: "advanced 0.000 m" and "0.002 m"). An event sent before the reader matched
+//! the writer would only come after the writer's next heartbeat.
 use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 
 use cricket_msgs::builtin_interfaces::Time;
-use cricket_msgs::cricket::{NegotiationEvent, StepDescription};
+use cricket_msgs::cricket::{MotorStates, NegotiationEvent, StepDescription};
 use cricket_msgs::geometry_msgs::Twist;
 use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::std_msgs::Header;
@@ -23,7 +24,7 @@ impl Drop for Kill {
 }
 
 #[test]
-fn lockstep_answers_only_once_the_events_writer_is_matched() {
+fn lockstep_answers_a_period_once_its_events_are_in_and_their_writer_matched() {
     let claim = cricket_nodes::ros::claim_private_domain(100, 229).expect("a free DDS domain");
     let domain = claim.domain;
     // SAFETY: set before any thread of this test binary reads the environment (one test).
@@ -60,9 +61,15 @@ fn lockstep_answers_only_once_the_events_writer_is_matched() {
             .publisher::<StepDescription>("step_description", qos::latched())
             .unwrap();
         let odom = me.publisher::<Odometry>("odom", qos::reliable()).unwrap();
-        // Both of ours matched on the node's side too: it has heard the writers.
+        let motors = me
+            .publisher::<MotorStates>("motor_states", qos::reliable())
+            .unwrap();
+        // All of ours matched on the node's side too: it has heard the writers.
         let t0 = std::time::Instant::now();
-        while (step.matched(&me) == 0 || odom.matched(&me) == 0 || cmd.matched(&me) == 0)
+        while (step.matched(&me) == 0
+            || odom.matched(&me) == 0
+            || motors.matched(&me) == 0
+            || cmd.matched(&me) == 0)
             && t0.elapsed() < Duration::from_secs(20)
         {
             tokio::time::sleep(Duration::from_millis(10)).await;
@@ -76,23 +83,43 @@ fn lockstep_answers_only_once_the_events_writer_is_matched() {
             depth_m: 0.0,
             width_m: 0.0,
         });
+        // The sim's order: the motor state (one event sent up to this period), then the
+        // odometry; the event itself comes last, as it did under load.
+        motors.publish(MotorStates {
+            header: Header::new(stamp.clone(), "odom"),
+            events_published: 1,
+            ..Default::default()
+        });
         let mut o = Odometry::default();
-        o.header = Header::new(stamp, "odom");
+        o.header = Header::new(stamp.clone(), "odom");
         o.pose.pose.position.x = 0.5;
         odom.publish(o);
-        // The period's inputs are all in, but no events writer exists: no answer.
+        // No events writer exists: no answer.
         let early = tokio::time::timeout(Duration::from_secs(2), cmd.recv()).await;
         assert!(
             early.is_err(),
             "answered before any negotiation_events writer matched: {early:?}"
         );
-        // An events writer appears (it publishes nothing): the period is answered.
-        let _events = me
+        // An events writer appears: still no answer, the counted event is not in.
+        let events = me
             .publisher::<NegotiationEvent>("negotiation_events", qos::reliable())
             .unwrap();
+        while events.matched(&me) == 0 && t0.elapsed() < Duration::from_secs(40) {
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        let early = tokio::time::timeout(Duration::from_secs(2), cmd.recv()).await;
+        assert!(
+            early.is_err(),
+            "answered before the event its motor state counts: {early:?}"
+        );
+        events.publish(NegotiationEvent {
+            header: Header::new(stamp, "odom"),
+            event: NegotiationEvent::FRONT_REACHED,
+            detail: "test".into(),
+        });
         let v = tokio::time::timeout(Duration::from_secs(20), cmd.recv())
             .await
-            .expect("the period answered once the writer matched");
+            .expect("the period answered once its event came");
         assert!(
             (v.linear.x - 0.2).abs() < 1e-12,
             "rolling speed of params/transition.yaml: {v:?}"

@@ -134,7 +134,7 @@ def test_graph_names_types_and_remapping(ros, start_node, tmp_path):
     # params/energy_monitor.yaml (as in ROS); give it its own.
     second = tmp_path / "second.yaml"
     second.write_text("/robot/second_monitor:\n  ros__parameters:\n    publish_rate_hz: 10.0\n    max_gap_s: 0.1\n"
-                      "    event_lookback_s: 1.0\n    track_motor_match: _track\n")
+                      "    event_lookback_s: 1.0\n    track_motor_match: _track\n    lockstep_input_wait_s: 10.0\n")
     start_node(BIN, "--ros-args", "--params-file", params_file(tmp_path), "--params-file", str(second),
                "-r", "__node:=second_monitor", "-r", "__ns:=/robot", "-r", "energy_state:=/custom/energy")
 

@@ -15,8 +15,11 @@
 //!
 //! With `lockstep:=true` the monitor takes its part in the lockstep protocol
 //! (`locomotion::lockstep`): it answers every motor state with one energy state of that
-//! stamp (`TRIGGER_EVENT` when an event was applied since the previous one), after applying
-//! every event already received, and matches the events writer before the first one.
+//! stamp (`TRIGGER_EVENT` when an event was applied since the previous one). It applies
+//! events and motor states in the order the sim sent them, which DDS keeps only within a
+//! topic: each motor state counts the events sent up to it (`events_published`), so it waits
+//! for those (after `lockstep_input_wait_s` of wall time it warns and goes on) and an event
+//! waits for the motor state that counts it. It matches the events writer before the first.
 //!
 //! Parameters: `params/energy_monitor.yaml`, resistances from `params/motors.yaml`.
 //! The logic is `locomotion::energy_monitor`; this file only wires it to topics.
@@ -28,6 +31,7 @@ use cricket_msgs::std_msgs::Header;
 use cricket_nodes::ros::codes::WireCode;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::energy_monitor::{EnergyMonitor, EventOutcome, MonitorConfig, MotorSample, Snapshot};
+use locomotion::lockstep::{EventOrder, Next};
 use locomotion::negotiation::NegotiationEvent;
 use ros2_client::qos::History;
 
@@ -48,6 +52,8 @@ async fn energy_monitor() -> Result<(), RosError> {
             ParamDecl::double("motor.track.resistance_ohm", "track motor armature resistance [ohm]").range(1e-6, 1e3),
             ParamDecl::bool("lockstep", "answer every motor state with an energy state stamped with it")
                 .default(locomotion::params::ParamValue::Bool(false)),
+            ParamDecl::double("lockstep_input_wait_s", "lockstep: wall time to wait for the events a motor state counts [s]")
+                .range(1e-3, 3600.0),
             // Default: rclpy's keep-last 10, for a node that is not given params/energy_monitor.yaml.
             ParamDecl::integer("energy_state_depth", "history depth of the energy_state publisher")
                 .range(1.0, 100_000.0)
@@ -74,65 +80,109 @@ async fn energy_monitor() -> Result<(), RosError> {
     let log = node.log().clone();
     log.info(&format!("integrating {} into {} at {rate_hz} Hz", motors.topic(), out.topic()));
 
-    // Lockstep: an event applied after the motor state it precedes would move the window
-    // by a period; match the events' writer before the first motor state is answered.
+    // Lockstep: match the events' writer before the first motor state is answered, so no
+    // event sent before the match waits for the writer's resend.
     if lockstep && !events.wait_for_publisher(&node).await {
         return Ok(());
     }
+    let input_wait = Duration::from_secs_f64(node.params().double("lockstep_input_wait_s")?);
     let mut timer = node.clock().timer(Duration::from_secs_f64(1.0 / rate_hz));
     let mut event_since_last = false;
+    // Lockstep: events and motor states put back in the order the sim sent them.
+    let mut held: EventOrder<EventMsg, MotorStates> = EventOrder::new();
+    let mut waiting_since: Option<std::time::Instant> = None;
     loop {
+        let deadline = waiting_since.map(|w| w + input_wait);
         tokio::select! {
             // Events before motor states: the sim publishes a period's events first.
             biased;
             _ = node.shutdown_requested() => break,
             e = events.recv() => {
-                let Some(ev) = NegotiationEvent::from_code(e.event) else {
-                    log.warn(&format!("ignored a negotiation event with unknown code {}", e.event));
-                    continue;
-                };
-                let t = e.header.stamp.as_secs();
-                match monitor.event(ev, t) {
-                    EventOutcome::Ignored(why) => log.warn(&format!("{ev:?} at {t:.3} s ignored: {why}")),
-                    o => log.info(&format!("{ev:?} at {t:.3} s: {o:?}")),
-                }
                 if lockstep {
-                    event_since_last = true;
+                    held.event(e);
                 } else {
+                    apply_event(&mut monitor, &e, &log);
                     out.publish(energy_state(node.header(""), &monitor.snapshot(), EnergyState::TRIGGER_EVENT, &motors));
                 }
             }
             m = motors.recv() => {
-                let sample = MotorSample {
-                    stamp_s: m.header.stamp.as_secs(),
-                    names: &m.name,
-                    voltage: &m.voltage,
-                    current: &m.current,
-                    torque: &m.torque,
-                    speed: &m.speed,
-                };
-                match monitor.add_sample(&sample) {
-                    Ok(a) => {
-                        if let Some(gap) = a.gap_s {
-                            log.warn(&format!("no motor state for {gap:.3} s before {:.3} s; integrated across the gap", sample.stamp_s));
-                        }
-                    }
-                    Err(why) => {
-                        log.warn_throttled("rejected", Duration::from_secs(2), &format!("dropped a motor state at {:.6} s: {why}", sample.stamp_s));
-                    }
-                }
                 if lockstep {
-                    let trigger = if event_since_last { EnergyState::TRIGGER_EVENT } else { EnergyState::TRIGGER_PERIODIC };
-                    event_since_last = false;
-                    out.publish(energy_state(m.header.clone(), &monitor.snapshot(), trigger, &motors));
+                    held.push(m.events_published, m);
+                } else {
+                    integrate(&mut monitor, &m, &log);
                 }
             }
             _ = timer.tick(), if !lockstep => {
                 out.publish(energy_state(node.header(""), &monitor.snapshot(), EnergyState::TRIGGER_PERIODIC, &motors));
             }
+            _ = tokio::time::sleep_until(deadline.unwrap_or_else(std::time::Instant::now).into()), if deadline.is_some() => {}
+        }
+        loop {
+            match held.pop() {
+                Some(Next::Event(e)) => {
+                    apply_event(&mut monitor, &e, &log);
+                    event_since_last = true;
+                }
+                // Answered with the energy state of its stamp.
+                Some(Next::Message(m)) => {
+                    waiting_since = None;
+                    integrate(&mut monitor, &m, &log);
+                    let trigger = if event_since_last { EnergyState::TRIGGER_EVENT } else { EnergyState::TRIGGER_PERIODIC };
+                    event_since_last = false;
+                    out.publish(energy_state(m.header.clone(), &monitor.snapshot(), trigger, &motors));
+                }
+                None if held.waiting() => {
+                    let since = *waiting_since.get_or_insert_with(std::time::Instant::now);
+                    if since.elapsed() < input_wait {
+                        break;
+                    }
+                    log.warn(&format!(
+                        "lockstep: the events counted by the motor state of {:.3} s did not come within {input_wait:?}; going on (this run is not reproducible)",
+                        held.front().map_or(f64::NAN, |m| m.header.stamp.as_secs())
+                    ));
+                    held.give_up();
+                }
+                None => break,
+            }
         }
     }
     Ok(())
+}
+
+/// Open or close the windows an event names; an unknown code or an event the monitor
+/// cannot place is warned about and ignored.
+fn apply_event(monitor: &mut EnergyMonitor, e: &EventMsg, log: &ros::Logger) {
+    let Some(ev) = NegotiationEvent::from_code(e.event) else {
+        log.warn(&format!("ignored a negotiation event with unknown code {}", e.event));
+        return;
+    };
+    let t = e.header.stamp.as_secs();
+    match monitor.event(ev, t) {
+        EventOutcome::Ignored(why) => log.warn(&format!("{ev:?} at {t:.3} s ignored: {why}")),
+        o => log.info(&format!("{ev:?} at {t:.3} s: {o:?}")),
+    }
+}
+
+/// Integrate one motor state; a rejected one is counted by the monitor and warned about.
+fn integrate(monitor: &mut EnergyMonitor, m: &MotorStates, log: &ros::Logger) {
+    let sample = MotorSample {
+        stamp_s: m.header.stamp.as_secs(),
+        names: &m.name,
+        voltage: &m.voltage,
+        current: &m.current,
+        torque: &m.torque,
+        speed: &m.speed,
+    };
+    match monitor.add_sample(&sample) {
+        Ok(a) => {
+            if let Some(gap) = a.gap_s {
+                log.warn(&format!("no motor state for {gap:.3} s before {:.3} s; integrated across the gap", sample.stamp_s));
+            }
+        }
+        Err(why) => {
+            log.warn_throttled("rejected", Duration::from_secs(2), &format!("dropped a motor state at {:.6} s: {why}", sample.stamp_s));
+        }
+    }
 }
 
 fn energy_state(header: Header, s: &Snapshot, trigger: u8, motors: &ros::Sub<MotorStates>) -> EnergyState {

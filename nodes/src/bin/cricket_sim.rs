@@ -5,7 +5,7 @@
 //! - out `joint_states` (sensor_msgs/msg/JointState): position, velocity, effort of every leg
 //!   joint and track (track position = sprocket angle, effort = motor torque);
 //! - out `motor_states` (cricket_msgs/msg/MotorStates): voltage, current, torque, speed of
-//!   every motor, the operating point the physics applied;
+//!   every motor, the operating point the physics applied, and the count of events sent;
 //! - out `odom` (nav_msgs/msg/Odometry): the body (root link) pose and twist in `odom`;
 //! - out `step_description` (cricket_msgs/msg/StepDescription, latched);
 //! - out `robot_description` (std_msgs/msg/String, latched): the URDF text;
@@ -264,6 +264,8 @@ async fn sim_node() -> Result<(), RosError> {
             ));
         }
     };
+    // Events sent so far, told with every motor state (lockstep readers wait for them).
+    let mut events_published = 0u32;
     loop {
         // Checked every period too: a real-time sim running behind its rate never waits
         // below, so it would not see SIGINT/SIGTERM there.
@@ -285,6 +287,7 @@ async fn sim_node() -> Result<(), RosError> {
                         event: event.code(),
                         detail: detected(event).into(),
                     });
+                    events_published += 1;
                 }
                 SimNotice::Watchdog(WatchdogChange::Tripped { silent_s }) => {
                     log.warn(&format!("no command for {silent_s:.2} s: tracks stopped, joints holding"))
@@ -320,6 +323,7 @@ async fn sim_node() -> Result<(), RosError> {
             current: ms.iter().map(|m| m.current).collect(),
             torque: ms.iter().map(|m| m.torque).collect(),
             speed: ms.iter().map(|m| m.speed).collect(),
+            events_published,
         });
         odom_pub.publish(Odometry {
             header: header.clone(),

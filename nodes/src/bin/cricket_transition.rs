@@ -8,6 +8,8 @@
 //! - in  `negotiation_events` (cricket_msgs/msg/NegotiationEvent, reliable);
 //! - in  `gait_status` (cricket_msgs/msg/GaitStatus, reliable);
 //! - in  `odom` (nav_msgs/msg/Odometry, reliable): body x along the path;
+//! - in  `motor_states` (cricket_msgs/msg/MotorStates, reliable), in lockstep only: how many
+//!   negotiation events the sim sent up to each period;
 //! - out `locomotion_mode` (cricket_msgs/msg/LocomotionMode, latched): on every switch,
 //!   with the trigger and stop kind as codes, the reason in words and the numbers behind it;
 //! - out `cmd_vel` (geometry_msgs/msg/Twist, reliable): `linear.x` the track (belt) speed
@@ -19,8 +21,9 @@
 //!
 //! Lockstep (`lockstep:=true`): the node closes every control period of the sim by the
 //! lockstep protocol (`locomotion::lockstep`, whose `Scheduler` holds its inputs): each
-//! odometry message gets exactly one `cmd_vel` (0 while walking) once the energy state of
-//! the period before and, while the gait walks, its status of the period are in, or after
+//! odometry message gets exactly one `cmd_vel` (0 while walking) once the period's events,
+//! the energy state of the period before and, while the gait walks, its status of the
+//! period are in, or after
 //! `lockstep_input_wait_s` of wall time with a warning. The keepalive is off in lockstep.
 //!
 //! Parameters: `params/transition.yaml` (section `transition`), `thresholds_source` (`table`:
@@ -28,7 +31,7 @@
 //! predicted from the model when the step is known, `locomotion::gait::predict`), `lockstep`, `lockstep_input_wait_s`. The logic is
 //! `locomotion::transition`; this file only wires it.
 use cricket_msgs::builtin_interfaces::Time;
-use cricket_msgs::cricket::{EnergyState, GaitCommand, GaitStatus, LocomotionMode, NegotiationEvent as EventMsg, StepDescription};
+use cricket_msgs::cricket::{EnergyState, GaitCommand, GaitStatus, LocomotionMode, MotorStates, NegotiationEvent as EventMsg, StepDescription};
 use cricket_msgs::geometry_msgs::Twist;
 use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::std_msgs::Header;
@@ -228,8 +231,9 @@ async fn transition() -> Result<(), RosError> {
             }
         }
     } else {
-        // Events are not waited for by stamp (a period may have none): match their writer
-        // first, so none of them arrives after the periods it belongs before.
+        // The period's events are waited for by the count its motor state carries; matching
+        // their writer first keeps one sent before the match from waiting for a resend.
+        let motors = node.subscription::<MotorStates>("motor_states", qos::reliable())?;
         if !events.wait_for_publisher(&node).await {
             return Ok(());
         }
@@ -243,13 +247,17 @@ async fn transition() -> Result<(), RosError> {
                 s = step.recv() => inputs.step(Input::Step { height_m: s.height_m, riser_x_m: s.riser_x_m }),
                 e = events.recv() => match event_input(&e) {
                     Ok(i) => inputs.event(e.header.stamp.as_secs(), i),
-                    Err(other) => log.warn(&format!("ignored a negotiation event with unknown code {other}")),
+                    Err(other) => {
+                        inputs.event_refused();
+                        log.warn(&format!("ignored a negotiation event with unknown code {other}"));
+                    }
                 },
                 g = gait_status.recv() => match gait_input(&g) {
                     Ok((i, terminal)) => inputs.gait(g.header.stamp.as_secs(), i, terminal),
                     Err(other) => log.warn(&format!("ignored a gait status with unknown gait code {other}")),
                 },
                 e = energy.recv() => inputs.energy(e.header.stamp.as_secs(), energy_input(&e)),
+                m = motors.recv() => inputs.events_published(m.header.stamp.as_secs(), m.events_published),
                 o = odom.recv() => inputs.odometry(o.header.stamp.as_secs(), o.pose.pose.position.x),
                 _ = tokio::time::sleep_until(deadline.unwrap_or_else(std::time::Instant::now).into()), if deadline.is_some() => {}
             }

@@ -307,7 +307,7 @@ fn lockstep_peers(recorded: &dyn Fn(&str) -> bool) -> String {
         ("/clock", 0),
         ("odom", 2),               // gait, transition
         ("joint_states", 1),       // gait
-        ("motor_states", 1),       // energy monitor
+        ("motor_states", 2),       // energy monitor, transition (the events count)
         ("negotiation_events", 3), // energy monitor, transition, this command
         ("step_description", 2),   // gait, transition
     ];
