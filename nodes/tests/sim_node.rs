@@ -1,13 +1,17 @@
 //! The real `cricket_sim` binary over DDS in lockstep, driven by this test as the
 //! controller: it answers every odometry message with a track speed. Two runs with the
-//! same inputs must give the same outputs (odometry, motor states), and the motor states
-//! must obey U = K_emf ω + I R with the constants of params/motors.yaml.
+//! same inputs must give the same outputs (odometry, motor states), the motor states
+//! must obey U = K_emf ω + I R with the constants of params/motors.yaml, and each must count
+//! the negotiation events sent up to its period (the lockstep's order across topics).
 use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 
-use cricket_msgs::cricket::MotorStates;
+use cricket_msgs::cricket::{MotorStates, NegotiationEvent};
 use cricket_msgs::geometry_msgs::Twist;
+use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::nav_msgs::Odometry;
+use cricket_msgs::std_msgs::Header;
+use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
 use cricket_nodes::ros::{NodeSpec, RosNode, qos};
 use locomotion::motor::MotorParams;
 use locomotion::params::load_default;
@@ -28,13 +32,26 @@ const FIRST_STATE_WITHIN: Duration = Duration::from_secs(20);
 /// One lockstep run of the sim binary on `domain`, or `None` when no state ever arrived
 /// within [`FIRST_STATE_WITHIN`] (discovery never matched: seen once in a CI-like run, both
 /// processes idle, each waiting for the other). Never waits unboundedly.
-fn run(domain: u16, rt: &tokio::runtime::Runtime) -> Option<(Vec<[f64; 3]>, Vec<MotorStates>)> {
+fn run(domain: u16, rt: &tokio::runtime::Runtime) -> Option<Run> {
+    // The riser 2 cm ahead, so the front tracks reach it (an event) within the run.
     let _sim = Kill(
         Command::new(env!("CARGO_BIN_EXE_cricket_sim"))
-            .args(["--ros-args", "-p", "lockstep:=true", "-p", "lockstep_wait_s:=60.0", "-p", "sim.step.height_m:=0.05"])
+            .args([
+                "--ros-args",
+                "-p",
+                "lockstep:=true",
+                "-p",
+                "lockstep_wait_s:=60.0",
+                "-p",
+                "sim.step.height_m:=0.05",
+                "-p",
+                "sim.step.distance_m:=0.02",
+                "-p",
+                "lockstep_peers:=[negotiation_events=1,motor_states=1,odom=1]",
+            ])
             .env("ROS_DOMAIN_ID", domain.to_string())
             .stdout(Stdio::null())
-            .stderr(Stdio::null())
+            .stderr(std::fs::File::create(log_path(domain)).unwrap())
             .spawn()
             .unwrap(),
     );
@@ -47,7 +64,9 @@ fn run(domain: u16, rt: &tokio::runtime::Runtime) -> Option<(Vec<[f64; 3]>, Vec<
             RosNode::start_with_args(NodeSpec { name: "sim_test", default_param_files: &[], params: vec![] }, &argv).unwrap();
         let odom = me.subscription::<Odometry>("odom", qos::reliable()).unwrap();
         let motors = me.subscription::<MotorStates>("motor_states", qos::reliable()).unwrap();
+        let events = me.subscription::<NegotiationEvent>("negotiation_events", qos::reliable()).unwrap();
         let cmd = me.publisher::<Twist>("cmd_vel", qos::reliable()).unwrap();
+        let targets = me.publisher::<JointTrajectory>("joint_targets", qos::reliable()).unwrap();
         let answer = || {
             let mut t = Twist::default();
             t.linear.x = 0.25;
@@ -74,19 +93,37 @@ fn run(domain: u16, rt: &tokio::runtime::Runtime) -> Option<(Vec<[f64; 3]>, Vec<
         while xs.len() < PERIODS {
             let o = tokio::time::timeout(Duration::from_secs(30), odom.recv()).await.expect("odometry");
             xs.push([o.pose.pose.position.x, o.pose.pose.position.z, o.header.stamp.as_secs()]);
+            if xs.len() == PERIODS / 2 {
+                // Targets stamped for the first period (the FL knee's home value, so the
+                // motion is unchanged): late, and the sim must say so.
+                targets.publish(JointTrajectory {
+                    header: Header::new(Time::default(), "base_link"),
+                    joint_names: vec!["FL_knee".into()],
+                    points: vec![JointTrajectoryPoint { positions: vec![std::f64::consts::FRAC_PI_4], ..Default::default() }],
+                });
+            }
             answer();
         }
         while let Ok(m) = tokio::time::timeout(Duration::from_millis(300), motors.recv()).await {
             ms.push(m);
         }
-        Some((xs, ms))
+        let mut evs = vec![];
+        while let Some(e) = events.try_recv() {
+            evs.push(e);
+        }
+        Some((xs, ms, evs))
     })
+}
+
+/// Where a run on `domain` writes the sim's stderr.
+fn log_path(domain: u16) -> std::path::PathBuf {
+    std::env::temp_dir().join(format!("cricket-sim-node-test-{}-{domain}.log", std::process::id()))
 }
 
 /// A pair of runs on one domain; a pair in which either run never matched is tried again
 /// on another domain (at most three pairs), so a lost discovery fails loudly, never hangs.
-/// One run's odometry samples (x, z, stamp) and motor states.
-type Run = (Vec<[f64; 3]>, Vec<MotorStates>);
+/// One run's odometry samples (x, z, stamp), motor states and events.
+type Run = (Vec<[f64; 3]>, Vec<MotorStates>, Vec<NegotiationEvent>);
 
 fn two_runs(rt: &tokio::runtime::Runtime) -> (Run, Vec<[f64; 3]>) {
     // Claims held to the end, so each attempt gets a domain of its own, which no other
@@ -97,10 +134,14 @@ fn two_runs(rt: &tokio::runtime::Runtime) -> (Run, Vec<[f64; 3]>) {
         let domain = claim.domain;
         held.push(claim);
         if let Some(a) = run(domain, rt)
-            && let Some((b, _)) = run(domain, rt)
+            && let Some((b, _, _)) = run(domain, rt)
         {
+            let log = std::fs::read_to_string(log_path(domain)).unwrap_or_default();
+            let _ = std::fs::remove_file(log_path(domain));
+            assert!(log.contains("joint targets for 0.000 s came in the period of") && log.contains("act late"), "{log}");
             return (a, b);
         }
+        let _ = std::fs::remove_file(log_path(domain));
     }
     panic!("the sim never answered on three domains: DDS discovery failed");
 }
@@ -108,7 +149,7 @@ fn two_runs(rt: &tokio::runtime::Runtime) -> (Run, Vec<[f64; 3]>) {
 #[test]
 fn lockstep_runs_repeat_exactly() {
     let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap();
-    let ((a, ma), b) = two_runs(&rt);
+    let ((a, ma, events), b) = two_runs(&rt);
     assert_eq!(a.len(), PERIODS);
     // One control period (10 ms) per answer.
     for w in a.windows(2) {
@@ -132,4 +173,14 @@ fn lockstep_runs_repeat_exactly() {
         let u = leg.voltage(m.current[i], m.speed[i]);
         assert!((u - m.voltage[i]).abs() < 1e-9 && (m.torque[i] - m.current[i] * leg.joint_torque_constant()).abs() < 1e-9);
     }
+    // Every motor state counts the events stamped up to it (an event is stamped within the
+    // period it is published in, at or before the period's own stamp).
+    assert!(events.iter().any(|e| e.event == NegotiationEvent::FRONT_REACHED), "the front reached the riser: {events:?}");
+    assert!(ma.len() >= PERIODS - 5, "{} motor states", ma.len());
+    for m in &ma {
+        let t = m.header.stamp.as_secs();
+        let sent = events.iter().filter(|e| e.header.stamp.as_secs() <= t + 1e-9).count();
+        assert_eq!(m.events_published as usize, sent, "motor state of {t} s");
+    }
+    assert!(ma.last().unwrap().events_published >= 1);
 }

@@ -25,8 +25,9 @@
 //! waits for the peers of `lockstep_peers` (`"topic=N"`: that publisher has N matched
 //! subscriptions, or that subscription N matched publishers) and `lockstep_settle_s`,
 //! publishes each period's events first and /clock last, and steps only on the `cmd_vel`
-//! answering the period (joint targets are applied when they arrive; every command still
-//! queued is taken before stepping), or after `lockstep_wait_s` of wall time with a warning
+//! answering the period (joint targets are applied when they arrive, with a warning when
+//! they are stamped for a period already stepped; every command still queued is taken
+//! before stepping), or after `lockstep_wait_s` of wall time with a warning
 //! (the watchdog, on sim time, then stops the tracks). With `lockstep_pipelined:=true` the
 //! answer to t_k drives the period after, so stepping and the DDS round trip overlap (a
 //! one-period actuation delay the gait node compensates). The first period runs on the
@@ -364,6 +365,19 @@ async fn sim_node() -> Result<(), RosError> {
         }
         // Wait for the controllers (lockstep) or for the wall clock (real time).
         let mut answered = false;
+        // In lockstep the gait node answers the state of t with targets stamped t, before the
+        // transition node's cmd_vel that closes the period; older targets come from a period
+        // already stepped (a message on another topic overtook them), so the run does not repeat.
+        let warn_if_late = |m: &JointTrajectory| {
+            let s = m.header.stamp.as_secs();
+            if lockstep && s < t - 0.5 * spec.sim.control_period_s {
+                log.warn_throttled(
+                    "late targets",
+                    Duration::from_secs(5),
+                    &format!("lockstep: joint targets for {s:.3} s came in the period of {t:.3} s and act late; this run is not reproducible"),
+                );
+            }
+        };
         let deadline = if lockstep {
             Instant::now() + wait
         } else {
@@ -395,6 +409,7 @@ async fn sim_node() -> Result<(), RosError> {
                 m = tgt_sub.recv() => {
                     // In lockstep only a cmd_vel closes the period.
                     answered |= !lockstep;
+                    warn_if_late(&m);
                     for w in apply_targets(&mut world, &m) {
                         log.warn(&w);
                     }
@@ -412,6 +427,7 @@ async fn sim_node() -> Result<(), RosError> {
         // do not depend on arrival timing within it.
         if lockstep {
             while let Some(m) = tgt_sub.try_recv() {
+                warn_if_late(&m);
                 for w in apply_targets(&mut world, &m) {
                     log.warn(&w);
                 }
