@@ -37,9 +37,6 @@ const IK_TOL_M: f64 = 1e-8;
 /// (where any point of a family within their tolerance is as good). Chosen and checked in
 /// `docs/gait-tuning.md`, "Planning speed": every plan the same to 1e-4 s with or without it.
 const DIRECT_RAD: f64 = 0.05;
-/// Largest tip difference [m] allowed between the D-H table and the URDF chain when a leg
-/// is built: round-off of the two products (the kinematics tests find 1e-15).
-const DH_MATCH_TOL_M: f64 = 1e-9;
 
 /// The four joints (abduction, flexion, knee, ankle) of a leg [rad].
 pub type LegAngles = [f64; 4];
@@ -150,24 +147,12 @@ impl WalkingLeg {
             JointKind::Revolute { lower, upper } => 0.5 * (lower + upper),
             JointKind::Continuous => 0.0,
         });
-        let bad_dh = |why: String| GaitError::Geometry(format!("{leg}: the D-H table of params/robot.yaml {why}"));
-        let dh = DhLeg::from_model(model, leg, dh).map_err(|e| bad_dh(format!("does not fit the URDF: {e}")))?;
+        // The closed form must invert this chain.
+        let dh = DhLeg::from_model(model, leg, dh)
+            .and_then(|d| d.check_against(model).map(|()| d))
+            .map_err(|e| GaitError::Geometry(format!("{leg}: the D-H table of params/robot.yaml does not fit the URDF: {e}")))?;
         let shoulder_from_body = dh.mount.inverse();
-        let w = WalkingLeg { leg, chain, tip_in_distal, limits, home, dh, shoulder_from_body };
-        // The closed form must invert this chain: compare the two tips over the ranges.
-        for k in 0..=8 {
-            let f = k as f64 / 8.0;
-            let q: LegAngles = std::array::from_fn(|i| {
-                let (lo, hi) = w.limits[i];
-                let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
-                lo + (hi - lo) * ((f + 0.3 * i as f64) % 1.0)
-            });
-            let d = w.dh.tip_in_body(&q).map_err(|e| bad_dh(e.to_string()))? - w.tip(&q).coords;
-            if d.norm() > DH_MATCH_TOL_M {
-                return Err(bad_dh(format!("puts the tip {:.3e} m off the URDF chain's at {q:?}", d.norm())));
-            }
-        }
-        Ok(w)
+        Ok(WalkingLeg { leg, chain, tip_in_distal, limits, home, dh, shoulder_from_body })
     }
 
     /// The chain (for masses and centres of mass).

@@ -16,10 +16,13 @@
 //! frame 1 (the abduction joint's URDF origin) and the signs between URDF joint values and D-H
 //! angles (mirrored legs turn their axes to −z).
 
+use std::f64::consts::PI;
+
 use nalgebra::{Isometry3, Matrix4, Point3, Vector3};
 use serde::Deserialize;
 
 use super::KinematicsError;
+use super::chain_fk::ChainFk;
 use crate::model::{Leg, RobotModel};
 use crate::params::{ParamSet, load_default};
 
@@ -41,6 +44,10 @@ struct DhTable {
     a_m: Vec<f64>,
     alpha_rad: Vec<f64>,
 }
+
+/// Largest tip difference [m] between the table and the URDF chain that
+/// [`DhLeg::check_against`] accepts: round-off of the two products (the tests find 1e-15).
+pub const DH_MATCH_TOL_M: f64 = 1e-9;
 
 /// Tolerance on the structure of the table for the closed forms (α = (π/2, 0, 0, 0),
 /// a1 = b1 = 0): the file writes π/2 to 17 digits.
@@ -172,6 +179,35 @@ impl DhLeg {
         }
         let mount = model.joint(&joint_names[0])?.origin;
         Ok(DhLeg { leg, params, mount, signs, joint_names, limits })
+    }
+
+    /// Whether the table describes the model's own chain for this leg: the tips of the two
+    /// routes (eq. 7.2's product with the mount, and the URDF origins and axes) agree within
+    /// [`DH_MATCH_TOL_M`] at nine joint vectors spread over the ranges. Code that inverts the
+    /// URDF chain through the table (the gait's closed-form IK) needs that; `from_model` alone
+    /// does not ask it, so a mismatch can still be shown (`cricket kinematics fk`).
+    pub fn check_against(&self, model: &RobotModel) -> Result<(), KinematicsError> {
+        let chain = model.leg(self.leg)?;
+        let mut fk = ChainFk::new(&chain);
+        let mut qc = vec![0.0; chain.dof()];
+        for k in 0..=8 {
+            let f = k as f64 / 8.0;
+            let q: [f64; 4] = std::array::from_fn(|i| {
+                let (lo, hi) = (self.limits[i].0.max(-PI), self.limits[i].1.min(PI));
+                lo + (hi - lo) * ((f + 0.3 * i as f64) % 1.0)
+            });
+            qc[..4].copy_from_slice(&q);
+            // Frame of the track joint: the tip (sprocket axis point).
+            let urdf_tip = fk.compute(&chain, &Isometry3::identity(), &qc)?[4].translation.vector;
+            let d = (urdf_tip - self.tip_in_body(&q)?).norm();
+            if d > DH_MATCH_TOL_M {
+                return Err(KinematicsError::BadDh(format!(
+                    "{} tip {d:.3e} m off the URDF chain's at q = {q:?}",
+                    self.leg
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// D-H angles θ1..θ4 for URDF joint values q [rad].
@@ -310,6 +346,9 @@ mod tests {
             .vector;
         let d = (urdf_tip - dh.tip_in_body(&q).unwrap()).norm();
         assert!((d - 1e-3).abs() < 1e-9, "{d}");
+        let e = dh.check_against(&m).unwrap_err().to_string();
+        assert!(e.contains("FL") && e.contains("off the URDF chain"), "{e}");
+        DhLeg::from_model(&model(), Leg::FL, DhParams::load_default().unwrap()).unwrap().check_against(&model()).unwrap();
     }
 
     #[test]
