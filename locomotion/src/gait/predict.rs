@@ -21,8 +21,9 @@
 //! operating point for the torque at the joint's rate ([`MotorParams::operating_point`]:
 //! current, then voltage, clamped to the driver's limits), then f(τω) + I² R, braking not
 //! recovered. The tracks stand
-//! still while walking; each stance contact's force along its track's belt is held by its
-//! track motor at the sprocket, τ = F_t R_s, which costs I² R. Energies are integrated by
+//! still while walking; the stance contacts' forces along a track's belt are held by its
+//! track motor at the sprocket, τ = R_s Σ F_t over the track's contacts, which costs I² R.
+//! Energies are integrated by
 //! the trapezoidal rule, then the last state is held for `hold_s` (what `cricket calibrate`
 //! measures after a gait). The rear-body energy is the part from the plan's
 //! `rear_start_s` (thesis 9.1), as the calibration measures it.
@@ -263,15 +264,33 @@ fn power(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, ws
             out.peak_utilisation = out.peak_utilisation.max(tau.abs() / limit);
         }
     }
-    // Belt pull along each stance contact's track, held at the sprocket.
     let iso = s.body.isometry();
-    for c in &t.contacts {
-        let f = &t.frames[c.leg];
-        let along = (iso * f.tip - iso * f.ankle()).try_normalize(1e-12).unwrap_or_else(Vector3::x);
-        let op = cfg.track_motor.operating_point(c.force.dot(&along) * cfg.sprocket_radius_m, 0.0);
-        p.tracks += op.current * op.current * cfg.track_motor.resistance_ohm;
-    }
+    p.tracks += track_holding_power_w(
+        cfg,
+        t.contacts.iter().map(|c| {
+            let f = &t.frames[c.leg];
+            let along = (iso * f.tip - iso * f.ankle()).try_normalize(1e-12).unwrap_or_else(Vector3::x);
+            (c.leg, c.force.dot(&along))
+        }),
+    );
     Ok(p)
+}
+
+/// Joule power [W] of the four track motors holding still belts against the contacts' pulls
+/// `(leg, force along its belt [N])`. A belt carries the pull of every contact on it to its
+/// one sprocket, so each motor holds the sum, τ = R_s Σ F_t (as the sim's belt does), and
+/// pays I² R for it.
+fn track_holding_power_w(cfg: &PredictConfig, pulls: impl Iterator<Item = (usize, f64)>) -> f64 {
+    let mut sum = [0.0; 4];
+    for (leg, f_t) in pulls {
+        sum[leg] += f_t;
+    }
+    sum.iter()
+        .map(|f_t| {
+            let op = cfg.track_motor.operating_point(f_t * cfg.sprocket_radius_m, 0.0);
+            op.current * op.current * cfg.track_motor.resistance_ohm
+        })
+        .sum()
 }
 
 /// Walking thresholds for any step height the planner can plan: T(h) predicted, not looked
@@ -384,6 +403,27 @@ mod tests {
         assert!(p.mechanical_j.abs() < 1e-9 && p.rear_j == 0.0 && p.unsolved_samples == 0);
         assert!((p.total_j - (p.joule_j + p.tracks_j)).abs() < 1e-9);
         assert!((p.legs_j.iter().sum::<f64>() - p.joule_j).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_track_motor_holds_the_sum_of_its_contacts_pulls() {
+        let (_, params, _) = crate::gait::ht_plan();
+        let c = cfg(&params);
+        let one = |f: f64| {
+            let i = c.track_motor.operating_point(f * c.sprocket_radius_m, 0.0).current;
+            i * i * c.track_motor.resistance_ohm
+        };
+        // Closed form: I = τ / (n K_t) below the current limit, τ = R_s F.
+        let kt = c.track_motor.joint_torque_constant();
+        let i10 = 10.0 * c.sprocket_radius_m / kt;
+        assert!((one(10.0) - i10 * i10 * c.track_motor.resistance_ohm).abs() < 1e-12);
+        // Two 10 N pulls on one belt: one motor holds 20 N; on two belts: two hold 10 N each.
+        let same = track_holding_power_w(&c, [(0, 10.0), (0, 10.0)].into_iter());
+        let apart = track_holding_power_w(&c, [(0, 10.0), (2, 10.0)].into_iter());
+        assert!((same - one(20.0)).abs() < 1e-12 && (apart - 2.0 * one(10.0)).abs() < 1e-12);
+        assert!((same / apart - 2.0).abs() < 1e-9, "{same} vs {apart}");
+        // Opposite pulls on one belt cancel at its sprocket.
+        assert!(track_holding_power_w(&c, [(1, 7.0), (1, -7.0)].into_iter()).abs() < 1e-15);
     }
 
     #[test]
