@@ -48,9 +48,8 @@ enum Rank {
 /// topic's messages, not across topics. Every event comes out after the messages published
 /// before it and before the first message that counts it. The energy monitor holds its
 /// events and motor states here: an event applied before the motor state of the period
-/// before would have opened its window one period early (seen under load: a stall timed
-/// from 1.51 s for a FRONT_REACHED of 1.52 s). The transition node's [`Scheduler`] holds
-/// only the motor states' stamps.
+/// before would open its window one period early. The transition node's [`Scheduler`]
+/// holds only the motor states' stamps.
 #[derive(Debug)]
 pub struct EventOrder<E, M> {
     events: VecDeque<E>,
@@ -209,12 +208,28 @@ impl Scheduler {
 
     /// Whether the oldest waiting period has every input it needs.
     pub fn ready(&self) -> bool {
-        let Some(&(t_k, _)) = self.odometry.front() else { return false };
+        self.has_period() && self.missing().is_empty()
+    }
+
+    /// What the oldest waiting period still lacks, in words (for the node's warning when its
+    /// wait runs out); empty when it is ready or there is none.
+    pub fn missing(&self) -> Vec<&'static str> {
+        let Some(&(t_k, _)) = self.odometry.front() else { return vec![] };
         let terminal_in = self.pending.iter().any(|p| p.3);
-        self.step_seen
-            && self.events_complete_s.is_some_and(|c| c >= t_k)
-            && self.previous_s.is_none_or(|prev| self.newest_energy_s.is_some_and(|e| e >= prev))
-            && (!self.gait_walks || self.newest_gait_s.is_some_and(|g| g >= t_k) || terminal_in)
+        let mut m = vec![];
+        if !self.step_seen {
+            m.push("the step description");
+        }
+        if !self.events_complete_s.is_some_and(|c| c >= t_k) {
+            m.push("the period's motor state and the events it counts");
+        }
+        if !self.previous_s.is_none_or(|prev| self.newest_energy_s.is_some_and(|e| e >= prev)) {
+            m.push("the energy state of the period before");
+        }
+        if self.gait_walks && !self.newest_gait_s.is_some_and(|g| g >= t_k) && !terminal_in {
+            m.push("the walking gait's status");
+        }
+        m
     }
 
     /// Closes the oldest waiting period, whether or not [`Scheduler::ready`] (the node's
@@ -393,7 +408,9 @@ mod tests {
     #[test]
     fn a_period_waits_for_the_step_and_the_energy_of_the_period_before() {
         let mut s = Scheduler::new();
+        assert!(s.missing().is_empty(), "no period waits");
         s.odometry(0.0, 0.0);
+        assert_eq!(s.missing(), ["the step description", "the period's motor state and the events it counts"]);
         s.step(step());
         assert!(s.has_period() && !s.ready(), "no motor state yet: the events it counts are unknown");
         s.events_published(0.0, 0);
@@ -401,6 +418,7 @@ mod tests {
         assert_eq!(close(&mut s, none), vec![(0.0, step()), (0.0, Input::Odometry { x_m: 0.0 })]);
         period(&mut s, 0.01, 0.001);
         assert!(!s.ready(), "needs the energy of 0.00");
+        assert_eq!(s.missing(), ["the energy state of the period before"]);
         s.energy(0.01, energy(2.0)); // early: the energy of this very period
         assert!(s.ready());
         s.energy(0.0, energy(1.0));
@@ -485,6 +503,7 @@ mod tests {
         // The first period's odometry makes the machine start a gait: it is waited for now.
         walking(&mut s);
         assert!(!s.ready(), "a walking gait's status of the period is needed");
+        assert_eq!(s.missing(), ["the walking gait's status"]);
         s.gait(0.01, gait(false), false);
         s.event(0.0, Input::Event(NegotiationEvent::FrontReached));
         assert!(s.ready());

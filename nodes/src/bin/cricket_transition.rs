@@ -268,7 +268,8 @@ async fn transition() -> Result<(), RosError> {
                         break;
                     }
                     log.warn(&format!(
-                        "lockstep: the inputs of a period did not come within {input_wait:?}; going on (this run is not reproducible)"
+                        "lockstep: {} did not come within {input_wait:?}; going on (this run is not reproducible)",
+                        inputs.missing().join(", ")
                     ));
                 }
                 waiting_since = None;
