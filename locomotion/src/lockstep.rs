@@ -26,13 +26,14 @@
 //!    `lockstep_input_wait_s`) warns and goes on; that run is not reproducible.
 //!
 //! Events are sparse, so no reader can wait for them by stamp, and DDS keeps the order of
-//! one topic's messages, not across topics: under load an event of period k has reached
-//! the transition node after the odometry of k. So every motor state counts the events the
-//! sim sent up to its period (`MotorStates.events_published`) and a reader acts on a period
-//! only once it holds that many events ([`EventOrder`]); the transition node reads the
-//! motor states for that count alone. Both readers also match the events writer before their
+//! one topic's messages, not across topics: an event of period k can reach a reader after
+//! that period's other messages, or before the period before's. So every motor state counts
+//! the events the sim sent up to its period (`MotorStates.events_published`) and a reader
+//! puts events and periods back in that order ([`EventOrder`]); the transition node reads
+//! the motor states for that count alone. Both readers also match the events writer before their
 //! first period, so no event waits for a writer's heartbeat to be resent.
 use std::collections::VecDeque;
+use std::time::{Duration, Instant};
 
 use crate::transition::Input;
 
@@ -116,6 +117,35 @@ impl<E, M> EventOrder<E, M> {
     /// Whether a message waits for its events.
     pub fn waiting(&self) -> bool {
         !self.messages.is_empty()
+    }
+}
+
+/// Protocol step 5's wall-clock wait, as the energy monitor and the transition node keep it:
+/// from the moment a period first lacks an input, at most `wait`, then the node goes on.
+#[derive(Debug)]
+pub struct InputWait {
+    wait: Duration,
+    since: Option<Instant>,
+}
+
+impl InputWait {
+    pub fn new(wait: Duration) -> Self {
+        Self { wait, since: None }
+    }
+
+    /// When the running wait runs out (for the node's timer), if one runs.
+    pub fn deadline(&self) -> Option<Instant> {
+        self.since.map(|s| s + self.wait)
+    }
+
+    /// A period lacks an input: starts the wait if none runs; whether it has run out.
+    pub fn expired(&mut self) -> bool {
+        self.since.get_or_insert_with(Instant::now).elapsed() >= self.wait
+    }
+
+    /// The period went on; the next one that lacks an input waits afresh.
+    pub fn reset(&mut self) {
+        self.since = None;
     }
 }
 
@@ -399,6 +429,14 @@ mod tests {
         period(s, 0.01, 0.0);
         s.energy(0.0, energy(1.0));
     }
+    /// A scheduler whose first period (0.00 s, step known, no events) is closed.
+    fn first_closed() -> Scheduler {
+        let mut s = Scheduler::new();
+        s.step(step());
+        period(&mut s, 0.0, 0.0);
+        close(&mut s, none);
+        s
+    }
     /// The sim's motor state of `t` (no events sent) and odometry `x`.
     fn period(s: &mut Scheduler, t: f64, x: f64) {
         s.events_published(t, 0);
@@ -430,12 +468,8 @@ mod tests {
 
     #[test]
     fn an_event_that_arrives_after_its_periods_odometry_is_still_fed_before_it() {
-        // Seen under load: FRONT_REACHED of 1.52 s reached the transition node after the
-        // odometry of 1.52 s, so the stall check started from the next position.
-        let mut s = Scheduler::new();
-        s.step(step());
-        period(&mut s, 0.0, 0.0);
-        close(&mut s, none);
+        // Fed after it, FRONT_REACHED would start the stall check from the next position.
+        let mut s = first_closed();
         s.events_published(0.01, 1); // the motor state: one event was sent up to 0.01
         s.odometry(0.01, 0.001);
         s.energy(0.0, energy(1.0));
@@ -466,6 +500,19 @@ mod tests {
         // It comes after all: fed with the next period, at its own stamp.
         s.event(0.0, Input::Event(NegotiationEvent::FrontReached));
         assert_eq!(close(&mut s, none)[0], (0.0, Input::Event(NegotiationEvent::FrontReached)));
+    }
+
+    #[test]
+    fn the_input_wait_runs_from_the_first_lack_until_reset() {
+        let mut w = InputWait::new(Duration::from_secs(3600));
+        assert!(w.deadline().is_none(), "no wait runs before a period lacks an input");
+        assert!(!w.expired());
+        let d = w.deadline().expect("running");
+        assert!(!w.expired() && w.deadline() == Some(d), "a second look does not restart it");
+        w.reset();
+        assert!(w.deadline().is_none());
+        let mut now = InputWait::new(Duration::ZERO);
+        assert!(now.expired());
     }
 
     #[test]
@@ -536,10 +583,7 @@ mod tests {
 
     #[test]
     fn a_period_can_be_closed_unready_and_nothing_is_lost() {
-        let mut s = Scheduler::new();
-        s.step(step());
-        period(&mut s, 0.0, 0.0);
-        close(&mut s, none);
+        let mut s = first_closed();
         period(&mut s, 0.01, 0.0);
         assert!(!s.ready());
         assert_eq!(close(&mut s, none), vec![(0.01, Input::Odometry { x_m: 0.0 })], "nothing was due");

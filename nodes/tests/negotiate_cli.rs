@@ -173,9 +173,8 @@ fn ctrl_c_stops_every_node() {
 /// handshake covered every node, this h_t rolling-only run differed between two runs in
 /// E_Rw (917.3 J vs 916.5 J) and in the stall reason (0.003 m vs 0.001 m advanced): the
 /// transition node acted on its /clock at message arrival, and the summary took whichever
-/// energy state had arrived last; and under load a negotiation event reached a node out of
-/// turn with the messages of other topics (README, "Lockstep repeatability"), so one run
-/// stopped a period early. Rolling only, so the run is short (the robot stalls
+/// energy state had arrived last; events out of turn across topics did the same (README,
+/// "Lockstep repeatability"). Rolling only, so the run is short (the robot stalls
 /// against the h_t riser: 10 s without progress after the first touch, ~11.5 s of sim).
 #[test]
 fn two_lockstep_runs_give_identical_summaries() {

@@ -7,8 +7,8 @@ use common::cricket;
 use locomotion::thresholds::ThresholdTable;
 use serde_json::Value;
 
-/// Issue 19 aims at 15 %; the model misses it (README, "Predicted thresholds": the belts'
-/// share is predicted 40-67 % over the sim's), so this holds the prediction to what the
+/// Issue 19 aims at 15 %; the model misses it (README, "Predicted thresholds": it puts more
+/// on the belts than the sim's contacts carry), so this holds the prediction to what the
 /// model does: the same order as the measurement (a unit or sign error, a lost term, would
 /// leave it), the parts adding up.
 #[test]

@@ -1,10 +1,9 @@
 //! The real `cricket_transition` binary in lockstep (`lockstep:=true`, as `cricket negotiate`
 //! runs it) answers a period only once it holds the events the period's motor state counts,
 //! and not before its `negotiation_events` reader has matched a writer. DDS orders messages
-//! per topic only: under load a FRONT_REACHED reached the node after the odometry of its
-//! period, and the stall check of a rolling-only h_t run started from the next position
-//! (two runs: "advanced 0.000 m" and "0.002 m"). An event sent before the reader matched
-//! the writer would only come after the writer's next heartbeat.
+//! per topic only, so an event can arrive after the odometry of its period; an event sent
+//! before the reader matched the writer would only come after the writer's next heartbeat.
+//! (README, "Lockstep repeatability".)
 use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 
@@ -90,8 +89,7 @@ fn lockstep_answers_a_period_once_its_events_are_in_and_their_writer_matched() {
             events_published: 1,
             ..Default::default()
         });
-        let mut o = Odometry::default();
-        o.header = Header::new(stamp.clone(), "odom");
+        let mut o = Odometry { header: Header::new(stamp.clone(), "odom"), ..Default::default() };
         o.pose.pose.position.x = 0.5;
         odom.publish(o);
         // No events writer exists: no answer.

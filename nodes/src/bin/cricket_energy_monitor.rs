@@ -31,7 +31,7 @@ use cricket_msgs::std_msgs::Header;
 use cricket_nodes::ros::codes::WireCode;
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
 use locomotion::energy_monitor::{EnergyMonitor, EventOutcome, MonitorConfig, MotorSample, Snapshot};
-use locomotion::lockstep::{EventOrder, Next};
+use locomotion::lockstep::{EventOrder, InputWait, Next};
 use locomotion::negotiation::NegotiationEvent;
 use ros2_client::qos::History;
 
@@ -90,9 +90,9 @@ async fn energy_monitor() -> Result<(), RosError> {
     let mut event_since_last = false;
     // Lockstep: events and motor states put back in the order the sim sent them.
     let mut held: EventOrder<EventMsg, MotorStates> = EventOrder::new();
-    let mut waiting_since: Option<std::time::Instant> = None;
+    let mut wait = InputWait::new(input_wait);
     loop {
-        let deadline = waiting_since.map(|w| w + input_wait);
+        let deadline = wait.deadline();
         tokio::select! {
             // Events before motor states: the sim publishes a period's events first.
             biased;
@@ -125,15 +125,14 @@ async fn energy_monitor() -> Result<(), RosError> {
                 }
                 // Answered with the energy state of its stamp.
                 Some(Next::Message(m)) => {
-                    waiting_since = None;
+                    wait.reset();
                     integrate(&mut monitor, &m, &log);
                     let trigger = if event_since_last { EnergyState::TRIGGER_EVENT } else { EnergyState::TRIGGER_PERIODIC };
                     event_since_last = false;
                     out.publish(energy_state(m.header.clone(), &monitor.snapshot(), trigger, &motors));
                 }
                 None if held.waiting() => {
-                    let since = *waiting_since.get_or_insert_with(std::time::Instant::now);
-                    if since.elapsed() < input_wait {
+                    if !wait.expired() {
                         break;
                     }
                     log.warn(&format!(

@@ -37,7 +37,7 @@ use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::std_msgs::Header;
 use cricket_nodes::ros::codes::{OptionalCode, WireCode};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
-use locomotion::lockstep::Scheduler;
+use locomotion::lockstep::{InputWait, Scheduler};
 use locomotion::negotiation::{Gait, NegotiationEvent};
 use locomotion::params::ParamValue;
 use locomotion::gait::predict::PredictedThresholds;
@@ -238,9 +238,9 @@ async fn transition() -> Result<(), RosError> {
             return Ok(());
         }
         let mut inputs = Scheduler::new();
-        let mut waiting_since: Option<std::time::Instant> = None;
+        let mut wait = InputWait::new(input_wait);
         loop {
-            let deadline = waiting_since.map(|w| w + input_wait);
+            let deadline = wait.deadline();
             tokio::select! {
                 biased;
                 _ = node.shutdown_requested() => break,
@@ -263,8 +263,7 @@ async fn transition() -> Result<(), RosError> {
             }
             while inputs.has_period() {
                 if !inputs.ready() {
-                    let since = *waiting_since.get_or_insert_with(std::time::Instant::now);
-                    if since.elapsed() < input_wait {
+                    if !wait.expired() {
                         break;
                     }
                     log.warn(&format!(
@@ -272,7 +271,7 @@ async fn transition() -> Result<(), RosError> {
                         inputs.missing().join(", ")
                     ));
                 }
-                waiting_since = None;
+                wait.reset();
                 inputs.close_period(|t, t_k, input| feed(&mut machine, t, t_k, input).1);
                 // Close the period: the track speed, 0 while walking.
                 send_speed(machine.track_speed_m_per_s().unwrap_or(0.0));
