@@ -86,6 +86,14 @@ pub fn context_from_env() -> Result<Context, RosError> {
     context_for(domain_id_from_env()?, discovery_range_from_env()?)
 }
 
+/// How long a new participant waits, announced but with no endpoints, before the node
+/// creates any. Fast DDS (rclpy's middleware) acknowledges, but never adds to its graph, an
+/// endpoint announcement that reaches it by repair after a later one came live; that
+/// happens when it meets a participant in the middle of creating endpoints, and the
+/// endpoint then stays unmatched for good. 400 ms is four times the slowest answer measured
+/// under load (docs/dds-discovery-settle.md has the traces and counts).
+pub const DISCOVERY_SETTLE: std::time::Duration = std::time::Duration::from_millis(400);
+
 /// The DDS context on `domain` with discovery over `range`.
 pub fn context_for(domain: u16, range: DiscoveryRange) -> Result<Context, RosError> {
     let mut builder = ros2_client::dds::rustdds::DomainParticipantBuilder::new(domain);
@@ -93,6 +101,9 @@ pub fn context_for(domain: u16, range: DiscoveryRange) -> Result<Context, RosErr
         builder = builder.with_only_networks([std::net::Ipv4Addr::LOCALHOST]);
     }
     let participant = builder.build().map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))?;
+    // Let the participants already on the domain find this one before it announces any
+    // endpoint (docs/dds-discovery-settle.md).
+    std::thread::sleep(DISCOVERY_SETTLE);
     Context::from_domain_participant(participant).map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))
 }
 
