@@ -159,6 +159,7 @@ impl RosNode {
     }
 
     pub fn start_with_args(spec: NodeSpec, argv: &[String]) -> Result<Self, RosError> {
+        let signals = super::shutdown::Signals::listen();
         let args = NodeArgs::parse(argv, spec.name)?;
         let given = args.parameters(spec.default_param_files)?;
         let mut decls = spec.params;
@@ -221,7 +222,7 @@ impl RosNode {
         let log = Logger::new(Some(node.logging_handle()), &logger_name, clock.clone(), args.log_level);
 
         let (shutdown_tx, shutdown) = watch::channel(false);
-        tasks.push(tokio::spawn(super::shutdown::wait_for_signals(shutdown_tx, log.clone())));
+        tasks.push(tokio::spawn(super::shutdown::wait_for_signals(signals, shutdown_tx, log.clone())));
 
         let mut me = RosNode { tasks, node, context, args, params, clock, log, shutdown, published: Vec::new() };
         if let Some(tx) = clock_feed {

@@ -72,6 +72,9 @@ pub fn run(a: PlayArgs) -> CliResult {
 }
 
 async fn play(a: PlayArgs, info: BagInfo, pp: PlayerParams, clock_rate: f64) -> CliResult {
+    // Before joining DDS, which takes a moment: a signal meanwhile is kept for these.
+    let mut sigint = signal(SignalKind::interrupt())?;
+    let mut sigterm = signal(SignalKind::terminate())?;
     let (ctx, _node, spinner) = start_node("cricket_bag_player")?;
     let dp = ctx.domain_participant();
     let publisher =
@@ -117,8 +120,6 @@ async fn play(a: PlayArgs, info: BagInfo, pp: PlayerParams, clock_rate: f64) -> 
         )
     };
 
-    let mut sigint = signal(SignalKind::interrupt())?;
-    let mut sigterm = signal(SignalKind::terminate())?;
     if a.wait_for_subscribers {
         let until = Instant::now() + Duration::from_secs_f64(pp.wait_for_subscribers_timeout_s);
         loop {

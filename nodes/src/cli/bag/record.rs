@@ -165,13 +165,14 @@ async fn record(
     wopts: WriterOptions,
     rp: RecorderParams,
 ) -> CliResult {
+    // Before joining DDS, which takes a moment: a signal meanwhile is kept for these.
+    let mut sigint = signal(SignalKind::interrupt())?;
+    let mut sigterm = signal(SignalKind::terminate())?;
     let (ctx, _node, spinner) = start_node("cricket_bag_recorder")?;
     let dp = ctx.domain_participant();
     let subscriber = dp
         .create_subscriber(&QosPolicyBuilder::new().build())
         .map_err(|e| CliError(format!("DDS subscriber: {e:?}")))?;
-    let mut sigint = signal(SignalKind::interrupt())?;
-    let mut sigterm = signal(SignalKind::terminate())?;
     let mut writer = BagWriter::create(&out, &wopts)?;
     eprintln!("recording to {} (SIGINT or SIGTERM to stop)", out.display());
 
