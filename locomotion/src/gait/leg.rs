@@ -10,6 +10,10 @@
 //! - [`Closure::HeldAnkle`]: θ4 known and held (Appendix C's θ4 = −π/2 case, generalised to
 //!   the value the ankle has when the closure is taken), the track pivoting on its tip.
 //!
+//! A track may also stand on its ankle-end roller, tip raised (as the AIM 2016 gait pictures
+//! show tracks on end): [`WalkingLeg::solve_on_ankle_roller`] holds that roller instead of
+//! the tip, the track's slope in the world given.
+//!
 //! The forward kinematics are the URDF chain of [`RobotModel::leg_locked_track`] (so this
 //! file holds no geometry of its own). The inverse kinematics are the closed forms of
 //! Appendix C ([`crate::kinematics::ik`]): the held ankle is its θ4-fixed case, a level or
@@ -37,6 +41,10 @@ const IK_TOL_M: f64 = 1e-8;
 /// (where any point of a family within their tolerance is as good). Chosen and checked in
 /// `docs/gait-tuning.md`, "Planning speed": every plan the same to 1e-4 s with or without it.
 const DIRECT_RAD: f64 = 0.05;
+/// Passes of the ankle-roller-anchored IK ([`WalkingLeg::solve_on_ankle_roller`]) before it
+/// iterates on the roller instead: at a miss shrinking by a few tenths a pass, 40 take a 1 cm
+/// miss far below [`IK_TOL_M`].
+const ANKLE_ANCHOR_PASSES: usize = 40;
 
 /// The four joints (abduction, flexion, knee, ankle) of a leg [rad].
 pub type LegAngles = [f64; 4];
@@ -68,6 +76,8 @@ struct ClosureTerms {
     up: Vector3<f64>,
     held: f64,
     track_len: f64,
+    /// The point placed on the target is the ankle roller, not the tip.
+    on_ankle: bool,
 }
 
 impl ClosureTerms {
@@ -76,7 +86,7 @@ impl ClosureTerms {
             Closure::Level { body_pitch } | Closure::Sloped { body_pitch, .. } => world_up(body_pitch),
             Closure::HeldAnkle => Vector3::zeros(),
         };
-        ClosureTerms { closure, up, held, track_len }
+        ClosureTerms { closure, up, held, track_len, on_ankle: false }
     }
 }
 
@@ -181,7 +191,7 @@ impl WalkingLeg {
     /// Residual of the four conditions for angles `q` with frames `f`: tip error [m] and the
     /// closure's error (`k`: the closure's constants, [`ClosureTerms`]).
     fn residual(&self, f: &LegFrames, q: &LegAngles, target: &Point3<f64>, k: &ClosureTerms) -> nalgebra::Vector4<f64> {
-        let e = f.tip - target;
+        let e = if k.on_ankle { f.ankle() } else { f.tip } - target;
         let c = match k.closure {
             // Scaled by the track length so both parts are metres.
             Closure::Level { .. } => k.track_len * (f.links[3].rotation * Vector3::x()).dot(&k.up),
@@ -207,7 +217,8 @@ impl WalkingLeg {
         let mut j = nalgebra::Matrix4::zeros();
         for (i, l) in self.chain.links.iter().enumerate().take(4) {
             let a = f.links[i].rotation * l.axis.into_inner();
-            let dtip = a.cross(&(f.tip - f.links[i].translation.vector).coords);
+            let point = if k.on_ankle { f.ankle() } else { f.tip };
+            let dtip = a.cross(&(point - f.links[i].translation.vector).coords);
             let dc = match k.closure {
                 Closure::Level { .. } | Closure::Sloped { .. } => k.track_len * a.cross(&d).dot(&k.up),
                 Closure::HeldAnkle => {
@@ -226,8 +237,8 @@ impl WalkingLeg {
     /// Levenberg-Marquardt iterations on the four conditions from `guess` [rad] with the
     /// analytic Jacobian: where they converge is the solution a motion from `guess`
     /// continues to, also when `guess` is far from every solution.
-    fn iterate(&self, target: &Point3<f64>, guess: &LegAngles, closure: Closure) -> Result<LegAngles, GaitError> {
-        let k = ClosureTerms::new(closure, guess[3], self.tip_in_distal.norm());
+    fn iterate(&self, target: &Point3<f64>, guess: &LegAngles, closure: Closure, on_ankle: bool) -> Result<LegAngles, GaitError> {
+        let k = ClosureTerms { on_ankle, ..ClosureTerms::new(closure, guess[3], self.tip_in_distal.norm()) };
         let mut q = *guess;
         let mut converged = false;
         // Levenberg-Marquardt on the 4 conditions: robust near the workspace boundary, where
@@ -292,7 +303,13 @@ impl WalkingLeg {
         let p = (self.shoulder_from_body * target).coords;
         let near = ik::nearest(&self.dh, &p, case, guess)
             .map_err(|_| GaitError::Unreachable { leg: self.leg, target: [target.x, target.y, target.z] })?;
-        let q = if (0..4).all(|k| (near[k] - guess[k]).abs() <= DIRECT_RAD) { near } else { self.iterate(target, guess, closure)? };
+        let q = if (0..4).all(|k| (near[k] - guess[k]).abs() <= DIRECT_RAD) { near } else { self.iterate(target, guess, closure, false)? };
+        self.check_limits(&q, guard)?;
+        Ok(q)
+    }
+
+    /// Refuses angles within `guard` [rad] of a joint limit (or beyond it).
+    fn check_limits(&self, q: &LegAngles, guard: f64) -> Result<(), GaitError> {
         for k in 0..4 {
             let (lo, hi) = self.limits[k];
             if !(q[k] >= lo + guard && q[k] <= hi - guard) {
@@ -305,6 +322,47 @@ impl WalkingLeg {
                 });
             }
         }
+        Ok(())
+    }
+
+    /// Angles that put the ankle-end roller's axis point ([`LegFrames::ankle`]) at `target`
+    /// (body frame) [m], the track standing on that roller with its tip end raised in the
+    /// world by `tip_rise` [-] (the sine of its slope) times the track length, continuing
+    /// from `guess` [rad]; the body's pitch is `body_pitch` [rad]. The tip is then `target`
+    /// plus the track vector, whose direction turns with the abduction alone: the
+    /// tip-anchored [`Self::solve`] under [`Closure::Sloped`] (the ankle end below the tip)
+    /// at the tip this asks for, the tip moved by the roller's miss until the roller is within
+    /// the IK tolerance (each pass shrinks the miss by about the track length times the
+    /// cosine of its slope over the leg's reach); where the passes stall, Levenberg-Marquardt
+    /// on the roller point itself from `guess`. Refusals as [`Self::solve`].
+    pub fn solve_on_ankle_roller(&self, target: &Point3<f64>, guess: &LegAngles, body_pitch: f64, tip_rise: f64, guard: f64) -> Result<LegAngles, GaitError> {
+        if !(target.coords.iter().all(|v| v.is_finite()) && tip_rise.is_finite()) {
+            return Err(GaitError::NotFinite("ankle roller target"));
+        }
+        let closure = Closure::Sloped { body_pitch, ankle_rise: -tip_rise };
+        // First tip: the guess's track turned to the slope about the horizontal.
+        let f = self.frames(guess);
+        let (track, up) = (f.tip - f.ankle(), world_up(body_pitch));
+        let level = track - up * track.dot(&up);
+        let mut tip = target + track.norm() * (level.normalize() * (1.0 - tip_rise * tip_rise).max(0.0).sqrt() + up * tip_rise);
+        let mut q = *guess;
+        let mut last = f64::INFINITY;
+        for _ in 0..ANKLE_ANCHOR_PASSES {
+            let Ok(next) = self.solve(&tip, &q, closure, guard) else { break };
+            let miss = self.frames(&next).ankle() - target;
+            if miss.norm() < IK_TOL_M {
+                return Ok(next);
+            }
+            if miss.norm() > 0.8 * last {
+                break;
+            }
+            (q, last) = (next, miss.norm());
+            tip -= miss;
+        }
+        // The passes stalled (a strongly abducted leg, where the track's direction turns fast
+        // with the tip): the iterations on the roller itself from the guess decide.
+        let q = self.iterate(target, guess, closure, true)?;
+        self.check_limits(&q, guard)?;
         Ok(q)
     }
 }
@@ -365,6 +423,44 @@ mod tests {
             }
         }
         assert!(same as f64 > 0.98 * all as f64, "{same} of {all} returned the pose that made the target");
+    }
+
+    #[test]
+    fn on_its_ankle_roller_the_ik_returns_the_pose_that_made_the_roller_point() {
+        // Second method: the URDF chain's forward kinematics at random poses whose track
+        // points up from its ankle end (tip raised), seeded a little off each pose. The answer
+        // must put the ankle roller on the target and the track at the pose's slope, and be
+        // the pose that made them.
+        let m = model();
+        let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(33);
+        let (mut same, mut all) = (0, 0);
+        for leg in Leg::ALL {
+            let w = WalkingLeg::new(&m, leg, dh()).unwrap();
+            while all < 150 * (Leg::ALL.iter().position(|l| *l == leg).unwrap() + 1) {
+                let q: LegAngles = std::array::from_fn(|k| rand::Rng::random_range(&mut rng, w.limits[k].0 + 0.05..w.limits[k].1 - 0.05));
+                let f = w.frames(&q);
+                let pitch = 0.1;
+                let d = f.links[3].rotation * Vector3::x();
+                let tip_rise = d.dot(&world_up(pitch));
+                if !(0.1..0.95).contains(&tip_rise) {
+                    continue;
+                }
+                let guess: LegAngles = std::array::from_fn(|k| q[k] + rand::Rng::random_range(&mut rng, -0.02..0.02));
+                let s = w.solve_on_ankle_roller(&f.ankle(), &guess, pitch, tip_rise, 0.0).unwrap();
+                let fs = w.frames(&s);
+                assert!((fs.ankle() - f.ankle()).norm() < 1e-8, "{leg}: roller off by {}", (fs.ankle() - f.ankle()).norm());
+                let ds = fs.links[3].rotation * Vector3::x();
+                // The IK tolerance (1e-8 m) over the track length, where the iterations decide.
+                assert!((ds.dot(&world_up(pitch)) - tip_rise).abs() < 1e-7, "{leg}: slope off by {:e}", ds.dot(&world_up(pitch)) - tip_rise);
+                let dist = |a: &LegAngles| (0..4).map(|k| (a[k] - guess[k]).powi(2)).sum::<f64>().sqrt();
+                assert!(dist(&s) <= dist(&q) + 1e-4, "{leg}: {s:?} farther from the guess than {q:?}");
+                all += 1;
+                // Where the iterations decide near a steep track, the angles are the pose's
+                // within their tolerance's reach, about 1e-5 rad.
+                same += s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-4) as usize;
+            }
+        }
+        assert!(same as f64 > 0.95 * all as f64, "{same} of {all} returned the pose that made the roller point");
     }
 
     #[test]

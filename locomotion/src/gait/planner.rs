@@ -70,6 +70,10 @@ pub struct Planner<'a> {
     /// (`s` = 0: level) and its ankle held while it stands if `s` > 0 (the track pivots on
     /// its tip roller); `None`: the leg's own closure (see [`Planner::solve_knot`]).
     pub land_ankle_rise: Option<f64>,
+    /// The next swing sets its track down on its ankle roller, the tip end raised by this
+    /// share of the track length [-], and the leg stands on that roller from then on
+    /// ([`TrackHold::OnAnkleRoller`]); its target is still the tip's.
+    pub land_on_ankle_roller: Option<f64>,
     /// The swing stays on the ground it starts on (no carry over the riser): phase 3's
     /// tilted step of a rear track towards the riser, its ankle roller rising beside it.
     pub ground_step: bool,
@@ -77,7 +81,7 @@ pub struct Planner<'a> {
 
 impl<'a> Planner<'a> {
     pub fn new(robot: &'a GaitRobot, params: &'a GaitParams, step: Step, start: GaitState) -> Self {
-        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0, swing_outward_m: 0.0, land_ankle_rise: None, ground_step: false }
+        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0, swing_outward_m: 0.0, land_ankle_rise: None, land_on_ankle_roller: None, ground_step: false }
     }
 
     fn world_tips(&self) -> [Point3<f64>; 4] {
@@ -86,12 +90,11 @@ impl<'a> Planner<'a> {
 
     /// Angles of every standing leg for a body pose, by IK from `guess` [rad].
     fn stance_ik(&self, pose: &BodyPose, guess: &[LegAngles; 4], guard: f64) -> Result<[LegAngles; 4], GaitError> {
-        let tips = self.world_tips();
-        let inv = pose.isometry().inverse();
+        let anchors = self.robot.anchors_world(&self.state);
         let mut q = *guess;
         for i in 0..4 {
             if self.state.stance[i] {
-                q[i] = self.robot.legs[i].solve(&(inv * tips[i]), &guess[i], self.state.closure(i, pose.pitch), guard)?;
+                q[i] = self.robot.solve_stance(i, self.state.track[i], &anchors[i], pose, &guess[i], guard)?;
             }
         }
         Ok(q)
@@ -118,6 +121,9 @@ impl<'a> Planner<'a> {
                 })
         };
         if landing {
+            if let Some(tip_rise) = self.land_on_ankle_roller {
+                return w.solve(target, prev, TrackHold::OnAnkleRoller(tip_rise).closure(pose.pitch), guard);
+            }
             if let Some(ankle_rise) = self.land_ankle_rise {
                 return w.solve(target, prev, Closure::Sloped { body_pitch: pose.pitch, ankle_rise }, guard);
             }
@@ -356,11 +362,13 @@ impl<'a> Planner<'a> {
         let mut q_end = self.state.q;
         q_end[leg] = *knots.last().unwrap();
         let mut end = GaitState { q: q_end, ..self.state };
-        // A track set down at a slope holds its ankle from there; one set down level stays level.
-        end.track[leg] = match (self.land_ankle_rise, end.track[leg]) {
-            (Some(rise), _) if rise == 0.0 => TrackHold::Level,
-            (Some(_), _) | (None, TrackHold::Sloped(_)) => TrackHold::Ankle,
-            (None, hold) => hold,
+        // A track set down at a slope holds its ankle from there (on its ankle roller: that
+        // roller); one set down level stays level.
+        end.track[leg] = match (self.land_on_ankle_roller, self.land_ankle_rise, end.track[leg]) {
+            (Some(tip_rise), _, _) => TrackHold::OnAnkleRoller(tip_rise),
+            (None, Some(rise), _) if rise == 0.0 => TrackHold::Level,
+            (None, Some(_), _) | (None, None, TrackHold::Sloped(_) | TrackHold::OnAnkleRoller(_)) => TrackHold::Ankle,
+            (None, None, hold) => hold,
         };
         Ok(Segment {
             phase,
@@ -384,6 +392,23 @@ impl<'a> Planner<'a> {
         to[3] = ankle_rad;
         let mut s = self.swing_segment(phase, &description, leg, vec![self.state.q[leg], to], &[1], true)?;
         s.end.track[leg] = TrackHold::Level;
+        self.accept(s);
+        Ok(())
+    }
+
+    /// `leg`'s track, resting on its ankle roller, turns about that roller by its ankle joint
+    /// (the roller's axis is the ankle's) until its tip end stands `tip_rise` [-] times the
+    /// track length above the ankle end in the world, the body and the other legs holding.
+    /// From then on the leg stands on that roller: body moves hold the roller and the slope
+    /// ([`TrackHold::OnAnkleRoller`]), and the margin counts the roller as the contact.
+    pub fn stand_on_ankle_roller(&mut self, phase: &'static str, description: String, leg: usize, tip_rise: f64) -> Result<(), GaitError> {
+        let w = &self.robot.legs[leg];
+        let roller = w.frames(&self.state.q[leg]).ankle();
+        let to = w
+            .solve_on_ankle_roller(&roller, &self.state.q[leg], self.state.body.pitch, tip_rise, self.params.joint_limit_guard_rad)
+            .map_err(|e| GaitError::NoSafeMove { phase, what: format!("{description}: {e}") })?;
+        let mut s = self.swing_segment(phase, &description, leg, vec![self.state.q[leg], to], &[1], true)?;
+        s.end.track[leg] = TrackHold::OnAnkleRoller(tip_rise);
         self.accept(s);
         Ok(())
     }
@@ -427,8 +452,8 @@ impl<'a> Planner<'a> {
         let ny = if sideways { (p.max_body_shift_y_m / p.search_step_m / 2.0).round() as i64 } else { 0 };
         let np = if pitch_free { (p.max_body_pitch_rad / p.pitch_step_rad).round() as i64 } else { 0 };
         let via = self.swing_via(leg, target);
-        let tips = self.world_tips();
-        let z_nominal = tips.iter().map(|t| t.z).sum::<f64>() / 4.0 - self.robot.roller_radius_m + self.robot.home_body_height_m;
+        let feet = self.robot.anchors_world(&self.state);
+        let z_nominal = feet.iter().map(|t| t.z).sum::<f64>() / 4.0 - self.robot.roller_radius_m + self.robot.home_body_height_m;
         let mut stance3 = self.state.stance;
         stance3[leg] = false;
         let mut columns = Vec::new();
@@ -604,10 +629,11 @@ impl<'a> Planner<'a> {
         super::plan::Plan { gait, step: self.step, segments: self.segments, duration_s: self.t, min_margin_m: min_margin, rear_start_s, replan_at_s: None }
     }
 
-    /// Final body move: level, centred over the four tips, at the home height above the
-    /// ground under the body; the closest valid pose on the search grid if that is not valid.
+    /// Final body move: level, centred over the four feet (tips, or ankle rollers a track
+    /// stands on), at the home height above the ground under the body; the closest valid pose
+    /// on the search grid if that is not valid.
     pub fn settle(&mut self, phase: &'static str) -> Result<(), GaitError> {
-        let tips = self.world_tips();
+        let tips = self.robot.anchors_world(&self.state);
         let cx = tips.iter().map(|p| p.x).sum::<f64>() / 4.0;
         let cy = tips.iter().map(|p| p.y).sum::<f64>() / 4.0;
         let ground = tips.iter().map(|p| p.z).sum::<f64>() / 4.0 - self.robot.roller_radius_m;
@@ -642,5 +668,53 @@ impl<'a> Planner<'a> {
             }
         }
         Err(last.unwrap_or(GaitError::NoSafeMove { phase, what: "no level body pose over the four tracks is reachable".into() }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gait::robot::TrackHold;
+    use crate::negotiation::Gait;
+
+    #[test]
+    fn a_track_stood_on_its_ankle_roller_keeps_that_roller_and_its_slope_while_the_body_moves() {
+        // Second method: the legs' chain FK of the plan's samples, every 10 ms. The roller the
+        // rear left track stands on must not move in the world, neither while the track turns
+        // onto it nor while the body moves after; the track's slope must stay what was asked;
+        // the margin must count that roller as the leg's contact, not the raised tip.
+        let robot = GaitRobot::load_default().unwrap();
+        let params = GaitParams::load_default().unwrap();
+        let step = Step::new(0.098, 5.0).unwrap();
+        let mut pl = Planner::new(&robot, &params, step, robot.home_state(0.0));
+        let leg = 2; // RL
+        let tip_rise = 0.5;
+        let roller0 = pl.state.body.isometry() * robot.legs[leg].frames(&pl.state.q[leg]).ankle();
+        pl.stand_on_ankle_roller("t", "RL onto its ankle roller".into(), leg, tip_rise).unwrap();
+        assert_eq!(pl.state.track[leg], TrackHold::OnAnkleRoller(tip_rise));
+        let to = BodyPose { x: 0.03, z: pl.state.body.z - 0.01, pitch: 0.05, ..pl.state.body };
+        pl.body_move("t", "body forward, down and nose up".into(), to).unwrap();
+        let plan = pl.into_plan(Gait::WholeBody, 0.0);
+        let r = robot.roller_radius_m;
+        let mut n = 0;
+        let mut t = 0.0;
+        while t <= plan.duration_s {
+            let s = plan.sample(&robot, t).unwrap();
+            let f = robot.legs[leg].frames(&s.q[leg]);
+            let iso = s.body.isometry();
+            let (roller, tip) = (iso * f.ankle(), iso * f.tip);
+            assert!((roller - roller0).norm() < 1e-6, "t {t:.2}: roller moved {:.2e} m", (roller - roller0).norm());
+            if t >= plan.segments[0].duration_s {
+                let rise = (tip.z - roller.z) / (tip - roller).norm();
+                assert!((rise - tip_rise).abs() < 1e-6, "t {t:.2}: slope {rise}");
+                assert!(tip.z > r + 0.05, "t {t:.2}: tip at {:.3} m", tip.z);
+                let contacts = robot.contacts(&s.body, &robot.frames(&s.q), &s.stance, &step);
+                let of_leg: Vec<_> = contacts.iter().filter(|(i, _)| *i == leg).map(|(_, p)| *p).collect();
+                assert!(of_leg.len() == 1 && (of_leg[0] - roller).norm() < 1e-9, "t {t:.2}: RL contacts {of_leg:?}");
+            }
+            n += 1;
+            t += 0.01;
+        }
+        assert!(n > 100, "{n} samples");
     }
 }

@@ -71,16 +71,30 @@ pub enum TrackHold {
     Sloped(f64),
     /// The ankle joint held ([`Closure::HeldAnkle`]).
     Ankle,
+    /// Standing on its ankle-end roller, the tip end raised in the world by this share of
+    /// the track length [-]: the leg's anchor is that roller, not the tip
+    /// ([`WalkingLeg::solve_on_ankle_roller`]). The AIM 2016 gait pictures show tracks so
+    /// on end; a front track so standing has its contact a track length nearer the rear.
+    OnAnkleRoller(f64),
+}
+
+impl TrackHold {
+    /// The fourth condition of the tip IK for this hold at body pitch `pitch` [rad].
+    pub fn closure(self, pitch: f64) -> Closure {
+        match self {
+            TrackHold::Level => Closure::Level { body_pitch: pitch },
+            TrackHold::Sloped(ankle_rise) => Closure::Sloped { body_pitch: pitch, ankle_rise },
+            TrackHold::Ankle => Closure::HeldAnkle,
+            // The tip seen from the ankle end: that end below it.
+            TrackHold::OnAnkleRoller(tip_rise) => Closure::Sloped { body_pitch: pitch, ankle_rise: -tip_rise },
+        }
+    }
 }
 
 impl GaitState {
     /// The IK closure of leg `i` at body pitch `pitch` [rad].
     pub fn closure(&self, i: usize, pitch: f64) -> Closure {
-        match self.track[i] {
-            TrackHold::Level => Closure::Level { body_pitch: pitch },
-            TrackHold::Sloped(ankle_rise) => Closure::Sloped { body_pitch: pitch, ankle_rise },
-            TrackHold::Ankle => Closure::HeldAnkle,
-        }
+        self.track[i].closure(pitch)
     }
 
     /// Leg `i` keeps its track level.
@@ -201,6 +215,27 @@ impl GaitRobot {
     pub fn tips_world(&self, s: &GaitState) -> [Point3<f64>; 4] {
         let t = s.body.isometry();
         [0, 1, 2, 3].map(|i| t * self.legs[i].tip(&s.q[i]))
+    }
+
+    /// Where each leg stands in the world [m]: the point its stance IK holds, the tip, or the
+    /// ankle roller of a track standing on it ([`TrackHold::OnAnkleRoller`]).
+    pub fn anchors_world(&self, s: &GaitState) -> [Point3<f64>; 4] {
+        let t = s.body.isometry();
+        [0, 1, 2, 3].map(|i| {
+            let f = self.legs[i].frames(&s.q[i]);
+            t * if matches!(s.track[i], TrackHold::OnAnkleRoller(_)) { f.ankle() } else { f.tip }
+        })
+    }
+
+    /// Angles of standing leg `i`, held as `hold`, with its anchor ([`Self::anchors_world`])
+    /// at `anchor` [m, world] and the body at `pose`, by IK from `guess` [rad].
+    pub fn solve_stance(&self, i: usize, hold: TrackHold, anchor: &Point3<f64>, pose: &BodyPose, guess: &LegAngles, guard: f64) -> Result<LegAngles, GaitError> {
+        let local = pose.isometry().inverse() * anchor;
+        let leg = &self.legs[i];
+        match hold {
+            TrackHold::OnAnkleRoller(tip_rise) => leg.solve_on_ankle_roller(&local, guess, pose.pitch, tip_rise, guard),
+            _ => leg.solve(&local, guess, hold.closure(pose.pitch), guard),
+        }
     }
 
     /// Whole-robot centre of mass in the world [m] (body + every leg link of the URDF).
