@@ -496,7 +496,9 @@ def test_lockstep_answers_every_period_by_its_stamp(ros, start_node):
     t_refused = 40.0
     probe.start(height=TOO_HIGH_M, stamp=stamp_of(t_refused))
     ros.spin_for(0.2)
-    assert probe.status == [], "a lockstep START was answered before its period's state"
+    # The IDLE the node sends once it is up may have reached us; nothing else may have.
+    answered = [s for s in probe.status if s.state != GaitStatus.STATE_IDLE]
+    assert answered == [], "a lockstep START was answered before its period's state"
     probe.publish_state(stamp_of(t_refused))
     s = probe.wait_status(failed, timeout=10, what="the lockstep refusal")
     assert "too high" in s.message and secs(s.header.stamp) == pytest.approx(t_refused, abs=1e-9)
