@@ -1002,4 +1002,63 @@ mod tests {
             }
         }
     }
+    /// Probe of the ankle-roller stance (planning only): phase 1 as the gait plans it; then
+    /// each front track steps forward on the top until its ankle roller is
+    /// `front_landing_past_riser_m` past the riser and stands on that roller, tip raised by
+    /// CRICKET_EXPLORE_TIP_RISE; then rear pairs only (no front moves) of CRICKET_EXPLORE_STRIDE
+    /// [m] to the rear stop, then phase 3. Prints moves, time and margin, or the refusal, per
+    /// height of CRICKET_EXPLORE_K.
+    #[test]
+    #[ignore]
+    fn explore_front_tracks_on_their_ankle_rollers() {
+        let robot = GaitRobot::load_default().unwrap();
+        let params = explore_params();
+        let list = |name: &str, default: &str| -> Vec<f64> {
+            std::env::var(name).unwrap_or(default.into()).split(',').map(|x| x.parse().unwrap()).collect()
+        };
+        let r = robot.roller_radius_m;
+        let track_len = rear_track_len(&robot);
+        for k in list("CRICKET_EXPLORE_K", "1,2,3") {
+            for tip_rise in list("CRICKET_EXPLORE_TIP_RISE", "0.5,0.8") {
+                for stride in list("CRICKET_EXPLORE_STRIDE", "0.1,0.2,0.3") {
+                    let step = Step::new(0.098 * k, 1.0).unwrap();
+                    let mut pl = Planner::new(&robot, &params, step, whole_body_start(&robot, &params, 1.0));
+                    let run = |pl: &mut Planner| -> Result<(), GaitError> {
+                        phase_one(pl)?;
+                        for leg in [FR, FL] {
+                            let p = robot.tips_world(&pl.state)[leg];
+                            let x = step.riser_x_m + params.front_landing_past_riser_m + track_len;
+                            pl.body_then_swing("1d", leg, Point3::new(x, p.y, step.height_m + r), false)?;
+                            pl.stand_on_ankle_roller("1d", format!("{leg} onto its ankle roller"), leg, tip_rise)?;
+                        }
+                        let rear_limit = step.riser_x_m - r - params.terrain_clearance_m - track_len;
+                        for _ in 0..20 {
+                            let tips = robot.tips_world(&pl.state);
+                            let remaining = rear_limit - tips[RL].x.max(tips[RR].x);
+                            if remaining < 0.1 * stride {
+                                break;
+                            }
+                            let dx = if remaining < 1.25 * stride { remaining } else { stride };
+                            for leg in [RL, RR] {
+                                let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
+                                pl.body_then_swing("2", leg, t, false)?;
+                            }
+                        }
+                        if std::env::var_os("CRICKET_EXPLORE_LAY_FRONT").is_some() {
+                            lay_front_tracks_level(pl)?;
+                        }
+                        phase_three(pl)
+                    };
+                    let t0 = std::time::Instant::now();
+                    let out = run(&mut pl);
+                    let moves = pl.segments.iter().filter(|s| s.is_swing()).count();
+                    let margin = pl.segments.iter().map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
+                    match out {
+                        Ok(()) => println!("k {k} tip_rise {tip_rise} stride {stride}: planned, {moves} leg moves, {:.1} s, min margin {margin:.4} ({:?})", pl.t, t0.elapsed()),
+                        Err(e) => println!("k {k} tip_rise {tip_rise} stride {stride}: after {moves} moves ({:.1} s): {e}", pl.t),
+                    }
+                }
+            }
+        }
+    }
 }
