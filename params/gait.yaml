@@ -41,6 +41,18 @@
       # with its ankle end raised, which brings the tip 0.1 m nearer the body than a level
       # track, then lifts onto the top and lands level.
       rear_tilt_rad: 1.0
+      # Front tracks on end [-], 0: off. Above 0, after phase 1 each front track steps forward
+      # on the top until its ankle roller is front_landing_past_riser_m past the riser, then
+      # stands on that roller with its tip end raised by this share of the track length (the
+      # AIM 2016 pictures' tracks on end): its contact a track length nearer the rear, so
+      # phase 2 takes rear pairs of rear_stride_front_on_end_m (the largest that plans) and
+      # no front moves; the front tracks are laid level again before phase 3. Used where it
+      # plans (h_t, 1.25 h_t), today's gait elsewhere. 0.4 is the value with the largest
+      # planned minimum margin at both; it walks h_t in 101.8 s, 22 moves. Off until the
+      # tables downstream are re-measured (docs/gait-tuning.md, "Front tracks standing on
+      # their ankle rollers").
+      front_tip_rise: 0.0
+      rear_stride_front_on_end_m: 0.2
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
       # under its start and end before it moves across (the tip roller must clear the step
       # edge with room for the PD lag).

@@ -112,6 +112,12 @@ pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState,
     check_height(robot, &step)?;
     check_start(robot, &start, &step, false)?;
     let mut pl = Planner::new(robot, params, step, start);
+    if params.front_tip_rise > 0.0 {
+        let mut on_end = Planner::new(robot, params, step, start);
+        if let Ok(rear_start_s) = front_on_end(&mut on_end) {
+            return Ok(on_end.into_plan(Gait::WholeBody, rear_start_s));
+        }
+    }
     let last_rear_pair_s = phases_one_two(&mut pl)?;
     let rear_start_s = pl.t;
     phase_three(&mut pl)?;
@@ -150,6 +156,52 @@ const PHASE_TWO_LABELS: [&str; 5] = ["2a", "2b", "2c", "2d", "2e"];
 fn phases_one_two(pl: &mut Planner) -> Result<Option<f64>, GaitError> {
     phase_one(pl)?;
     phase_two(pl, 0)
+}
+
+/// The whole-body gait with the front tracks on end (`front_tip_rise` > 0): phase 1 as
+/// [`phase_one`]; "1d" each front track steps forward on the top until its ankle roller is
+/// `front_landing_past_riser_m` past the riser and stands on that roller, tip raised
+/// ([`Planner::stand_on_ankle_roller`]); phase 2 of rear pairs of
+/// `rear_stride_front_on_end_m` only, to the rear stop of [`phase_two`]; the front tracks
+/// laid level again ([`lay_front_tracks_level`]: laid level, their contacts reach forward,
+/// which the rear lifts need); phase 3. Not re-planned from a measured state (the measured
+/// state does not yet tell a track on its ankle roller from one held by its tip). Returns the
+/// start time of phase 3.
+fn front_on_end(pl: &mut Planner) -> Result<f64, GaitError> {
+    let (robot, params, step) = (pl.robot, pl.params, pl.step);
+    let (r, track_len) = (robot.roller_radius_m, rear_track_len(robot));
+    phase_one(pl)?;
+    for leg in [FR, FL] {
+        let p = robot.tips_world(&pl.state)[leg];
+        let x = step.riser_x_m + params.front_landing_past_riser_m + track_len;
+        pl.body_then_swing("1d", leg, Point3::new(x, p.y, step.height_m + r), false)?;
+        let name = robot.legs[leg].leg;
+        pl.stand_on_ankle_roller("1d", format!("stand the {name} track on its ankle roller"), leg, params.front_tip_rise)?;
+    }
+    let stride = params.rear_stride_front_on_end_m;
+    let rear_limit = step.riser_x_m - r - params.terrain_clearance_m - track_len;
+    for k in 0usize.. {
+        let tips = robot.tips_world(&pl.state);
+        let remaining = rear_limit - tips[RL].x.max(tips[RR].x);
+        if remaining < 0.1 * stride {
+            break;
+        }
+        if k >= 20 {
+            return Err(GaitError::NoSafeMove { phase: "2", what: "phase 2 does not bring the rear tips to the riser".into() });
+        }
+        // The last stride ends at the stop, stretched when a full one would leave less than a
+        // quarter stride (as in phase_two).
+        let dx = if remaining < 1.25 * stride { remaining } else { stride };
+        for leg in [RL, RR] {
+            let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
+            // The thesis's rear sub-phases of phase 2, in turn.
+            pl.body_then_swing(["2a", "2c", "2e"][k % 3], leg, t, false)?;
+        }
+    }
+    lay_front_tracks_level(pl)?;
+    let rear_start_s = pl.t;
+    phase_three(pl)?;
+    Ok(rear_start_s)
 }
 
 /// Phase 1 of 8.2: front legs up.
@@ -1002,63 +1054,60 @@ mod tests {
             }
         }
     }
-    /// Probe of the ankle-roller stance (planning only): phase 1 as the gait plans it; then
-    /// each front track steps forward on the top until its ankle roller is
-    /// `front_landing_past_riser_m` past the riser and stands on that roller, tip raised by
-    /// CRICKET_EXPLORE_TIP_RISE; then rear pairs only (no front moves) of CRICKET_EXPLORE_STRIDE
-    /// [m] to the rear stop, then phase 3. Prints moves, time and margin, or the refusal, per
-    /// height of CRICKET_EXPLORE_K.
+    /// Probe of [`front_on_end`] (planning only) over CRICKET_EXPLORE_K heights [h_t],
+    /// CRICKET_EXPLORE_TIP_RISE front tip rises and CRICKET_EXPLORE_STRIDE rear strides [m]:
+    /// moves, time and margin, or the refusal.
     #[test]
     #[ignore]
-    fn explore_front_tracks_on_their_ankle_rollers() {
+    fn explore_front_tracks_on_end() {
         let robot = GaitRobot::load_default().unwrap();
-        let params = explore_params();
         let list = |name: &str, default: &str| -> Vec<f64> {
             std::env::var(name).unwrap_or(default.into()).split(',').map(|x| x.parse().unwrap()).collect()
         };
-        let r = robot.roller_radius_m;
-        let track_len = rear_track_len(&robot);
-        for k in list("CRICKET_EXPLORE_K", "1,2,3") {
-            for tip_rise in list("CRICKET_EXPLORE_TIP_RISE", "0.5,0.8") {
-                for stride in list("CRICKET_EXPLORE_STRIDE", "0.1,0.2,0.3") {
+        for k in list("CRICKET_EXPLORE_K", "1,1.25,1.5,2,3") {
+            for tip_rise in list("CRICKET_EXPLORE_TIP_RISE", "0.4") {
+                for stride in list("CRICKET_EXPLORE_STRIDE", "0.2") {
+                    let params = GaitParams { front_tip_rise: tip_rise, rear_stride_front_on_end_m: stride, ..explore_params() };
                     let step = Step::new(0.098 * k, 1.0).unwrap();
                     let mut pl = Planner::new(&robot, &params, step, whole_body_start(&robot, &params, 1.0));
-                    let run = |pl: &mut Planner| -> Result<(), GaitError> {
-                        phase_one(pl)?;
-                        for leg in [FR, FL] {
-                            let p = robot.tips_world(&pl.state)[leg];
-                            let x = step.riser_x_m + params.front_landing_past_riser_m + track_len;
-                            pl.body_then_swing("1d", leg, Point3::new(x, p.y, step.height_m + r), false)?;
-                            pl.stand_on_ankle_roller("1d", format!("{leg} onto its ankle roller"), leg, tip_rise)?;
-                        }
-                        let rear_limit = step.riser_x_m - r - params.terrain_clearance_m - track_len;
-                        for _ in 0..20 {
-                            let tips = robot.tips_world(&pl.state);
-                            let remaining = rear_limit - tips[RL].x.max(tips[RR].x);
-                            if remaining < 0.1 * stride {
-                                break;
-                            }
-                            let dx = if remaining < 1.25 * stride { remaining } else { stride };
-                            for leg in [RL, RR] {
-                                let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
-                                pl.body_then_swing("2", leg, t, false)?;
-                            }
-                        }
-                        if std::env::var_os("CRICKET_EXPLORE_LAY_FRONT").is_some() {
-                            lay_front_tracks_level(pl)?;
-                        }
-                        phase_three(pl)
-                    };
-                    let t0 = std::time::Instant::now();
-                    let out = run(&mut pl);
+                    let out = front_on_end(&mut pl);
                     let moves = pl.segments.iter().filter(|s| s.is_swing()).count();
                     let margin = pl.segments.iter().map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
                     match out {
-                        Ok(()) => println!("k {k} tip_rise {tip_rise} stride {stride}: planned, {moves} leg moves, {:.1} s, min margin {margin:.4} ({:?})", pl.t, t0.elapsed()),
+                        Ok(_) => println!("k {k} tip_rise {tip_rise} stride {stride}: planned, {moves} leg moves, {:.1} s, min margin {margin:.4}", pl.t),
                         Err(e) => println!("k {k} tip_rise {tip_rise} stride {stride}: after {moves} moves ({:.1} s): {e}", pl.t),
                     }
                 }
             }
         }
+    }
+
+    #[test]
+    fn with_the_front_tracks_on_end_track_height_plans_in_fewer_moves() {
+        // The variant against today's gait at h_t: it must plan, stand both front tracks on
+        // their ankle rollers through phase 2 (their contacts there, tips up), keep every
+        // sample's margin at the safety margin, and need fewer leg moves and less time.
+        let (robot, params) = setup();
+        let step = Step::new(0.098, 1.0).unwrap();
+        let start = whole_body_start(&robot, &params, 1.0);
+        let today = plan_whole_body(&robot, &params, start, step).unwrap();
+        let on_end = GaitParams { front_tip_rise: 0.4, ..params };
+        let p = plan_whole_body(&robot, &on_end, start, step).unwrap();
+        let swings = |p: &Plan| p.segments.iter().filter(|s| s.is_swing()).count();
+        assert!(swings(&p) < swings(&today) && p.duration_s < today.duration_s, "{} moves {:.1} s against {} moves {:.1} s", swings(&p), p.duration_s, swings(&today), today.duration_s);
+        assert!(p.min_margin_m >= params.safety_margin_m, "{}", p.min_margin_m);
+        let phase2: Vec<_> = p.segments.iter().filter(|s| s.phase.starts_with('2')).collect();
+        assert!(!phase2.is_empty());
+        for s in phase2 {
+            for leg in [FL, FR] {
+                assert_eq!(s.start.track[leg], TrackHold::OnAnkleRoller(0.4), "{} {}", s.phase, s.description);
+                let f = robot.legs[leg].frames(&s.start.q[leg]);
+                let iso = s.start.body.isometry();
+                let (roller, tip) = (iso * f.ankle(), iso * f.tip);
+                assert!((roller.z - step.height_m - robot.roller_radius_m).abs() < 1e-6 && roller.x > step.riser_x_m + robot.roller_radius_m, "{}: roller at {roller}", s.description);
+                assert!(tip.z > roller.z + 0.05, "{}: tip at {tip}", s.description);
+            }
+        }
+        assert!(p.segments.last().unwrap().end.track.iter().all(|h| *h == TrackHold::Level || *h == TrackHold::Ankle));
     }
 }

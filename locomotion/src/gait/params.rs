@@ -20,6 +20,8 @@ pub struct GaitParams {
     pub rear_landing_past_riser_m: f64,
     pub rear_swing_outward_m: f64,
     pub rear_tilt_rad: f64,
+    pub front_tip_rise: f64,
+    pub rear_stride_front_on_end_m: f64,
     pub swing_clearance_m: f64,
     pub terrain_clearance_m: f64,
     pub joint_acceleration_rad_per_s2: f64,
@@ -68,6 +70,7 @@ impl GaitParams {
             ("front_stride_phase1_m", self.front_stride_phase1_m),
             ("front_stride_m", self.front_stride_m),
             ("rear_stride_m", self.rear_stride_m),
+            ("rear_stride_front_on_end_m", self.rear_stride_front_on_end_m),
             ("front_landing_past_riser_m", self.front_landing_past_riser_m),
             ("rear_landing_past_riser_m", self.rear_landing_past_riser_m),
             ("swing_clearance_m", self.swing_clearance_m),
@@ -92,6 +95,7 @@ impl GaitParams {
             ("target_margin_m", self.target_margin_m),
             ("rear_swing_outward_m", self.rear_swing_outward_m),
             ("rear_tilt_rad", self.rear_tilt_rad),
+            ("front_tip_rise", self.front_tip_rise),
             ("terrain_clearance_m", self.terrain_clearance_m),
             ("max_body_pitch_rad", self.max_body_pitch_rad),
             ("max_body_shift_x_m", self.max_body_shift_x_m),
@@ -111,6 +115,12 @@ impl GaitParams {
                     message: format!("must be a finite number >= 0, got {v}"),
                 }));
             }
+        }
+        if self.front_tip_rise >= 1.0 {
+            return Err(GaitError::Param(ParamError::Invalid {
+                name: "gait.front_tip_rise".into(),
+                message: format!("is the sine of a slope, below 1, got {}", self.front_tip_rise),
+            }));
         }
         Ok(())
     }
