@@ -158,6 +158,24 @@ fn phases_one_two(pl: &mut Planner) -> Result<Option<f64>, GaitError> {
     phase_two(pl, 0)
 }
 
+/// Where phase 2 stops the rear tips [m, world x]: each whole rear track stays the terrain
+/// clearance short of the riser while the rear legs walk on the ground (a rear track lies
+/// forward of its tip, the tip being its back end).
+fn rear_stop(pl: &Planner) -> f64 {
+    let (robot, params, step) = (pl.robot, pl.params, pl.step);
+    step.riser_x_m - robot.roller_radius_m - params.terrain_clearance_m - rear_track_len(robot)
+}
+
+/// The next rear pair stride [m] with `remaining` [m] to the rear stop, `stride` [m] a full
+/// one: none within a tenth of a stride of the stop; the last one ends at the stop, and a
+/// full one that would leave less than a quarter stride is stretched to it instead, so a
+/// rest re-planned after a few mm of slide (`Walk`) adds no pair of 1-2 cm strides
+/// (docs/gait-tuning.md).
+fn next_rear_stride(remaining: f64, stride: f64) -> Option<f64> {
+    let dx = if remaining < 1.25 * stride { remaining } else { stride };
+    (dx >= 0.1 * stride).then_some(dx)
+}
+
 /// The whole-body gait with the front tracks on end (`front_tip_rise` > 0): phase 1 as
 /// [`phase_one`]; "1d" each front track steps forward on the top until its ankle roller is
 /// `front_landing_past_riser_m` past the riser and stands on that roller, tip raised
@@ -178,20 +196,13 @@ fn front_on_end(pl: &mut Planner) -> Result<f64, GaitError> {
         let name = robot.legs[leg].leg;
         pl.stand_on_ankle_roller("1d", format!("stand the {name} track on its ankle roller"), leg, params.front_tip_rise)?;
     }
-    let stride = params.rear_stride_front_on_end_m;
-    let rear_limit = step.riser_x_m - r - params.terrain_clearance_m - track_len;
+    let stop = rear_stop(pl);
     for k in 0usize.. {
         let tips = robot.tips_world(&pl.state);
-        let remaining = rear_limit - tips[RL].x.max(tips[RR].x);
-        if remaining < 0.1 * stride {
-            break;
-        }
+        let Some(dx) = next_rear_stride(stop - tips[RL].x.max(tips[RR].x), params.rear_stride_front_on_end_m) else { break };
         if k >= 20 {
             return Err(GaitError::NoSafeMove { phase: "2", what: "phase 2 does not bring the rear tips to the riser".into() });
         }
-        // The last stride ends at the stop, stretched when a full one would leave less than a
-        // quarter stride (as in phase_two).
-        let dx = if remaining < 1.25 * stride { remaining } else { stride };
         for leg in [RL, RR] {
             let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
             // The thesis's rear sub-phases of phase 2, in turn.
@@ -244,28 +255,14 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
         let t = robot.tips_world(&h);
         t[FL].x - t[RL].x + params.extra_spread_m
     };
-    // A rear track lies forward of its tip (the tip is its back end): the whole track must
-    // stay short of the riser while the rear legs walk on the ground.
-    let track_len = {
-        let f = robot.legs[RL].frames(&robot.legs[RL].home);
-        (f.tip - f.ankle()).norm()
-    };
-    let rear_limit = step.riser_x_m - r - params.terrain_clearance_m - track_len;
+    let stop = rear_stop(pl);
     let mut k = first;
     let mut last_rear_pair_s = None;
     loop {
         let phase = PHASE_TWO_LABELS[k % 5];
         let tips = robot.tips_world(&pl.state);
         if k % 2 == 0 {
-            // The last rear stride may be short: it ends at the limit. A full stride that
-            // would leave less than a quarter stride is stretched to the limit instead, so a
-            // rest re-planned after a few mm of slide (`Walk`) adds no pair of 1-2 cm strides
-            // (docs/gait-tuning.md).
-            let remaining = rear_limit - tips[RL].x.max(tips[RR].x);
-            let dx = if remaining < 1.25 * sr { remaining } else { sr };
-            if dx < 0.1 * sr {
-                break;
-            }
+            let Some(dx) = next_rear_stride(stop - tips[RL].x.max(tips[RR].x), sr) else { break };
             // A pair stride that leaves no safe body pose for one of the two lifts is
             // planned again at half the length (once): a rear lift must keep the centre of
             // gravity ahead of the support diagonal from the other rear track to the
