@@ -238,28 +238,30 @@ impl Scheduler {
 
     /// Whether the oldest waiting period has every input it needs.
     pub fn ready(&self) -> bool {
-        self.has_period() && self.missing().is_empty()
+        self.has_period() && self.lacks().iter().all(Option::is_none)
     }
 
     /// What the oldest waiting period still lacks, in words (for the node's warning when its
     /// wait runs out); empty when it is ready or there is none.
     pub fn missing(&self) -> Vec<&'static str> {
-        let Some(&(t_k, _)) = self.odometry.front() else { return vec![] };
+        self.lacks().into_iter().flatten().collect()
+    }
+
+    /// The one rule of [`Self::ready`] and [`Self::missing`], without allocating (`ready`
+    /// runs on every message in lockstep): each input the oldest period lacks.
+    fn lacks(&self) -> [Option<&'static str>; 4] {
+        let Some(&(t_k, _)) = self.odometry.front() else { return [None; 4] };
         let terminal_in = self.pending.iter().any(|p| p.3);
-        let mut m = vec![];
-        if !self.step_seen {
-            m.push("the step description");
-        }
-        if !self.events_complete_s.is_some_and(|c| c >= t_k) {
-            m.push("the period's motor state and the events it counts");
-        }
-        if !self.previous_s.is_none_or(|prev| self.newest_energy_s.is_some_and(|e| e >= prev)) {
-            m.push("the energy state of the period before");
-        }
-        if self.gait_walks && !self.newest_gait_s.is_some_and(|g| g >= t_k) && !terminal_in {
-            m.push("the walking gait's status");
-        }
-        m
+        let lack = |missing: bool, what| missing.then_some(what);
+        [
+            lack(!self.step_seen, "the step description"),
+            lack(!self.events_complete_s.is_some_and(|c| c >= t_k), "the period's motor state and the events it counts"),
+            lack(
+                !self.previous_s.is_none_or(|prev| self.newest_energy_s.is_some_and(|e| e >= prev)),
+                "the energy state of the period before",
+            ),
+            lack(self.gait_walks && !self.newest_gait_s.is_some_and(|g| g >= t_k) && !terminal_in, "the walking gait's status"),
+        ]
     }
 
     /// Closes the oldest waiting period, whether or not [`Scheduler::ready`] (the node's

@@ -169,13 +169,12 @@ fn ctrl_c_stops_every_node() {
 
 /// The real graph (sim, energy monitor, gait, transition as processes) in lockstep, twice
 /// on the same input: every number of the summary and the mode timeline must be identical
-/// (issue 5: "two runs with the same inputs give identical outputs"). Before the lockstep
-/// handshake covered every node, this h_t rolling-only run differed between two runs in
-/// E_Rw (917.3 J vs 916.5 J) and in the stall reason (0.003 m vs 0.001 m advanced): the
-/// transition node acted on its /clock at message arrival, and the summary took whichever
-/// energy state had arrived last; events out of turn across topics did the same (README,
-/// "Lockstep repeatability"). Rolling only, so the run is short (the robot stalls
-/// against the h_t riser: 10 s without progress after the first touch, ~11.5 s of sim).
+/// (issue 5: "two runs with the same inputs give identical outputs"): a node acting on a
+/// message at its arrival instead of on its period, or an event taken out of turn across
+/// topics, shows here as a different energy or stall distance (README, "Lockstep
+/// repeatability", has the runs that did). Rolling only, so the run is short (the robot
+/// stalls against the h_t riser: 10 s without progress after the first touch, ~11.5 s of
+/// sim).
 #[test]
 fn two_lockstep_runs_give_identical_summaries() {
     let dir = scratch("repeat");

@@ -111,13 +111,13 @@ fn moved(p: Point3<f64>, dx: f64, step: &Step, r: f64) -> Point3<f64> {
 pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, step: Step) -> Result<Plan, GaitError> {
     check_height(robot, &step)?;
     check_start(robot, &start, &step, false)?;
-    let mut pl = Planner::new(robot, params, step, start);
     if params.front_tip_rise > 0.0 {
         let mut on_end = Planner::new(robot, params, step, start);
         if let Ok(rear_start_s) = front_on_end(&mut on_end) {
             return Ok(on_end.into_plan(Gait::WholeBody, rear_start_s));
         }
     }
+    let mut pl = Planner::new(robot, params, step, start);
     let last_rear_pair_s = phases_one_two(&mut pl)?;
     let rear_start_s = pl.t;
     phase_three(&mut pl)?;
@@ -163,7 +163,7 @@ fn phases_one_two(pl: &mut Planner) -> Result<Option<f64>, GaitError> {
 /// forward of its tip, the tip being its back end).
 fn rear_stop(pl: &Planner) -> f64 {
     let (robot, params, step) = (pl.robot, pl.params, pl.step);
-    step.riser_x_m - robot.roller_radius_m - params.terrain_clearance_m - rear_track_len(robot)
+    step.riser_x_m - robot.roller_radius_m - params.terrain_clearance_m - track_len(robot)
 }
 
 /// The next rear pair stride [m] with `remaining` [m] to the rear stop, `stride` [m] a full
@@ -187,11 +187,11 @@ fn next_rear_stride(remaining: f64, stride: f64) -> Option<f64> {
 /// start time of phase 3.
 fn front_on_end(pl: &mut Planner) -> Result<f64, GaitError> {
     let (robot, params, step) = (pl.robot, pl.params, pl.step);
-    let (r, track_len) = (robot.roller_radius_m, rear_track_len(robot));
+    let (r, len) = (robot.roller_radius_m, track_len(robot));
     phase_one(pl)?;
     for leg in [FR, FL] {
         let p = robot.tips_world(&pl.state)[leg];
-        let x = step.riser_x_m + params.front_landing_past_riser_m + track_len;
+        let x = step.riser_x_m + params.front_landing_past_riser_m + len;
         pl.body_then_swing("1d", leg, Point3::new(x, p.y, step.height_m + r), false)?;
         let name = robot.legs[leg].leg;
         pl.stand_on_ankle_roller("1d", format!("stand the {name} track on its ankle roller"), leg, params.front_tip_rise)?;
@@ -323,8 +323,8 @@ fn phase_three(pl: &mut Planner) -> Result<(), GaitError> {
     })
 }
 
-/// Length of a rear track between its end roller axes [m].
-fn rear_track_len(robot: &GaitRobot) -> f64 {
+/// Length of a track between its end roller axes [m] (the four are alike; read from RL).
+fn track_len(robot: &GaitRobot) -> f64 {
     let f = robot.legs[RL].frames(&robot.legs[RL].home);
     (f.tip - f.ankle()).norm()
 }
@@ -339,10 +339,10 @@ fn rear_lifts(pl: &mut Planner, after_tilt: bool) -> Result<(), GaitError> {
     let (robot, params, step) = (pl.robot, pl.params, pl.step);
     let r = robot.roller_radius_m;
     let sideways = step.height_m >= params.sideways_shift_min_height_m;
-    let track_len = rear_track_len(robot);
+    let len = track_len(robot);
     for leg in [RL, RR] {
         let p = robot.tips_world(&pl.state)[leg];
-        let x = step.riser_x_m + params.rear_landing_past_riser_m - track_len;
+        let x = step.riser_x_m + params.rear_landing_past_riser_m - len;
         let t = Point3::new(x, p.y, step.height_m + r);
         pl.swing_outward_m = params.rear_swing_outward_m;
         if after_tilt {
@@ -366,7 +366,7 @@ fn tilted_rear_steps(pl: &mut Planner) -> Result<(), GaitError> {
     let (robot, params, step) = (pl.robot, pl.params, pl.step);
     let r = robot.roller_radius_m;
     let (sin_t, cos_t) = params.rear_tilt_rad.sin_cos();
-    let x = step.riser_x_m - r - params.swing_clearance_m - rear_track_len(robot) * cos_t;
+    let x = step.riser_x_m - r - params.swing_clearance_m - track_len(robot) * cos_t;
     pl.ground_step = true;
     pl.land_ankle_rise = Some(sin_t);
     let mut done = Ok(());
@@ -806,7 +806,7 @@ mod tests {
 
         let n12 = pl.segments.len();
         tilted_rear_steps(&mut pl).unwrap();
-        let len = rear_track_len(&robot);
+        let len = track_len(&robot);
         // Both rear tracks stand on their tip rollers on the ground, tilted by rear_tilt_rad
         // (ankle end up), the ankle roller clear of the riser, the ankle held.
         let iso = pl.state.body.isometry();
@@ -1051,6 +1051,7 @@ mod tests {
             }
         }
     }
+
     /// Probe of [`front_on_end`] (planning only) over CRICKET_EXPLORE_K heights [h_t],
     /// CRICKET_EXPLORE_TIP_RISE front tip rises and CRICKET_EXPLORE_STRIDE rear strides [m]:
     /// moves, time and margin, or the refusal.

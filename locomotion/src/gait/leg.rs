@@ -215,9 +215,9 @@ impl WalkingLeg {
     fn jacobian(&self, f: &LegFrames, k: &ClosureTerms) -> nalgebra::Matrix4<f64> {
         let d = f.links[3].rotation * Vector3::x();
         let mut j = nalgebra::Matrix4::zeros();
+        let point = if k.on_ankle { f.ankle() } else { f.tip };
         for (i, l) in self.chain.links.iter().enumerate().take(4) {
             let a = f.links[i].rotation * l.axis.into_inner();
-            let point = if k.on_ankle { f.ankle() } else { f.tip };
             let dtip = a.cross(&(point - f.links[i].translation.vector).coords);
             let dc = match k.closure {
                 Closure::Level { .. } | Closure::Sloped { .. } => k.track_len * a.cross(&d).dot(&k.up),
@@ -380,6 +380,13 @@ mod tests {
         DhParams::load_default().unwrap()
     }
 
+    /// A random pose 0.05 rad inside every range, and a guess within 0.02 rad of it.
+    fn pose_and_guess(w: &WalkingLeg, rng: &mut rand::rngs::StdRng) -> (LegAngles, LegAngles) {
+        let q: LegAngles = std::array::from_fn(|k| rand::Rng::random_range(rng, w.limits[k].0 + 0.05..w.limits[k].1 - 0.05));
+        let guess = std::array::from_fn(|k| q[k] + rand::Rng::random_range(rng, -0.02..0.02));
+        (q, guess)
+    }
+
     #[test]
     fn from_a_nearby_guess_the_ik_returns_the_pose_that_made_the_target() {
         // Second method: targets made by the URDF chain's forward kinematics at random
@@ -394,8 +401,7 @@ mod tests {
         for leg in Leg::ALL {
             let w = WalkingLeg::new(&m, leg, dh()).unwrap();
             for _ in 0..200 {
-                let q: LegAngles = std::array::from_fn(|k| rand::Rng::random_range(&mut rng, w.limits[k].0 + 0.05..w.limits[k].1 - 0.05));
-                let guess: LegAngles = std::array::from_fn(|k| q[k] + rand::Rng::random_range(&mut rng, -0.02..0.02));
+                let (q, guess) = pose_and_guess(&w, &mut rng);
                 let f = w.frames(&q);
                 let d = f.links[3].rotation * Vector3::x();
                 // The body pitch at which this track is level: d · (sin p, 0, cos p) = 0.
@@ -437,7 +443,7 @@ mod tests {
         for leg in Leg::ALL {
             let w = WalkingLeg::new(&m, leg, dh()).unwrap();
             while all < 150 * (Leg::ALL.iter().position(|l| *l == leg).unwrap() + 1) {
-                let q: LegAngles = std::array::from_fn(|k| rand::Rng::random_range(&mut rng, w.limits[k].0 + 0.05..w.limits[k].1 - 0.05));
+                let (q, guess) = pose_and_guess(&w, &mut rng);
                 let f = w.frames(&q);
                 let pitch = 0.1;
                 let d = f.links[3].rotation * Vector3::x();
@@ -445,7 +451,6 @@ mod tests {
                 if !(0.1..0.95).contains(&tip_rise) {
                     continue;
                 }
-                let guess: LegAngles = std::array::from_fn(|k| q[k] + rand::Rng::random_range(&mut rng, -0.02..0.02));
                 let s = w.solve_on_ankle_roller(&f.ankle(), &guess, pitch, tip_rise, 0.0).unwrap();
                 let fs = w.frames(&s);
                 assert!((fs.ankle() - f.ankle()).norm() < 1e-8, "{leg}: roller off by {}", (fs.ankle() - f.ankle()).norm());

@@ -4,11 +4,10 @@
 //! - Body move: the body pose follows a rest-to-rest quintic time law
 //!   s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (τ = t / T) between two poses, every standing leg's angles
 //!   solved by inverse kinematics at each instant with its anchor (the tip, or the ankle roller
-//!   of a track standing on it) fixed in the world (thesis
-//!   7.3.1, the robot as a parallel manipulator).
+//!   of a track standing on it) fixed in the world (thesis 7.3.1, the robot as a parallel
+//!   manipulator).
 //! - Swing move: one leg's joints follow quintic trajectories (eq. 5.41-5.52) through knots
 //!   (lift, carry, place), at rest at each knot; the body and the other legs hold.
-
 
 use crate::negotiation::Gait;
 use crate::trajectory::{JointState, Quintic};
@@ -114,10 +113,11 @@ impl Plan {
             .map(|(_, q)| *q)
             .unwrap_or(seg.start.q);
         let anchors = robot.anchors_world(&seg.start);
+        let inv = pose.isometry().inverse();
         let mut q = seg.start.q;
         for i in 0..4 {
             if seg.start.stance[i] {
-                match robot.solve_stance(i, seg.start.track[i], &anchors[i], &pose, &guess[i], guard) {
+                match robot.solve_stance(i, seg.start.track[i], &(inv * anchors[i]), pose.pitch, &guess[i], guard) {
                     Ok(v) => q[i] = v,
                     // Between two validated samples the solver may stall where a leg is
                     // nearly stretched: blend the two validated neighbours (they are one

@@ -91,10 +91,11 @@ impl<'a> Planner<'a> {
     /// Angles of every standing leg for a body pose, by IK from `guess` [rad].
     fn stance_ik(&self, pose: &BodyPose, guess: &[LegAngles; 4], guard: f64) -> Result<[LegAngles; 4], GaitError> {
         let anchors = self.robot.anchors_world(&self.state);
+        let inv = pose.isometry().inverse();
         let mut q = *guess;
         for i in 0..4 {
             if self.state.stance[i] {
-                q[i] = self.robot.solve_stance(i, self.state.track[i], &anchors[i], pose, &guess[i], guard)?;
+                q[i] = self.robot.solve_stance(i, self.state.track[i], &(inv * anchors[i]), pose.pitch, &guess[i], guard)?;
             }
         }
         Ok(q)

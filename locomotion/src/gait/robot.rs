@@ -228,13 +228,13 @@ impl GaitRobot {
     }
 
     /// Angles of standing leg `i`, held as `hold`, with its anchor ([`Self::anchors_world`])
-    /// at `anchor` [m, world] and the body at `pose`, by IK from `guess` [rad].
-    pub fn solve_stance(&self, i: usize, hold: TrackHold, anchor: &Point3<f64>, pose: &BodyPose, guess: &LegAngles, guard: f64) -> Result<LegAngles, GaitError> {
-        let local = pose.isometry().inverse() * anchor;
+    /// at `anchor` [m, body frame] and the body pitched by `pitch` [rad], by IK from `guess`
+    /// [rad].
+    pub fn solve_stance(&self, i: usize, hold: TrackHold, anchor: &Point3<f64>, pitch: f64, guess: &LegAngles, guard: f64) -> Result<LegAngles, GaitError> {
         let leg = &self.legs[i];
         match hold {
-            TrackHold::OnAnkleRoller(tip_rise) => leg.solve_on_ankle_roller(&local, guess, pose.pitch, tip_rise, guard),
-            _ => leg.solve(&local, guess, hold.closure(pose.pitch), guard),
+            TrackHold::OnAnkleRoller(tip_rise) => leg.solve_on_ankle_roller(anchor, guess, pitch, tip_rise, guard),
+            _ => leg.solve(anchor, guess, hold.closure(pitch), guard),
         }
     }
 
