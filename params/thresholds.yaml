@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1274.3563493682977
-      - 1498.952358631283
-      - 1568.0996062023808
+      - 1064.1536286398969
+      - 1206.456629895084
+      - 1274.215865920715
       - 0.0
-      - 1521.657579787337
+      - 1249.2366717360128
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 149.31414923719967
-      - 162.26320615237108
-      - 173.71373090856213
+      - 111.30149704792325
+      - 119.92259165653698
+      - 128.5210656818814
       - 0.0
-      - 178.5320242488871
+      - 132.42557191499816
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013680621719613444
-      - 0.009029931723584243
-      - 0.008461239510797924
+      - 0.013604546237509587
+      - 0.009085863533493065
+      - 0.009193386611189945
       - 0.0
-      - 0.010301086067632899
+      - 0.01007302896179878
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 155.64038595915804
-      - 197.0988638601018
-      - 229.4538868897455
+      - 140.19419470151843
+      - 176.951345957395
+      - 202.05601529337605
       - 0.0
-      - 246.8806827521853
+      - 219.3822093638969
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.045807692823985
-      - 20.39569719459041
-      - 25.78859597113103
+      - 12.67143931285051
+      - 14.891783012213708
+      - 18.973158501968868
       - 0.0
-      - 29.563530853425476
+      - 21.672800369746867
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013680621719613444
-      - 0.009029931723584243
-      - 0.008461239510797924
+      - 0.013604546237509587
+      - 0.009085863533493065
+      - 0.009193386611189945
       - 0.0
-      - 0.010301086067632899
+      - 0.01007302896179878
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.190)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.190)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.341 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

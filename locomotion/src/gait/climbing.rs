@@ -741,6 +741,23 @@ mod tests {
     }
 
     #[test]
+    fn joint_rates_stay_below_what_a_leg_motor_turns_at_its_current_limit() {
+        // The swing timing bounds accelerations only; the chosen limit must leave every rate
+        // of the plan under (U_max − R I_max) / (n K_emf), where the driver still gives full
+        // torque (eq. 4.4), or the sim's motors would lag the targets.
+        let (robot, _, plan) = crate::gait::ht_plan();
+        let m = &robot.leg_motor;
+        let full_torque_speed = (m.voltage_limit_v - m.resistance_ohm * m.current_limit_a) / m.joint_back_emf_constant();
+        let mut peak: f64 = 0.0;
+        let n = (plan.duration_s / 0.01) as usize;
+        for k in 0..=n {
+            let s = plan.sample(&robot, k as f64 * 0.01).unwrap();
+            peak = s.qd.iter().flatten().fold(peak, |p, v| p.max(v.abs()));
+        }
+        assert!(peak > 0.1 && peak < full_torque_speed, "peak joint rate {peak} rad/s against {full_torque_speed} rad/s");
+    }
+
+    #[test]
     fn whole_body_gait_at_track_height_ends_with_all_tracks_on_the_top() {
         let (robot, params) = setup();
         let step = Step::new(0.098, 1.0).unwrap();

@@ -17,6 +17,7 @@
 //!   measured state before phase 2's last rear pair).
 //! - [`run`]: a walk under supervision, the gait node's and the calibration's shared rules
 //!   (targets, measured margin, fail, done, re-plan).
+//! - [`zmp`]: how far a plan's accelerations move the centre of pressure off the static one.
 pub mod climbing;
 pub mod control;
 pub mod leg;
@@ -30,6 +31,7 @@ pub mod statics;
 pub mod swing;
 pub mod terrain;
 pub mod walk;
+pub mod zmp;
 
 pub use climbing::{plan_rear_body, plan_whole_body, plan_whole_body_rest, rear_body_start, whole_body_start};
 pub use params::GaitParams;

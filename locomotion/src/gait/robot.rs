@@ -245,13 +245,15 @@ impl GaitRobot {
 
     /// Same, for any body pose (roll and yaw included).
     pub fn center_of_mass_iso(&self, t: &Isometry3<f64>, frames: &[LegFrames; 4]) -> Point3<f64> {
-        let mut c = self.body_mass * self.body_com;
-        for (leg, f) in self.legs.iter().zip(frames) {
-            for (k, link) in leg.chain().links.iter().enumerate() {
-                c += link.mass * (f.links[k] * Point3::from(link.com)).coords;
-            }
-        }
+        let c = self.point_masses(frames).fold(Vector3::zeros(), |c, (m, p)| c + m * p.coords);
         t * Point3::from(c / self.total_mass)
+    }
+
+    /// The body and every leg link of the URDF as (mass [kg], centre of mass in the body
+    /// frame [m]).
+    pub fn point_masses<'a>(&'a self, frames: &'a [LegFrames; 4]) -> impl Iterator<Item = (f64, Point3<f64>)> + 'a {
+        let links = self.legs.iter().zip(frames).flat_map(|(leg, f)| leg.chain().links.iter().zip(&f.links).map(|(link, t)| (link.mass, t * Point3::from(link.com))));
+        std::iter::once((self.body_mass, Point3::from(self.body_com))).chain(links)
     }
 
     /// Stability margin S_SM [m] of a state: support polygon of the standing tips.
