@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1160.4111571906826
-      - 1278.1081660308569
-      - 1360.8735620347597
+      - 981.9628482455943
+      - 1079.5359895115175
+      - 1140.4865564590548
       - 0.0
-      - 1300.2605638039054
+      - 1095.424883226901
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 150.81621726584785
-      - 160.13567977014043
-      - 173.63056378324913
+      - 112.5209281650569
+      - 118.62870100925116
+      - 128.54394174888628
       - 0.0
-      - 179.13302152214595
+      - 132.47962486052532
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012638575037208933
-      - 0.008683631827764705
-      - 0.008793816861845988
+      - 0.012479183125636414
+      - 0.00853948885416517
+      - 0.008593742372506716
       - 0.0
-      - 0.010656359310867107
+      - 0.010626894483608975
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 147.90868423109123
-      - 168.6638405372155
-      - 208.59996184462784
+      - 134.58676352873567
+      - 156.7998715144564
+      - 188.31349353270048
       - 0.0
-      - 224.95524467615883
+      - 205.58602457491168
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.57087436971011
-      - 18.249118901210124
-      - 25.78304229569639
+      - 13.20932507621967
+      - 13.612730216242554
+      - 19.080203314884102
       - 0.0
-      - 28.91286312886797
+      - 21.226953598952306
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012638575037208933
-      - 0.008683631827764705
-      - 0.008793816861845988
+      - 0.012479183125636414
+      - 0.00853948885416517
+      - 0.008593742372506716
       - 0.0
-      - 0.010656359310867107
+      - 0.010626894483608975
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.196)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.337 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

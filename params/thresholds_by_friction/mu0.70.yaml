@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1158.8509354917865
-      - 1354.8504297082354
-      - 1427.7672789003807
+      - 973.9918970625436
+      - 1137.042807973316
+      - 1180.294592102086
       - 0.0
-      - 1379.991387193541
+      - 1152.0359776656567
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 151.28748651614967
-      - 160.09053358689584
-      - 173.633300402631
+      - 112.73181609637899
+      - 118.6098026224249
+      - 128.34610052347256
       - 0.0
-      - 178.99590235800977
+      - 132.72761677738546
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013019309461525517
-      - 0.00884570451641311
-      - 0.008932436982305525
+      - 0.012910930878363579
+      - 0.008850813537356712
+      - 0.00883514150504786
       - 0.0
-      - 0.010810452173230737
+      - 0.010779517427827989
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 150.42731503803532
-      - 178.44287450660863
-      - 216.2687774696767
+      - 136.7453727057881
+      - 164.37406205264062
+      - 176.9952021549699
       - 0.0
-      - 236.1180904368673
+      - 213.28697250202185
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.312940141431852
-      - 18.27399550832814
-      - 25.786911337422794
+      - 12.899171496607053
+      - 13.657460530121341
+      - 18.86978720122707
       - 0.0
-      - 28.715648773053005
+      - 21.05396904594113
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013019309461525517
-      - 0.00884570451641311
-      - 0.008932436982305525
+      - 0.012910930878363579
+      - 0.008850813537356712
+      - 0.00883514150504786
       - 0.0
-      - 0.010810452173230737
+      - 0.010779517427827989
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.196)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.337 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1263.2219130913845
-      - 1435.769876273457
-      - 1507.547175750059
+      - 1066.220586746092
+      - 1162.2637745120353
+      - 1234.1260902178142
       - 0.0
-      - 1440.227055106606
+      - 1195.6781331235916
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 150.2795072952014
-      - 161.91274005279035
-      - 173.62138568488413
+      - 112.03004321267274
+      - 119.84887928860259
+      - 128.48683604482946
       - 0.0
-      - 175.7170898036046
+      - 132.38127268547618
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013411909998181482
-      - 0.008953755455291779
-      - 0.009050862255066267
+      - 0.013324488534276811
+      - 0.0090252304435868
+      - 0.009008526022153684
       - 0.0
-      - 0.01098695332524698
+      - 0.010955397516961519
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 157.08330564681546
-      - 189.38055945500628
-      - 209.88782260088533
+      - 144.290206742956
+      - 171.9427057963993
+      - 190.53942705260056
       - 0.0
-      - 231.66535257934447
+      - 214.60691999627352
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.039135559871625
-      - 20.01735444891898
-      - 25.689815979288596
+      - 12.704326924425047
+      - 14.831650910399517
+      - 18.959198190439935
       - 0.0
-      - 26.78843412228514
+      - 21.653934036011236
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013411909998181482
-      - 0.008953755455291779
-      - 0.009050862255066267
+      - 0.013324488534276811
+      - 0.0090252304435868
+      - 0.009008526022153684
       - 0.0
-      - 0.01098695332524698
+      - 0.010955397516961519
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.252, 0.196)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.336 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.348 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

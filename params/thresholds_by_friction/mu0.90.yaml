@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1294.668235166218
-      - 1487.8115061998076
-      - 1582.8741214691406
+      - 1087.7899901679712
+      - 1222.6829322757787
+      - 1319.1694978445903
       - 0.0
-      - 1555.901994822939
+      - 1271.114101433253
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 149.26277747445167
-      - 155.79721307856235
-      - 169.24658252602094
+      - 111.38278327670902
+      - 115.93948100180252
+      - 126.90808821232227
       - 0.0
-      - 178.57251565105582
+      - 132.45854296546332
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013794142469413587
-      - 0.01111818980029868
-      - 0.011664334748276724
+      - 0.013722581477780495
+      - 0.011085848516526765
+      - 0.01162329697876705
       - 0.0
-      - 0.009957768056229159
+      - 0.009738051391063101
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 156.45667881333475
-      - 177.4884851873262
-      - 200.21681814066733
+      - 148.8749626165478
+      - 166.26875903254108
+      - 203.04435113557884
       - 0.0
-      - 249.026487145783
+      - 220.26195461017915
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.000380428005315
-      - 16.55201333560001
-      - 23.87256504666132
+      - 12.75682258450972
+      - 12.410148778010424
+      - 19.07031814035342
       - 0.0
-      - 29.583795613996813
+      - 21.686770603755463
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013794142469413587
-      - 0.01111818980029868
-      - 0.011664334748276724
+      - 0.013722581477780495
+      - 0.011085848516526765
+      - 0.01162329697876705
       - 0.0
-      - 0.009957768056229159
+      - 0.009738051391063101
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.190)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.190)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.341 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

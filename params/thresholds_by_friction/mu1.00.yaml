@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1383.8098060598863
-      - 1596.3542877991047
-      - 1733.9780712699526
+      - 1150.4740381300437
+      - 1304.9365542999326
+      - 1409.6023625611897
       - 0.0
-      - 1682.4471734602332
+      - 1360.0518896926746
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 149.31416047190135
-      - 155.84623773184677
-      - 174.75941164294073
+      - 111.33695777711922
+      - 115.98282506432919
+      - 126.94612573292136
       - 0.0
-      - 177.9201234443617
+      - 131.99540925165172
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014143590024358778
-      - 0.01128723745403349
-      - 0.009416644961263139
+      - 0.014082887842438073
+      - 0.011249479567440481
+      - 0.011173503628927687
       - 0.0
-      - 0.009380829184254504
+      - 0.009016081943690976
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 168.2245522504079
-      - 184.9877460019568
-      - 248.91629637588653
+      - 152.10799440892356
+      - 171.13751669220915
+      - 218.9192630894354
       - 0.0
-      - 255.3575622540843
+      - 226.57874000231232
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.044210174621213
-      - 16.563522841907968
-      - 29.402224980703267
+      - 12.708018142137817
+      - 12.419670335266929
+      - 19.07657828079762
       - 0.0
-      - 28.903936416801372
+      - 21.20057308520265
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014143590024358778
-      - 0.01128723745403349
-      - 0.009416644961263139
+      - 0.014082887842438073
+      - 0.011249479567440481
+      - 0.011173503628927687
       - 0.0
-      - 0.009380829184254504
+      - 0.009016081943690976
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

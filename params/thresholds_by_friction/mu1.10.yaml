@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1494.0206666873198
-      - 1786.4013683841824
-      - 1816.6460239827388
+      - 1235.8193595002972
+      - 1444.9746557798137
+      - 1488.7516223212485
       - 0.0
-      - 1837.9884840195007
+      - 1479.477968505927
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 150.06633532682778
-      - 165.18246010535938
-      - 169.28805662056007
+      - 111.51980350618173
+      - 122.70332637154097
+      - 126.94981103040278
       - 0.0
-      - 176.3223761732547
+      - 130.8004567488812
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014479911794273092
-      - 0.011296925892000232
-      - 0.011757452400989419
+      - 0.014426900495953786
+      - 0.011279128284374372
+      - 0.011738496539278147
       - 0.0
-      - 0.011133351488502861
+      - 0.011021142612655424
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 179.72849036456614
-      - 253.96122657927526
-      - 229.2302325814337
+      - 160.07068715398987
+      - 219.64190048686237
+      - 214.9141347074069
       - 0.0
-      - 293.50863083947047
+      - 256.7535511156957
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.80325681709624
-      - 25.878106929881767
-      - 23.89905369447564
+      - 12.886799500221471
+      - 19.114468579778887
+      - 19.07761038407149
       - 0.0
-      - 27.273734849093188
+      - 19.97765622443866
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014479911794273092
-      - 0.011296925892000232
-      - 0.011757452400989419
+      - 0.014426900495953786
+      - 0.011279128284374372
+      - 0.011738496539278147
       - 0.0
-      - 0.011133351488502861
+      - 0.011021142612655424
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

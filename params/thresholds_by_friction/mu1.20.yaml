@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1634.9133984970338
-      - 1907.2886346832079
-      - 1958.2055381453717
+      - 1342.4185866388275
+      - 1541.6182940454514
+      - 1575.3321590682415
       - 0.0
-      - 2037.6024146408206
+      - 1624.6383062700704
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 153.2526442052764
-      - 163.4963559861851
-      - 172.52722241747642
+      - 113.94751639859108
+      - 121.49221890700905
+      - 127.728664535977
       - 0.0
-      - 175.67387586824384
+      - 130.12890880103933
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014726820770631366
-      - 0.011105868590550936
-      - 0.009350681555936536
+      - 0.014671668326408519
+      - 0.011135604849863595
+      - 0.009392537426193474
       - 0.0
-      - 0.011152712450193725
+      - 0.011150471452651682
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 210.45377334258205
-      - 251.30497059430172
-      - 260.5777792722279
+      - 184.38462251836063
+      - 219.08653004933763
+      - 223.94533321743097
       - 0.0
-      - 338.8945936402713
+      - 284.9086376298317
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 19.992851618839808
-      - 24.167064915281173
-      - 26.834750312955947
+      - 14.615120050023194
+      - 17.893362300630358
+      - 19.67880679147892
       - 0.0
-      - 26.17837154767068
+      - 19.067373130472006
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014726820770631366
-      - 0.011105868590550936
-      - 0.009350681555936536
+      - 0.014671668326408519
+      - 0.011135604849863595
+      - 0.009392537426193474
       - 0.0
-      - 0.011152712450193725
+      - 0.011150471452651682
       - 0.0
       - 0.0
       - 0.0
@@ -135,10 +135,10 @@
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

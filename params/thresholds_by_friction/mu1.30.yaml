@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1722.6565580350236
-      - 2050.2488557770375
+      - 1414.1977855862795
+      - 1628.9120612205857
       - 0.0
       - 0.0
-      - 2196.2789721846216
+      - 1713.422121301735
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 149.74090838041585
-      - 163.50429905409857
+      - 114.21126512603796
+      - 121.49712692655675
       - 0.0
       - 0.0
-      - 174.94628005584497
+      - 130.40930324307814
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014675346626695802
-      - 0.011191894841581652
+      - 0.014697680204813188
+      - 0.011152493025348622
       - 0.0
       - 0.0
-      - 0.011124431992231553
+      - 0.011117978166866539
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 206.01617426052348
-      - 255.98238586854654
+      - 200.68423481279774
+      - 221.89680481282426
       - 0.0
       - 0.0
-      - 355.1492040653293
+      - 274.45268886271333
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.475105687641445
-      - 24.189858306941545
+      - 15.57746770989381
+      - 17.906372445057528
       - 0.0
       - 0.0
-      - 25.708424868300682
+      - 19.444383317996227
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014675346626695802
-      - 0.011191894841581652
+      - 0.014697680204813188
+      - 0.011152493025348622
       - 0.0
       - 0.0
-      - 0.011124431992231553
+      - 0.011117978166866539
       - 0.0
       - 0.0
       - 0.0
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - 'both gaits: the rest of the gait could not be planned at 131.56 s: phase 3: no safe move for body before RR to (0.140, -0.248, 0.196): FL knee would be at 2.362 rad, outside [-0.785, 2.356] rad less the guard'
+      - 'both gaits: the rest of the gait could not be planned at 97.51 s: phase 3: no safe move for body before RR to (0.140, -0.248, 0.196): FL knee would be at 2.361 rad, outside [-0.785, 2.356] rad less the guard'
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.346 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1910.5338188859523
-      - 2224.3206302911526
+      - 1521.1024402887408
+      - 1740.8646584479675
+      - 1821.1443314603873
       - 0.0
-      - 0.0
-      - 2252.0022745047677
+      - 1828.7782786195642
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 149.49253347213516
-      - 155.86359703784177
+      - 111.70683505184944
+      - 115.9859978672646
+      - 129.35330482716614
       - 0.0
-      - 0.0
-      - 178.31069843397347
+      - 131.17818375186155
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014549056708202493
-      - 0.011256625253092824
+      - 0.01458136387057426
+      - 0.011247941615282843
+      - 0.009319941880641544
       - 0.0
-      - 0.0
-      - 0.00979263368611787
+      - 0.011113997299829901
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 229.053870760393
-      - 241.25049743897648
+      - 196.29370332443978
+      - 210.31332628011728
+      - 245.9988104888323
       - 0.0
-      - 0.0
-      - 315.4166699727132
+      - 323.29823723986624
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.22876373506861
-      - 16.578855502448846
+      - 13.07920973411548
+      - 12.426868450831051
+      - 21.536000154442434
       - 0.0
-      - 0.0
-      - 29.652589534165827
+      - 20.624819835376783
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014549056708202493
-      - 0.011256625253092824
+      - 0.01458136387057426
+      - 0.011247941615282843
+      - 0.009319941880641544
       - 0.0
-      - 0.0
-      - 0.00979263368611787
+      - 0.011113997299829901
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - 'both gaits: the rest of the gait could not be planned at 131.19 s: phase 3: no safe move for RR to (0.140, -0.244, 0.196): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.346 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

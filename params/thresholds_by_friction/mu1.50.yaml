@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 2070.5252611338346
-      - 2415.687347855036
+      - 1655.59688500912
+      - 1886.633320001156
+      - 1967.1089418289585
       - 0.0
-      - 0.0
-      - 2380.264966740665
+      - 1868.3462824356511
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 149.63588276732182
-      - 155.8811434498147
+      - 111.84712878008492
+      - 116.00932194164966
+      - 125.59529114985446
       - 0.0
-      - 0.0
-      - 178.33476953101444
+      - 131.82400123474994
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014534383426222252
-      - 0.0112720559469274
+      - 0.014560836287033299
+      - 0.011260018365216895
+      - 0.011623615881145202
       - 0.0
-      - 0.0
-      - 0.010116524935219784
+      - 0.008943451396529446
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 253.6156601039845
-      - 257.9756554513774
+      - 218.20746218772024
+      - 226.32222962558194
+      - 256.9973922261813
       - 0.0
-      - 0.0
-      - 322.6511039733514
+      - 274.93210982658184
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 17.350728624905855
-      - 16.59097755919936
+      - 13.216713069989765
+      - 12.43460988702303
+      - 17.754113627847403
       - 0.0
-      - 0.0
-      - 29.67126414313907
+      - 21.252507299255356
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014534383426222252
-      - 0.0112720559469274
+      - 0.014560836287033299
+      - 0.011260018365216895
+      - 0.011623615881145202
       - 0.0
-      - 0.0
-      - 0.010116524935219784
+      - 0.008943451396529446
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - false
+      - true
       - false
       - true
       - false
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - 'both gaits: the rest of the gait could not be planned at 131.20 s: phase 3: no safe move for RR to (0.140, -0.245, 0.196): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
+      - ''
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
-      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.195)'
+      - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.698, 0.249, 0.000) m is out of reach'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
