@@ -616,6 +616,14 @@ fn set_localhost_only() {
     unsafe { std::env::set_var("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST") };
 }
 
+/// No discovery settle in the private graph (`ros::node::DISCOVERY_SETTLE`): the race it
+/// avoids needs a Fast DDS participant, and only this graph's own processes are on its
+/// domain. 0.4 s less per node start: a 3 h_t run took 1.28-1.47 s with it, 0.6 s without.
+fn skip_discovery_settle() {
+    // SAFETY: as `set_domain`, before any thread of this process is started.
+    unsafe { std::env::set_var(crate::ros::SETTLE_ENV, "0") };
+}
+
 pub fn run(a: Args) -> CliResult {
     let s = setup(&a.step_height, &a.thresholds, &a.friction)?;
     let confirm = confirmation_args(a.confirm_time, a.confirm_distance)?;
@@ -628,6 +636,7 @@ pub fn run(a: Args) -> CliResult {
     let domain = claim.domain;
     set_domain(domain);
     set_localhost_only();
+    skip_discovery_settle();
     let log_dir = std::env::temp_dir().join(format!("cricket-negotiate-{}", std::process::id()));
     let mut sup = Supervisor::new(log_dir, Duration::from_secs_f64(s.params.stop_grace_s))?;
     let wall = Instant::now();

@@ -83,7 +83,7 @@ pub fn parse_discovery_range(range: Option<&str>, localhost_only: Option<&str>) 
 /// The DDS context of this process: the domain of `ROS_DOMAIN_ID`, discovery as far as
 /// `ROS_AUTOMATIC_DISCOVERY_RANGE` says. Every node and `cricket bag` joins DDS through it.
 pub fn context_from_env() -> Result<Context, RosError> {
-    context_for(domain_id_from_env()?, discovery_range_from_env()?)
+    context_for(domain_id_from_env()?, discovery_range_from_env()?, discovery_settle_from_env()?)
 }
 
 /// How long a new participant waits, announced but with no endpoints, before the node
@@ -94,8 +94,30 @@ pub fn context_from_env() -> Result<Context, RosError> {
 /// under load (docs/dds-discovery-settle.md has the traces and counts).
 pub const DISCOVERY_SETTLE: std::time::Duration = std::time::Duration::from_millis(400);
 
-/// The DDS context on `domain` with discovery over `range`.
-pub fn context_for(domain: u16, range: DiscoveryRange) -> Result<Context, RosError> {
+/// The settle of this process: `CRICKET_DISCOVERY_SETTLE_MS` [ms], [`DISCOVERY_SETTLE`] when
+/// unset. `cricket negotiate` sets 0 for its private graph, whose domain no Fast DDS
+/// participant joins (the race needs one), so its runs do not pay 0.4 s per node.
+pub fn discovery_settle_from_env() -> Result<std::time::Duration, RosError> {
+    parse_discovery_settle(std::env::var(SETTLE_ENV).ok().as_deref())
+}
+
+/// The environment variable of [`discovery_settle_from_env`].
+pub const SETTLE_ENV: &str = "CRICKET_DISCOVERY_SETTLE_MS";
+
+/// The value of `CRICKET_DISCOVERY_SETTLE_MS` as a duration (unset or empty: the default).
+pub fn parse_discovery_settle(value: Option<&str>) -> Result<std::time::Duration, RosError> {
+    match value.map(str::trim) {
+        None | Some("") => Ok(DISCOVERY_SETTLE),
+        Some(s) => match s.parse::<u64>() {
+            Ok(ms) if ms <= 10_000 => Ok(std::time::Duration::from_millis(ms)),
+            _ => Err(RosError::Args(format!("{SETTLE_ENV}=`{s}` is not a whole number of milliseconds in 0..=10000"))),
+        },
+    }
+}
+
+/// The DDS context on `domain` with discovery over `range`, `settle` after joining before
+/// any endpoint exists.
+pub fn context_for(domain: u16, range: DiscoveryRange, settle: std::time::Duration) -> Result<Context, RosError> {
     let mut builder = ros2_client::dds::rustdds::DomainParticipantBuilder::new(domain);
     if range == DiscoveryRange::Localhost {
         builder = builder.with_only_networks([std::net::Ipv4Addr::LOCALHOST]);
@@ -103,7 +125,7 @@ pub fn context_for(domain: u16, range: DiscoveryRange) -> Result<Context, RosErr
     let participant = builder.build().map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))?;
     // Let the participants already on the domain find this one before it announces any
     // endpoint (docs/dds-discovery-settle.md).
-    std::thread::sleep(DISCOVERY_SETTLE);
+    std::thread::sleep(settle);
     Context::from_domain_participant(participant).map_err(|e| RosError::Dds(format!("cannot join DDS domain {domain}: {e:?}")))
 }
 
@@ -171,7 +193,7 @@ impl RosNode {
         }
         let (params, unknown) = Params::declare(&given, decls)?;
         let (domain, range) = (domain_id_from_env()?, discovery_range_from_env()?);
-        let context = context_for(domain, range)?;
+        let context = context_for(domain, range, discovery_settle_from_env()?)?;
 
         let mut options = NodeOptions::new().enable_rosout(true);
         for d in params.decls() {
@@ -494,6 +516,19 @@ mod tests {
         for bad in ["OFF", "everywhere"] {
             let e = parse_discovery_range(Some(bad), None).unwrap_err().to_string();
             assert!(e.contains("ROS_AUTOMATIC_DISCOVERY_RANGE") && e.contains(bad), "{e}");
+        }
+    }
+
+    #[test]
+    fn discovery_settles() {
+        use std::time::Duration;
+        assert_eq!(parse_discovery_settle(None).unwrap(), DISCOVERY_SETTLE);
+        assert_eq!(parse_discovery_settle(Some(" ")).unwrap(), DISCOVERY_SETTLE);
+        assert_eq!(parse_discovery_settle(Some("0")).unwrap(), Duration::ZERO);
+        assert_eq!(parse_discovery_settle(Some(" 250 ")).unwrap(), Duration::from_millis(250));
+        for bad in ["-1", "0.4", "abc", "10001"] {
+            let e = parse_discovery_settle(Some(bad)).unwrap_err().to_string();
+            assert!(e.contains(SETTLE_ENV) && e.contains(bad), "{e}");
         }
     }
 }
