@@ -48,7 +48,7 @@
       # phase 2 takes rear pairs of rear_stride_front_on_end_m (the largest that plans) and
       # no front moves; the front tracks are laid level again before phase 3. Used where it
       # plans (h_t, 1.25 h_t), today's gait elsewhere. 0.4 is the value with the largest
-      # planned minimum margin at both; it walks h_t in 101.8 s, 22 moves. Off until the
+      # planned minimum margin at both; it plans h_t in 22 moves and 75.8 s. Off until the
       # tables downstream are re-measured (docs/gait-tuning.md, "Front tracks standing on
       # their ankle rollers").
       front_tip_rise: 0.0
