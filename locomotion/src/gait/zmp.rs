@@ -11,9 +11,9 @@
 //!
 //!   p = Σ m_i ((g + z̈_i) (x_i, y_i) − (z_i − z₀) (ẍ_i, ÿ_i)) / Σ m_i (g + z̈_i)
 //!
-//! so the dynamic margin is at least S_SM − |p − c|. z₀ is the floor (z = 0): the support
-//! lies on it or on the step top above it, and a lower plane makes every lever z_i − z₀
-//! longer, so the shift is not understated by the step. A plan whose shift stays within the
+//! so the dynamic margin is at least S_SM − |p − c|. z₀ is the floor (z = 0), at or below
+//! every support point (the floor, the step top): of the planes the support lies on, it
+//! gives every lever z_i − z₀ its longest. A plan whose shift stays within the
 //! safety margin keeps the zero-moment point inside the support wherever the planner's
 //! static check passes.
 
