@@ -245,15 +245,21 @@ impl GaitRobot {
 
     /// Same, for any body pose (roll and yaw included).
     pub fn center_of_mass_iso(&self, t: &Isometry3<f64>, frames: &[LegFrames; 4]) -> Point3<f64> {
-        let c = self.point_masses(frames).fold(Vector3::zeros(), |c, (m, p)| c + m * p.coords);
+        let c = self.point_masses(frames).iter().fold(Vector3::zeros(), |c, (m, p)| c + *m * p.coords);
         t * Point3::from(c / self.total_mass)
     }
 
-    /// The body and every leg link of the URDF as (mass [kg], centre of mass in the body
-    /// frame [m]).
-    pub fn point_masses<'a>(&'a self, frames: &'a [LegFrames; 4]) -> impl Iterator<Item = (f64, Point3<f64>)> + 'a {
-        let links = self.legs.iter().zip(frames).flat_map(|(leg, f)| leg.chain().links.iter().zip(&f.links).map(|(link, t)| (link.mass, t * Point3::from(link.com))));
-        std::iter::once((self.body_mass, Point3::from(self.body_com))).chain(links)
+    /// The body and the four links of every leg (`LegFrames::links`) as (mass [kg], centre of
+    /// mass in the body frame [m]).
+    pub fn point_masses(&self, frames: &[LegFrames; 4]) -> [(f64, Point3<f64>); 17] {
+        let mut out = [(0.0, Point3::origin()); 17];
+        out[0] = (self.body_mass, Point3::from(self.body_com));
+        for (i, (leg, f)) in self.legs.iter().zip(frames).enumerate() {
+            for (k, link) in leg.chain().links.iter().take(4).enumerate() {
+                out[1 + 4 * i + k] = (link.mass, f.links[k] * Point3::from(link.com));
+            }
+        }
+        out
     }
 
     /// Stability margin S_SM [m] of a state: support polygon of the standing tips.

@@ -61,7 +61,7 @@ fn positions(robot: &GaitRobot, plan: &Plan, t: f64) -> Result<(Vec<(f64, Point3
     let s = plan.sample(robot, t)?;
     let iso = s.body.isometry();
     let frames = robot.frames(&s.q);
-    Ok((robot.point_masses(&frames).map(|(m, p)| (m, iso * p)).collect(), s.phase))
+    Ok((robot.point_masses(&frames).iter().map(|&(m, p)| (m, iso * p)).collect(), s.phase))
 }
 
 /// [`shift`] sampled every `dt` [s] over `plan` under the robot's gravity, the links'
