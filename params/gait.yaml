@@ -48,7 +48,7 @@
       # phase 2 takes rear pairs of rear_stride_front_on_end_m (the largest that plans) and
       # no front moves; the front tracks are laid level again before phase 3. Used where it
       # plans (h_t, 1.25 h_t), today's gait elsewhere. 0.4 is the value with the largest
-      # planned minimum margin at both; it plans h_t in 22 moves and 75.8 s. Off until the
+      # planned minimum margin at both; it plans h_t in 22 moves and 78.8 s. Off until the
       # tables downstream are re-measured (docs/gait-tuning.md, "Front tracks standing on
       # their ankle rollers").
       front_tip_rise: 0.0
@@ -67,14 +67,11 @@
       # thesis 9.3 holds the joint accelerations constant between tests, so higher steps take
       # longer. The gait is planned quasi-statically (S_SM, thesis 8.1), and the robot's
       # inertia moves the zero-moment point off the centre of gravity (gait/zmp.rs): these are
-      # the largest values (0.1 m/s^2 and 0.5 rad/s^2 apart) whose shift stays within the
-      # safety margin at every height that plans, so the static check keeps the dynamic
-      # point inside the support. The largest shifts are at 2 h_t: 9.7 mm in the phase 3 body
-      # move before the RR lift (0.4 m/s^2: 12.3 mm), 9.3 mm in the phase 1b FR swing
-      # (6.5 rad/s^2: 10.1 mm). The motors have room: the flexion motor swinging the stretched
-      # leg needs 8.13 N m + (0.35 + 0.31 kg m^2) * 6 = 12.1 N m of its 21.2 (motors.yaml).
+      # the largest values (0.5 rad/s^2 and 0.1 m/s^2 apart) whose shift stays within the
+      # safety margin at every height that plans, so the static check keeps the dynamic point
+      # inside the support (the shifts measured: docs/gait-tuning.md, "Accelerations").
       joint_acceleration_rad_per_s2: 6.0
-      body_acceleration_m_per_s2: 0.3
+      body_acceleration_m_per_s2: 0.2
       # Shortest body move [s], so small moves are not jerked.
       min_body_move_s: 0.5
       # Body pitch the planner may use [rad] (nose up > 0) and its search step: the body is

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1064.1536286398969
-      - 1206.456629895084
-      - 1274.215865920715
+      - 1073.2729720912237
+      - 1209.6954207757358
+      - 1285.7837593397621
       - 0.0
-      - 1249.2366717360128
+      - 1261.9410749150215
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 111.30149704792325
-      - 119.92259165653698
-      - 128.5210656818814
+      - 116.04587302361226
+      - 124.62055207839376
+      - 133.693274138767
       - 0.0
-      - 132.42557191499816
+      - 137.22683224336998
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013604546237509587
-      - 0.009085863533493065
-      - 0.009193386611189945
+      - 0.013604245384452792
+      - 0.009072966210545695
+      - 0.009062027884940673
       - 0.0
-      - 0.01007302896179878
+      - 0.010123568976586578
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 140.19419470151843
-      - 176.951345957395
-      - 202.05601529337605
+      - 137.58423313007995
+      - 171.78279181218818
+      - 195.7913988036753
       - 0.0
-      - 219.3822093638969
+      - 219.9785805941408
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 12.67143931285051
-      - 14.891783012213708
-      - 18.973158501968868
+      - 13.775757196947112
+      - 16.107429037268645
+      - 20.505844848526692
       - 0.0
-      - 21.672800369746867
+      - 22.79825074212343
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013604546237509587
-      - 0.009085863533493065
-      - 0.009193386611189945
+      - 0.013604245384452792
+      - 0.009072966210545695
+      - 0.009062027884940673
       - 0.0
-      - 0.01007302896179878
+      - 0.010123568976586578
       - 0.0
       - 0.0
       - 0.0
@@ -138,7 +138,7 @@
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.190)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.341 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 981.9628482455943
-      - 1079.5359895115175
-      - 1140.4865564590548
+      - 985.3002324492711
+      - 1078.2510187316475
+      - 1142.5987092356718
       - 0.0
-      - 1095.424883226901
+      - 1102.3592203291992
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 112.5209281650569
-      - 118.62870100925116
-      - 128.54394174888628
+      - 117.21658018202103
+      - 123.29500469260591
+      - 133.64946158414745
       - 0.0
-      - 132.47962486052532
+      - 137.26185973211943
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012479183125636414
-      - 0.00853948885416517
-      - 0.008593742372506716
+      - 0.012479579570995386
+      - 0.008516773406019891
+      - 0.008604619669313222
       - 0.0
-      - 0.010626894483608975
+      - 0.010626657576631093
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 134.58676352873567
-      - 156.7998715144564
-      - 188.31349353270048
+      - 131.44213526739406
+      - 150.82107982815614
+      - 185.58572121167822
       - 0.0
-      - 205.58602457491168
+      - 205.87055976043916
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.20932507621967
-      - 13.612730216242554
-      - 19.080203314884102
+      - 14.241641722413476
+      - 14.788748704460914
+      - 20.502680458771337
       - 0.0
-      - 21.226953598952306
+      - 22.336078022353263
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012479183125636414
-      - 0.00853948885416517
-      - 0.008593742372506716
+      - 0.012479579570995386
+      - 0.008516773406019891
+      - 0.008604619669313222
       - 0.0
-      - 0.010626894483608975
+      - 0.010626657576631093
       - 0.0
       - 0.0
       - 0.0
@@ -138,7 +138,7 @@
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.337 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 973.9918970625436
-      - 1137.042807973316
-      - 1180.294592102086
+      - 978.9240981514397
+      - 1141.094638293628
+      - 1195.563156262344
       - 0.0
-      - 1152.0359776656567
+      - 1162.3822748358791
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 112.73181609637899
-      - 118.6098026224249
-      - 128.34610052347256
+      - 117.5114703941538
+      - 123.27828971911535
+      - 133.66140257051765
       - 0.0
-      - 132.72761677738546
+      - 137.52526130451622
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012910930878363579
-      - 0.008850813537356712
-      - 0.00883514150504786
+      - 0.012911066715394187
+      - 0.008782027109151951
+      - 0.00890128960672274
       - 0.0
-      - 0.010779517427827989
+      - 0.010779502103809974
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 136.7453727057881
-      - 164.37406205264062
-      - 176.9952021549699
+      - 133.41106611776024
+      - 159.1686856364721
+      - 190.84535682159753
       - 0.0
-      - 213.28697250202185
+      - 215.44712295930992
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 12.899171496607053
-      - 13.657460530121341
-      - 18.86978720122707
+      - 14.01773014522297
+      - 14.832182838204488
+      - 20.506332944173977
       - 0.0
-      - 21.05396904594113
+      - 22.155568493280185
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012910930878363579
-      - 0.008850813537356712
-      - 0.00883514150504786
+      - 0.012911066715394187
+      - 0.008782027109151951
+      - 0.00890128960672274
       - 0.0
-      - 0.010779517427827989
+      - 0.010779502103809974
       - 0.0
       - 0.0
       - 0.0
@@ -138,7 +138,7 @@
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.349 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.337 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1066.220586746092
-      - 1162.2637745120353
-      - 1234.1260902178142
+      - 1071.675788217536
+      - 1191.1358077904404
+      - 1256.6058037700625
       - 0.0
-      - 1195.6781331235916
+      - 1207.6233534277899
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 112.03004321267274
-      - 119.84887928860259
-      - 128.48683604482946
+      - 116.84217111850789
+      - 124.60319382421187
+      - 133.70453923805482
       - 0.0
-      - 132.38127268547618
+      - 137.18239298216656
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013324488534276811
-      - 0.0090252304435868
-      - 0.009008526022153684
+      - 0.013324643708270354
+      - 0.008996787939842847
+      - 0.00902048327630834
       - 0.0
-      - 0.010955397516961519
+      - 0.010955038586886753
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 144.290206742956
-      - 171.9427057963993
-      - 190.53942705260056
+      - 140.82031557116784
+      - 167.65812975963854
+      - 195.10635710201632
       - 0.0
-      - 214.60691999627352
+      - 215.46946478101006
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 12.704326924425047
-      - 14.831650910399517
-      - 18.959198190439935
+      - 13.858805923908648
+      - 16.115077767826023
+      - 20.507311555577516
       - 0.0
-      - 21.653934036011236
+      - 22.780320269194803
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013324488534276811
-      - 0.0090252304435868
-      - 0.009008526022153684
+      - 0.013324643708270354
+      - 0.008996787939842847
+      - 0.00902048327630834
       - 0.0
-      - 0.010955397516961519
+      - 0.010955038586886753
       - 0.0
       - 0.0
       - 0.0
@@ -138,7 +138,7 @@
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.348 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.336 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1087.7899901679712
-      - 1222.6829322757787
-      - 1319.1694978445903
+      - 1097.6086008704647
+      - 1230.783415349012
+      - 1321.721794858617
       - 0.0
-      - 1271.114101433253
+      - 1284.99611475693
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 111.38278327670902
-      - 115.93948100180252
-      - 126.90808821232227
+      - 116.17452444599007
+      - 120.65403858361674
+      - 130.54919676924337
       - 0.0
-      - 132.45854296546332
+      - 137.25948848668477
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013722581477780495
-      - 0.011085848516526765
-      - 0.01162329697876705
+      - 0.01372269142082463
+      - 0.011085082256275311
+      - 0.011503661252612075
       - 0.0
-      - 0.009738051391063101
+      - 0.009718149105837025
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 148.8749626165478
-      - 166.26875903254108
-      - 203.04435113557884
+      - 145.2029054476144
+      - 161.11949387104937
+      - 184.984101164599
       - 0.0
-      - 220.26195461017915
+      - 221.50231517236762
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 12.75682258450972
-      - 12.410148778010424
-      - 19.07031814035342
+      - 13.900523035925602
+      - 13.59327420934919
+      - 19.156968131973315
       - 0.0
-      - 21.686770603755463
+      - 22.81136369620353
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013722581477780495
-      - 0.011085848516526765
-      - 0.01162329697876705
+      - 0.01372269142082463
+      - 0.011085082256275311
+      - 0.011503661252612075
       - 0.0
-      - 0.009738051391063101
+      - 0.009718149105837025
       - 0.0
       - 0.0
       - 0.0
@@ -138,7 +138,7 @@
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.254, 0.190)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.341 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

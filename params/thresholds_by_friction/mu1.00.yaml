@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1150.4740381300437
-      - 1304.9365542999326
-      - 1409.6023625611897
+      - 1162.211251145284
+      - 1316.8353683276857
+      - 1400.9765940043812
       - 0.0
-      - 1360.0518896926746
+      - 1375.199177301582
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 111.33695777711922
-      - 115.98282506432919
-      - 126.94612573292136
+      - 116.13119327044474
+      - 120.68658351706878
+      - 130.56576202798286
       - 0.0
-      - 131.99540925165172
+      - 136.79847264904038
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014082887842438073
-      - 0.011249479567440481
-      - 0.011173503628927687
+      - 0.014083946854245792
+      - 0.011248789830030338
+      - 0.011734479459133326
       - 0.0
-      - 0.009016081943690976
+      - 0.008985420924831785
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 152.10799440892356
-      - 171.13751669220915
-      - 218.9192630894354
+      - 149.51300341880778
+      - 166.68785779735845
+      - 194.65300374816843
       - 0.0
-      - 226.57874000231232
+      - 226.41687660943558
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 12.708018142137817
-      - 12.419670335266929
-      - 19.07657828079762
+      - 13.85249077487238
+      - 13.603334809609862
+      - 19.150473374996295
       - 0.0
-      - 21.20057308520265
+      - 22.32646350678114
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014082887842438073
-      - 0.011249479567440481
-      - 0.011173503628927687
+      - 0.014083946854245792
+      - 0.011248789830030338
+      - 0.011734479459133326
       - 0.0
-      - 0.009016081943690976
+      - 0.008985420924831785
       - 0.0
       - 0.0
       - 0.0
@@ -138,7 +138,7 @@
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

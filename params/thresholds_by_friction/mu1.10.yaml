@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1235.8193595002972
-      - 1444.9746557798137
-      - 1488.7516223212485
+      - 1250.3015756288023
+      - 1467.2200861087367
+      - 1505.2089790305456
       - 0.0
-      - 1479.477968505927
+      - 1503.801834541936
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 111.51980350618173
-      - 122.70332637154097
-      - 126.94981103040278
+      - 116.25511826614027
+      - 127.60495265610255
+      - 130.57552924697262
       - 0.0
-      - 130.8004567488812
+      - 135.56659097855473
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014426900495953786
-      - 0.011279128284374372
-      - 0.011738496539278147
+      - 0.014426437648136496
+      - 0.011277740931564055
+      - 0.011693162091087067
       - 0.0
-      - 0.011021142612655424
+      - 0.011013553971382536
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 160.07068715398987
-      - 219.64190048686237
-      - 214.9141347074069
+      - 159.1745644230591
+      - 224.04800952010714
+      - 204.9022508343885
       - 0.0
-      - 256.7535511156957
+      - 262.79661650886214
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 12.886799500221471
-      - 19.114468579778887
-      - 19.07761038407149
+      - 13.98193525861248
+      - 20.496158396108612
+      - 19.157579694501976
       - 0.0
-      - 19.97765622443866
+      - 21.06601544577424
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014426900495953786
-      - 0.011279128284374372
-      - 0.011738496539278147
+      - 0.014426437648136496
+      - 0.011277740931564055
+      - 0.011693162091087067
       - 0.0
-      - 0.011021142612655424
+      - 0.011013553971382536
       - 0.0
       - 0.0
       - 0.0
@@ -138,7 +138,7 @@
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.340 rad, outside [-2.356, 0.785] rad less the guard'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1342.4185866388275
-      - 1541.6182940454514
-      - 1575.3321590682415
+      - 1360.3868377021486
+      - 1568.3823958083274
       - 0.0
-      - 1624.6383062700704
+      - 0.0
+      - 1653.32886823413
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 113.94751639859108
-      - 121.49221890700905
-      - 127.728664535977
+      - 118.3992763888605
+      - 126.36806634373875
       - 0.0
-      - 130.12890880103933
+      - 0.0
+      - 136.32499415381028
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014671668326408519
-      - 0.011135604849863595
-      - 0.009392537426193474
+      - 0.014668671601869118
+      - 0.011138380285963178
       - 0.0
-      - 0.011150471452651682
+      - 0.0
+      - 0.011151727192800135
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 184.38462251836063
-      - 219.08653004933763
-      - 223.94533321743097
+      - 180.15940833599984
+      - 224.48256144087986
       - 0.0
-      - 284.9086376298317
+      - 0.0
+      - 291.41287848422394
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 14.615120050023194
-      - 17.893362300630358
-      - 19.67880679147892
+      - 15.401783909932817
+      - 19.248399873881624
       - 0.0
-      - 19.067373130472006
+      - 0.0
+      - 21.6254439582045
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014671668326408519
-      - 0.011135604849863595
-      - 0.009392537426193474
+      - 0.014668671601869118
+      - 0.011138380285963178
       - 0.0
-      - 0.011150471452651682
+      - 0.0
+      - 0.011151727192800135
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - ''
+      - 'both gaits: the rest of the gait could not be planned at 100.50 s: phase 3: no safe move for RR to (0.140, -0.247, 0.196): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1414.1977855862795
-      - 1628.9120612205857
+      - 1438.5417505560995
+      - 1658.7319349681288
       - 0.0
       - 0.0
-      - 1713.422121301735
+      - 1753.0015275352735
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 114.21126512603796
-      - 121.49712692655675
+      - 119.00365077041478
+      - 126.37337214729892
       - 0.0
       - 0.0
-      - 130.40930324307814
+      - 135.09700313453914
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014697680204813188
-      - 0.011152493025348622
+      - 0.014703799817243983
+      - 0.01114996405697141
       - 0.0
       - 0.0
-      - 0.011117978166866539
+      - 0.01111825174289419
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 200.68423481279774
-      - 221.89680481282426
+      - 200.95024067691793
+      - 228.3707890322935
       - 0.0
       - 0.0
-      - 274.45268886271333
+      - 279.24204184241626
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.57746770989381
-      - 17.906372445057528
+      - 16.727944045469698
+      - 19.261610106447677
       - 0.0
       - 0.0
-      - 19.444383317996227
+      - 20.485664207510908
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014697680204813188
-      - 0.011152493025348622
+      - 0.014703799817243983
+      - 0.01114996405697141
       - 0.0
       - 0.0
-      - 0.011117978166866539
+      - 0.01111825174289419
       - 0.0
       - 0.0
       - 0.0
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - 'both gaits: the rest of the gait could not be planned at 97.51 s: phase 3: no safe move for body before RR to (0.140, -0.248, 0.196): FL knee would be at 2.361 rad, outside [-0.785, 2.356] rad less the guard'
+      - 'both gaits: the rest of the gait could not be planned at 100.50 s: phase 3: no safe move for body before RR to (0.140, -0.248, 0.196): FL knee would be at 2.360 rad, outside [-0.785, 2.356] rad less the guard'
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.346 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1521.1024402887408
-      - 1740.8646584479675
-      - 1821.1443314603873
+      - 1553.3442351457866
+      - 1777.5804085847424
       - 0.0
-      - 1828.7782786195642
+      - 0.0
+      - 1872.5866250817533
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 111.70683505184944
-      - 115.9859978672646
-      - 129.35330482716614
+      - 116.4380578609368
+      - 120.70903822550717
       - 0.0
-      - 131.17818375186155
+      - 0.0
+      - 135.95489131894496
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.01458136387057426
-      - 0.011247941615282843
-      - 0.009319941880641544
+      - 0.014583856501642624
+      - 0.011246720576991862
       - 0.0
-      - 0.011113997299829901
+      - 0.0
+      - 0.011113574023285775
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 196.29370332443978
-      - 210.31332628011728
-      - 245.9988104888323
+      - 198.9145166478636
+      - 212.1375773393495
       - 0.0
-      - 323.29823723986624
+      - 0.0
+      - 333.1548045632587
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.07920973411548
-      - 12.426868450831051
-      - 21.536000154442434
+      - 14.16214495611814
+      - 13.609964729572866
       - 0.0
-      - 20.624819835376783
+      - 0.0
+      - 21.727849210054345
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.01458136387057426
-      - 0.011247941615282843
-      - 0.009319941880641544
+      - 0.014583856501642624
+      - 0.011246720576991862
       - 0.0
-      - 0.011113997299829901
+      - 0.0
+      - 0.011113574023285775
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - ''
+      - 'both gaits: measured stability margin -0.018 m < 0 in phase 3: stopped at 118.45 s'
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.346 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.697, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

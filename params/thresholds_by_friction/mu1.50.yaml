@@ -18,11 +18,11 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1655.59688500912
-      - 1886.633320001156
-      - 1967.1089418289585
+      - 1699.8590320569776
+      - 1932.0498065121433
       - 0.0
-      - 1868.3462824356511
+      - 0.0
+      - 1903.143939188933
       - 0.0
       - 0.0
       - 0.0
@@ -32,11 +32,11 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 111.84712878008492
-      - 116.00932194164966
-      - 125.59529114985446
+      - 116.49749428628412
+      - 120.69869802842041
       - 0.0
-      - 131.82400123474994
+      - 0.0
+      - 137.13090724605595
       - 0.0
       - 0.0
       - 0.0
@@ -46,11 +46,11 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014560836287033299
-      - 0.011260018365216895
-      - 0.011623615881145202
+      - 0.014559104099238848
+      - 0.011259446986662596
       - 0.0
-      - 0.008943451396529446
+      - 0.0
+      - 0.008918103566898804
       - 0.0
       - 0.0
       - 0.0
@@ -60,11 +60,11 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 218.20746218772024
-      - 226.32222962558194
-      - 256.9973922261813
+      - 222.4838695614451
+      - 226.83391289385077
       - 0.0
-      - 274.93210982658184
+      - 0.0
+      - 280.1330119655672
       - 0.0
       - 0.0
       - 0.0
@@ -74,11 +74,11 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.216713069989765
-      - 12.43460988702303
-      - 17.754113627847403
+      - 14.22625348785543
+      - 13.616867870422865
       - 0.0
-      - 21.252507299255356
+      - 0.0
+      - 22.876461823306727
       - 0.0
       - 0.0
       - 0.0
@@ -88,11 +88,11 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014560836287033299
-      - 0.011260018365216895
-      - 0.011623615881145202
+      - 0.014559104099238848
+      - 0.011259446986662596
       - 0.0
-      - 0.008943451396529446
+      - 0.0
+      - 0.008918103566898804
       - 0.0
       - 0.0
       - 0.0
@@ -104,7 +104,7 @@
       rear_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -118,7 +118,7 @@
       whole_body_applies:
       - true
       - true
-      - true
+      - false
       - false
       - true
       - false
@@ -132,13 +132,13 @@
       notes:
       - ''
       - ''
-      - ''
+      - 'both gaits: the rest of the gait could not be planned at 100.39 s: phase 3: no safe move for body before RR to (0.140, -0.245, 0.196): FL knee would be at 2.408 rad, outside [-0.785, 2.356] rad less the guard'
       - 'both gaits: plan refused: phase 3: no safe move for RR to (0.140, -0.249, 0.221): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - ''
       - 'both gaits: plan refused: phase 3: no safe move for RL to (0.092, 0.249, 0.049): RL track hits the terrain at (0.253, 0.195)'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RR to (-0.736, -0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
-      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL flexion would be at -2.345 rad, outside [-2.356, 0.785] rad less the guard'
+      - 'both gaits: plan refused: phase 2a: no safe move for body before RL to (-0.736, 0.249, 0.049): FL tip target (0.698, 0.249, 0.000) m is out of reach'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'
       - 'both gaits: plan refused: phase 2a: no safe move for RL to (-0.736, 0.249, 0.049): no body pose within the search range keeps every leg in reach with a margin of at least 0.01 m'

@@ -524,9 +524,9 @@ def read_bag(path, topics):
 
 def test_tf_of_a_recorded_negotiation_is_the_forward_kinematics_of_its_joint_states_and_odom():
     """Test (b) on a real negotiation, bags/ht/ht_0.mcap (h_t: rolls to the step, walks up
-    with the whole-body gait, rolls on): BAG_SAMPLES random instants of those present in all
-    of /tf, /joint_states and /odom, each checked as check_recording checks the live sim, the
-    robot being the bag's own /robot_description."""
+    with the whole-body gait, rolls on): BAG_SAMPLES random instants, half rolling and half
+    walking, of those present in all of /tf, /joint_states and /odom, each checked as
+    check_recording checks the live sim, the robot being the bag's own /robot_description."""
     topics = ("/robot_description", "/tf", "/joint_states", "/odom", "/locomotion_mode")
     msgs = read_bag(HT_BAG, topics)
     (desc,) = msgs["/robot_description"]
@@ -545,18 +545,24 @@ def test_tf_of_a_recorded_negotiation_is_the_forward_kinematics_of_its_joint_sta
     assert len(common) >= 0.75 * len(tf) and len(common) >= BAG_SAMPLES, (
         f"only {len(common)} instants of {HT_BAG.name} have a /tf, a /joint_states and an /odom "
         f"({len(tf)}, {len(js)}, {len(odom)} messages)")
-    stamps = sorted(random.Random(BAG_SEED).sample(common, BAG_SAMPLES))
-    check_stamps(stamps, tf, js, odom, kin, model)
-
-    # The samples exercised the check: they hold the robot rolling and walking, the body at
-    # places apart, the tracks at different angles and the legs in different poses.
+    # Half the samples while the robot rolls, half while it walks, whatever share of the run
+    # each has (a draw from all instants once held no rolling one).
     modes = sorted((stamp_ns(m.header.stamp), m.mode) for m in msgs["/locomotion_mode"])
 
     def mode_at(s):
         return [mode for t, mode in modes if t <= s][-1]
 
-    sampled = {mode_at(s) for s in stamps}
-    assert {LocomotionMode.ROLLING, LocomotionMode.WALKING} <= sampled, f"modes sampled: {sorted(sampled)}"
+    rng = random.Random(BAG_SEED)
+    stamps = []
+    for mode, k in ((LocomotionMode.ROLLING, BAG_SAMPLES // 2), (LocomotionMode.WALKING, BAG_SAMPLES - BAG_SAMPLES // 2)):
+        pool = [s for s in common if mode_at(s) == mode]
+        assert len(pool) >= k, f"only {len(pool)} instants of {HT_BAG.name} in mode {mode}"
+        stamps += rng.sample(pool, k)
+    stamps.sort()
+    check_stamps(stamps, tf, js, odom, kin, model)
+
+    # The samples exercised the check: the body at places apart, the tracks at different
+    # angles and the legs in different poses.
     xs = [odom[s].pose.pose.position.x for s in stamps]
     assert max(xs) - min(xs) > 0.2, f"the body's x spans only {min(xs):.3f} .. {max(xs):.3f} m over the samples"
     q = {name: [dict(zip(js[s].name, js[s].position))[name] for s in stamps] for name in kin.movable()}

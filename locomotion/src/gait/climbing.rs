@@ -744,7 +744,8 @@ mod tests {
     fn joint_rates_stay_below_what_a_leg_motor_turns_at_its_current_limit() {
         // The swing timing bounds accelerations only; the chosen limit must leave every rate
         // of the plan under (U_max − R I_max) / (n K_emf), where the driver still gives full
-        // torque (eq. 4.4), or the sim's motors would lag the targets.
+        // torque (eq. 4.4), or the sim's motors would lag the targets. A quintic over D peaks
+        // at 0.78 sqrt(a D): this fails once the accelerations are raised past ~15 rad/s².
         let (robot, _, plan) = crate::gait::ht_plan();
         let m = &robot.leg_motor;
         let full_torque_speed = (m.voltage_limit_v - m.resistance_ohm * m.current_limit_a) / m.joint_back_emf_constant();

@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};
 
 use crate::model::{Leg, RobotModel};
 use crate::motor::MotorParams;
@@ -109,6 +109,8 @@ pub struct GaitRobot {
     pub legs: [WalkingLeg; 4],
     body_mass: f64,
     body_com: Vector3<f64>,
+    /// The body's inertia tensor about its centre of mass, in its own axes [kg m^2].
+    body_inertia: Matrix3<f64>,
     total_mass: f64,
     /// Radius of the track's end rollers [m] (collision cylinders of `<leg>_distal`).
     pub roller_radius_m: f64,
@@ -170,6 +172,7 @@ impl GaitRobot {
             legs,
             body_mass,
             body_com,
+            body_inertia: root.inertial.inertia,
             total_mass: body_mass + leg_mass,
             roller_radius_m: roller,
             body_half_extents: half,
@@ -253,13 +256,27 @@ impl GaitRobot {
     /// mass in the body frame [m]).
     pub fn point_masses(&self, frames: &[LegFrames; 4]) -> [(f64, Point3<f64>); 17] {
         let mut out = [(0.0, Point3::origin()); 17];
-        out[0] = (self.body_mass, Point3::from(self.body_com));
-        for (i, (leg, f)) in self.legs.iter().zip(frames).enumerate() {
+        self.for_each_link(frames, |k, mass, com, _, _| out[k] = (mass, com));
+        out
+    }
+
+    /// The same 17 rigid bodies with their orientation in the body frame and inertia tensor
+    /// about their centre of mass in their own axes [kg m^2].
+    pub fn rigid_bodies(&self, frames: &[LegFrames; 4]) -> [(f64, Point3<f64>, UnitQuaternion<f64>, Matrix3<f64>); 17] {
+        let mut out = [(0.0, Point3::origin(), UnitQuaternion::identity(), Matrix3::zeros()); 17];
+        self.for_each_link(frames, |k, mass, com, rot, inertia| out[k] = (mass, com, rot, inertia));
+        out
+    }
+
+    /// Body first, then each leg's four links in order: the one list of the robot's masses.
+    fn for_each_link(&self, frames: &[LegFrames; 4], mut f: impl FnMut(usize, f64, Point3<f64>, UnitQuaternion<f64>, Matrix3<f64>)) {
+        f(0, self.body_mass, Point3::from(self.body_com), UnitQuaternion::identity(), self.body_inertia);
+        for (i, (leg, fr)) in self.legs.iter().zip(frames).enumerate() {
             for (k, link) in leg.chain().links.iter().take(4).enumerate() {
-                out[1 + 4 * i + k] = (link.mass, f.links[k] * Point3::from(link.com));
+                let t = &fr.links[k];
+                f(1 + 4 * i + k, link.mass, t * Point3::from(link.com), t.rotation, link.inertia);
             }
         }
-        out
     }
 
     /// Stability margin S_SM [m] of a state: support polygon of the standing tips.

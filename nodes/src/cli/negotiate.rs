@@ -618,7 +618,7 @@ fn set_localhost_only() {
 
 /// No discovery settle in the private graph (`ros::node::DISCOVERY_SETTLE`): the race it
 /// avoids needs a Fast DDS participant, and only this graph's own processes are on its
-/// domain. 0.4 s less per node start: a 3 h_t run took 1.28-1.47 s with it, 0.6 s without.
+/// domain; the settle cost every run its 0.4 s twice over (docs/negotiation-speed.md).
 fn skip_discovery_settle() {
     // SAFETY: as `set_domain`, before any thread of this process is started.
     unsafe { std::env::set_var(crate::ros::SETTLE_ENV, "0") };

@@ -98,7 +98,11 @@ pub const DISCOVERY_SETTLE: std::time::Duration = std::time::Duration::from_mill
 /// unset. `cricket negotiate` sets 0 for its private graph, whose domain no Fast DDS
 /// participant joins (the race needs one), so its runs do not pay 0.4 s per node.
 pub fn discovery_settle_from_env() -> Result<std::time::Duration, RosError> {
-    parse_discovery_settle(std::env::var(SETTLE_ENV).ok().as_deref())
+    match std::env::var(SETTLE_ENV) {
+        Ok(v) => parse_discovery_settle(Some(&v)),
+        Err(std::env::VarError::NotPresent) => parse_discovery_settle(None),
+        Err(std::env::VarError::NotUnicode(v)) => Err(RosError::Args(format!("{SETTLE_ENV}={v:?} is not a whole number of milliseconds"))),
+    }
 }
 
 /// The environment variable of [`discovery_settle_from_env`].
