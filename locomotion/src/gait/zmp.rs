@@ -59,9 +59,11 @@ pub struct PlanShift {
     pub phase: &'static str,
 }
 
-/// Each rigid body of `plan` at time `t` [s]: mass, world centre of mass, world orientation,
-/// inertia about the centre in its own axes; and the sample's phase.
+/// Rigid bodies: mass [kg], world centre of mass [m], world orientation, inertia about the
+/// centre in the body's own axes [kg m²].
 type Bodies = Vec<(f64, Point3<f64>, UnitQuaternion<f64>, Matrix3<f64>)>;
+
+/// Each rigid body of `plan` at time `t` [s], and the sample's phase.
 fn bodies_at(robot: &GaitRobot, plan: &Plan, t: f64) -> Result<(Bodies, &'static str), GaitError> {
     let s = plan.sample(robot, t)?;
     let iso = s.body.isometry();
