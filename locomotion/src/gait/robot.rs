@@ -248,20 +248,14 @@ impl GaitRobot {
 
     /// Same, for any body pose (roll and yaw included).
     pub fn center_of_mass_iso(&self, t: &Isometry3<f64>, frames: &[LegFrames; 4]) -> Point3<f64> {
-        let c = self.point_masses(frames).iter().fold(Vector3::zeros(), |c, (m, p)| c + *m * p.coords);
+        let mut c = Vector3::zeros();
+        self.for_each_link(frames, |_, mass, com, _, _| c += mass * com.coords);
         t * Point3::from(c / self.total_mass)
     }
 
-    /// The body and the four links of every leg (`LegFrames::links`) as (mass [kg], centre of
-    /// mass in the body frame [m]).
-    pub fn point_masses(&self, frames: &[LegFrames; 4]) -> [(f64, Point3<f64>); 17] {
-        let mut out = [(0.0, Point3::origin()); 17];
-        self.for_each_link(frames, |k, mass, com, _, _| out[k] = (mass, com));
-        out
-    }
-
-    /// The same 17 rigid bodies with their orientation in the body frame and inertia tensor
-    /// about their centre of mass in their own axes [kg m^2].
+    /// The body and the four links of every leg (`LegFrames::links`): mass [kg], centre of
+    /// mass and orientation in the body frame [m], inertia tensor about the centre of mass in
+    /// the link's own axes [kg m^2].
     pub fn rigid_bodies(&self, frames: &[LegFrames; 4]) -> [(f64, Point3<f64>, UnitQuaternion<f64>, Matrix3<f64>); 17] {
         let mut out = [(0.0, Point3::origin(), UnitQuaternion::identity(), Matrix3::zeros()); 17];
         self.for_each_link(frames, |k, mass, com, rot, inertia| out[k] = (mass, com, rot, inertia));
