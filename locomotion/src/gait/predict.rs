@@ -23,14 +23,19 @@
 //! recovered. The tracks stand
 //! still while walking; the stance contacts' forces along a track's belt are held by its
 //! track motor at the sprocket, τ = R_s Σ F_t over the track's contacts, which costs I² R.
-//! Energies are integrated by
+//! Each contact's pull F_t is bounded by Coulomb friction, |F_t| ≤ μ N (N its normal force,
+//! μ the floor's or the step's): where the split asks more, the belt slips on the ground
+//! there and carries the friction force, as the sim's belt does (its contacts stick only
+//! inside the friction cone). The legs keep the split's forces. Energies are integrated by
 //! the trapezoidal rule, then the last state is held for `hold_s` (what `cricket calibrate`
 //! measures after a gait). The rear-body energy is the part from the plan's
 //! `rear_start_s` (thesis 9.1), as the calibration measures it.
 //!
-//! Not modelled (so where the sim can differ): impacts at touchdown, slip of a track, the
-//! belt resting on the step edge (only the end rollers are contacts, as for S_SM), the
-//! joint position controllers' tracking errors.
+//! Not modelled (so where the sim can differ): impacts at touchdown, a slipping track's
+//! effect on the legs' forces, internal forces between the four stuck belts beyond the
+//! split's (they grow with friction in the sim), the belt resting on the step edge (only
+//! the end rollers are contacts, as for S_SM), the joint position controllers' tracking
+//! errors.
 use nalgebra::Vector3;
 
 use crate::dynamics::{DynamicsWorkspace, inverse_dynamics};
@@ -59,6 +64,10 @@ pub struct PredictConfig {
     pub track_motor: MotorParams,
     /// Sprocket radius R_s [m] ([`crate::params::sprocket_radius_m`], as the sim builds it).
     pub sprocket_radius_m: f64,
+    /// Coulomb friction μ of the floor's and of the step's contacts [-] (`sim.floor_friction`,
+    /// `sim.step.friction`): a belt holds at most μ N along itself at a contact.
+    pub floor_friction: f64,
+    pub step_friction: f64,
 }
 
 impl PredictConfig {
@@ -75,6 +84,8 @@ impl PredictConfig {
             rotor_inertia_kg_m2: sim.double("sim.rotor_inertia_kg_m2").map_err(p)?,
             track_motor,
             sprocket_radius_m: crate::params::sprocket_radius_m(crate::params::track_height_m().map_err(p)?),
+            floor_friction: sim.double("sim.floor_friction").map_err(p)?,
+            step_friction: sim.double("sim.step.friction").map_err(p)?,
         };
         c.validate()?;
         Ok(c)
@@ -85,8 +96,8 @@ impl PredictConfig {
         if !(self.dt_s.is_finite() && self.dt_s > 0.0) {
             return Err(GaitError::NotFinite("the prediction's sampling period (> 0)"));
         }
-        if !(ok(self.hold_s) && ok(self.rotor_inertia_kg_m2) && ok(self.sprocket_radius_m)) {
-            return Err(GaitError::NotFinite("a prediction constant (hold, rotor inertia, sprocket radius; >= 0)"));
+        if !(ok(self.hold_s) && ok(self.rotor_inertia_kg_m2) && ok(self.sprocket_radius_m) && ok(self.floor_friction) && ok(self.step_friction)) {
+            return Err(GaitError::NotFinite("a prediction constant (hold, rotor inertia, sprocket radius, friction; >= 0)"));
         }
         Ok(())
     }
@@ -270,10 +281,21 @@ fn power(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, ws
         t.contacts.iter().map(|c| {
             let f = &t.frames[c.leg];
             let along = (iso * f.tip - iso * f.ankle()).try_normalize(1e-12).unwrap_or_else(Vector3::x);
-            (c.leg, c.force.dot(&along))
+            let (normal, on_step) = step.normal(c.point.x, c.point.z);
+            let mu = if on_step { cfg.step_friction } else { cfg.floor_friction };
+            (c.leg, belt_pull_n(c.force.dot(&along), c.force.dot(&normal), mu))
         }),
     );
     Ok(p)
+}
+
+/// The pull [N] a contact puts on its belt: the split's force along the belt `along` [N],
+/// bounded by Coulomb friction to μ times its normal force `normal` [N]. Where the split asks
+/// more, the belt slips on the ground there and carries the friction force (as the sim's
+/// belt, whose contacts stick only within the friction cone).
+fn belt_pull_n(along: f64, normal: f64, mu: f64) -> f64 {
+    let bound = mu * normal.max(0.0);
+    along.clamp(-bound, bound)
 }
 
 /// Joule power [W] of the four track motors holding still belts against the contacts' pulls
@@ -329,6 +351,20 @@ impl PredictedThresholds {
         let params = GaitParams::load_default()?;
         let cfg = PredictConfig::load_default(&params)?;
         Ok(Self::new(GaitRobot::load_default()?, params, cfg))
+    }
+
+    /// The same for terrain of floor and step friction `floor`, `step` [-] instead of
+    /// `params/sim.yaml`'s (a run at another friction, issue 21).
+    pub fn with_friction(mut self, floor: f64, step: f64) -> Result<Self, GaitError> {
+        self.cfg.floor_friction = floor;
+        self.cfg.step_friction = step;
+        self.cfg.validate()?;
+        Ok(self)
+    }
+
+    /// The constants the predictions use.
+    pub fn config(&self) -> &PredictConfig {
+        &self.cfg
     }
 
     /// Plans and predicts the whole-body gait for a step of `height_m` [m]. `Err`: the gait
@@ -427,6 +463,26 @@ mod tests {
     }
 
     #[test]
+    fn a_belt_holds_at_most_its_friction_bound() {
+        // Coulomb: |pull| <= mu N; a contact that does not press (N <= 0) holds nothing.
+        assert_eq!(belt_pull_n(30.0, 100.0, 0.87), 30.0);
+        assert!((belt_pull_n(-120.0, 100.0, 0.87) + 87.0).abs() < 1e-12);
+        assert!((belt_pull_n(120.0, 100.0, 0.6) - 60.0).abs() < 1e-12);
+        assert_eq!(belt_pull_n(5.0, -1.0, 0.87), 0.0);
+        // Over a plan: no friction, no belt load (the tracks' energy is then zero, the legs'
+        // unchanged), and the tracks' energy never falls as friction rises.
+        let (robot, params, plan) = crate::gait::ht_plan();
+        let at = |mu: f64| predict(&robot, &plan, &PredictConfig { floor_friction: mu, step_friction: mu, dt_s: 0.05, ..cfg(&params) }).unwrap();
+        let (none, low, sim, high) = (at(0.0), at(0.3), at(0.87), at(100.0));
+        assert_eq!(none.tracks_j, 0.0);
+        assert!((none.joule_j - sim.joule_j).abs() < 1e-9 && (none.mechanical_j - sim.mechanical_j).abs() < 1e-9);
+        assert!(0.0 < low.tracks_j && low.tracks_j < sim.tracks_j && sim.tracks_j < high.tracks_j, "{} {} {}", low.tracks_j, sim.tracks_j, high.tracks_j);
+        // The step's own coefficient bounds only the contacts on the step.
+        let step_only = predict(&robot, &plan, &PredictConfig { floor_friction: 0.87, step_friction: 0.0, dt_s: 0.05, ..cfg(&params) }).unwrap();
+        assert!(0.0 < step_only.tracks_j && step_only.tracks_j < sim.tracks_j);
+    }
+
+    #[test]
     fn the_inertial_torques_do_no_net_work_over_a_rest_to_rest_gait() {
         // Second method for τ_d + n² J q̈ (DeNOC inverse dynamics with gravity off, plus the
         // rotors): the work-energy theorem. τ_d = M(q) q̈ + C(q, q̇) q̇ gives
@@ -492,5 +548,7 @@ mod tests {
         let c = cfg(&params);
         assert!(predict(&robot, &plan, &PredictConfig { dt_s: 0.0, ..c }).is_err());
         assert!(predict(&robot, &plan, &PredictConfig { hold_s: f64::NAN, ..c }).is_err());
+        assert!(predict(&robot, &plan, &PredictConfig { step_friction: -0.1, ..c }).is_err());
+        assert!(PredictedThresholds::load_default().unwrap().with_friction(f64::NAN, 0.87).is_err());
     }
 }

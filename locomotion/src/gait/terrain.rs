@@ -42,6 +42,23 @@ impl Step {
         };
         to_block.min(z)
     }
+
+    /// Outward unit normal of the terrain surface nearest the point (x, z) [m] (world x,
+    /// y, z; the gradient of [`Self::distance`]), and whether that surface is the step's
+    /// (riser, edge or top) rather than the floor's.
+    pub fn normal(&self, x: f64, z: f64) -> (nalgebra::Vector3<f64>, bool) {
+        use nalgebra::Vector3;
+        let (r, h) = (self.riser_x_m, self.height_m);
+        let (to_block, n) = if x >= r {
+            if z >= h { (z - h, Vector3::z()) } else if h - z <= x - r { (-(h - z), Vector3::z()) } else { (-(x - r), -Vector3::x()) }
+        } else if z <= h {
+            (r - x, -Vector3::x())
+        } else {
+            let d = ((r - x).powi(2) + (z - h).powi(2)).sqrt();
+            (d, Vector3::new(x - r, 0.0, z - h) / d)
+        };
+        if z < to_block { (Vector3::z(), false) } else { (n, true) }
+    }
 }
 
 #[cfg(test)]
@@ -60,5 +77,19 @@ mod tests {
         assert_eq!(s.ground_z(0.99), 0.0);
         assert_eq!(s.ground_z(1.0), 0.2);
         assert!(Step::new(0.0, 1.0).is_err() && Step::new(f64::NAN, 1.0).is_err());
+    }
+
+    #[test]
+    fn normals_are_the_distances_gradient() {
+        // Second method: central differences of `distance`, at points near each surface.
+        let s = Step::new(0.2, 1.0).unwrap();
+        for (x, z, on_step) in [(0.0, 0.05, false), (0.95, 0.1, true), (0.97, 0.24, true), (1.5, 0.25, true), (0.5, 0.01, false)] {
+            let (n, step) = s.normal(x, z);
+            let e = 1e-7;
+            let gx = (s.distance(x + e, z) - s.distance(x - e, z)) / (2.0 * e);
+            let gz = (s.distance(x, z + e) - s.distance(x, z - e)) / (2.0 * e);
+            assert!((n.x - gx).abs() < 1e-6 && (n.z - gz).abs() < 1e-6 && n.y == 0.0, "({x}, {z}): {n} vs ({gx}, {gz})");
+            assert_eq!(step, on_step, "({x}, {z})");
+        }
     }
 }

@@ -120,6 +120,8 @@ async fn transition() -> Result<(), RosError> {
             ParamDecl::string("thresholds_source", "where the thresholds come from: table or predicted"),
             ParamDecl::string("thresholds_file", "threshold table (empty: params/thresholds.yaml)")
                 .default(ParamValue::String(String::new())),
+            ParamDecl::double_array("prediction_friction", "predicted: floor and step friction [-] (empty: params/sim.yaml's)")
+                .default(ParamValue::DoubleArray(vec![])),
             ParamDecl::bool("lockstep", "act on stamps as the lockstep sim's partner").default(ParamValue::Bool(false)),
             ParamDecl::double("lockstep_input_wait_s", "lockstep: wall time to wait for a period's inputs [s]")
                 .range(1e-3, 3600.0),
@@ -132,10 +134,18 @@ async fn transition() -> Result<(), RosError> {
     let source = match node.params().string("thresholds_source")?.as_str() {
         "table" if file.is_empty() => ThresholdTable::load_default().map(ThresholdSource::from),
         "table" => ThresholdTable::from_file(std::path::Path::new(&file), &node.fqn()).map(ThresholdSource::from),
-        "predicted" => match PredictedThresholds::load_default() {
-            Ok(p) => Ok(ThresholdSource::Predicted(Box::new(p))),
-            Err(e) => return Err(RosError::Param(format!("thresholds_source predicted: {e}"))),
-        },
+        "predicted" => {
+            let friction = node.params().double_array("prediction_friction")?;
+            let predictor = match friction.as_slice() {
+                [] => PredictedThresholds::load_default(),
+                &[floor, step] => PredictedThresholds::load_default().and_then(|p| p.with_friction(floor, step)),
+                other => return Err(RosError::Param(format!("prediction_friction {other:?}: give [floor, step] or nothing"))),
+            };
+            match predictor {
+                Ok(p) => Ok(ThresholdSource::Predicted(Box::new(p))),
+                Err(e) => return Err(RosError::Param(format!("thresholds_source predicted: {e}"))),
+            }
+        }
         other => return Err(RosError::Param(format!("thresholds_source `{other}`: must be `table` or `predicted`"))),
     }
     .map_err(|e| RosError::Param(e.to_string()))?;

@@ -382,7 +382,13 @@ fn start_graph(
     let mut tr = ls.clone();
     match &s.source {
         Source::Table { path, .. } => tr.extend(["-p".to_string(), format!("thresholds_file:={}", path.display())]),
-        Source::Predicted => tr.extend(["-p".to_string(), "thresholds_source:=predicted".to_string()]),
+        Source::Predicted => tr.extend([
+            "-p".to_string(),
+            "thresholds_source:=predicted".to_string(),
+            // The terrain the sim is given, so the belts' friction bound is the sim's.
+            "-p".to_string(),
+            format!("prediction_friction:=[{:?}, {:?}]", s.friction_used.0, s.friction_used.1),
+        ]),
     }
     if no_transition {
         tr.extend(["-p".to_string(), "transition.enabled:=false".to_string()]);

@@ -33,6 +33,10 @@ pub struct Args {
     /// PNG of predicted (and with --compare measured) T_wb, T_rb over height.
     #[arg(long)]
     plot: Option<std::path::PathBuf>,
+    /// The terrain's friction (default params/sim.yaml's); with --compare, the table
+    /// calibrated at it (params/thresholds_by_friction/mu<MU>.yaml) where there is one.
+    #[command(flatten)]
+    friction: super::FrictionArgs,
 }
 
 /// One height's result.
@@ -93,7 +97,9 @@ fn row(h: f64, p: Result<PredictedStep, String>, measured: Option<Thresholds>) -
 
 pub fn run(a: Args) -> CliResult {
     let ht = track_height_m()?;
-    let table = ThresholdTable::load_default()?;
+    let friction = a.friction.friction()?;
+    let path = locomotion::thresholds::table_for_friction(&locomotion::params::default_params_dir(), friction.uniform());
+    let table = ThresholdTable::from_file(&path, "/cricket_transition")?;
     let mut heights = vec![];
     for s in &a.step_height {
         if s.trim() == "calibrated" {
@@ -103,6 +109,8 @@ pub fn run(a: Args) -> CliResult {
         }
     }
     let predictor = PredictedThresholds::load_default()?;
+    let cfg = *predictor.config();
+    let predictor = predictor.with_friction(friction.floor.unwrap_or(cfg.floor_friction), friction.step.unwrap_or(cfg.step_friction))?;
     let measured = |h: f64| {
         // Only a row the calibration measured at this height, not an interpolation.
         let at_row = table.heights_m().iter().any(|x| (x - h).abs() <= locomotion::thresholds::EDGE_ROUNDING_M);
