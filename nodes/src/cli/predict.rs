@@ -16,7 +16,7 @@ use serde::Serialize;
 
 use super::negotiate::{parse_height, track_height_m};
 use super::{CliError, CliResult};
-use crate::plot::{LinePlot, Mark, Series, line_plot};
+use crate::plot::{LinePlot, Mark, Series, SeriesLabelPosition, line_plot};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -163,7 +163,9 @@ fn plot(path: &std::path::Path, rows: &[Row]) -> CliResult {
         std::fs::create_dir_all(d).map_err(|e| CliError(format!("cannot create {}: {e}", d.display())))?;
     }
     let pts = |f: &dyn Fn(&Row) -> Option<f64>| rows.iter().filter_map(|r| f(r).map(|v| (r.step_height_m, v))).collect::<Vec<_>>();
+    // Whole-body energies above, rear-body below: the legend fits between them.
     let mut p = LinePlot::new("Walking thresholds: predicted from the model vs measured in the sim", "step height [m]", "energy [J]")
+        .legend_at(SeriesLabelPosition::MiddleRight)
         .with(Series::line("T_wb predicted", pts(&|r| r.t_wb_j)).mark(Mark::LineAndPoints).color(0))
         .with(Series::line("T_rb predicted", pts(&|r| r.t_rb_j)).mark(Mark::LineAndPoints).color(1));
     let (m_wb, m_rb) = (pts(&|r| r.measured_t_wb_j), pts(&|r| r.measured_t_rb_j));
