@@ -107,7 +107,7 @@ pub fn distribute(points: &[[f64; 3]], com: [f64; 3], weight_n: f64, g: &DMatrix
         }
         rhs[u + 2] = weight_n;
         let scale = kkt.amax().max(1.0);
-        let x = kkt.clone().svd(true, true).solve(&rhs, 1e-12 * scale).map_err(|_| StaticsError::Degenerate { n })?;
+        let x = min_norm_solve(&kkt, &rhs, 1e-12 * scale).ok_or(StaticsError::Degenerate { n })?;
         // Equilibrium must hold (collinear contacts leave A rank-deficient).
         let resid = (&kkt * &x - &rhs).rows(u, 6).amax();
         if !(resid <= tol) {
@@ -123,6 +123,19 @@ pub fn distribute(points: &[[f64; 3]], com: [f64; 3], weight_n: f64, g: &DMatrix
         }
         active.remove(worst);
     }
+}
+
+/// The minimum-norm solution K⁺ r of a symmetric system K x = r, eigenvalues of magnitude
+/// at most `eps` taken as zero: the pseudo-inverse an SVD gives (a symmetric matrix's
+/// singular values are its eigenvalues' magnitudes), from the cheaper symmetric eigen
+/// decomposition. None when it does not converge.
+fn min_norm_solve(k: &DMatrix<f64>, r: &DVector<f64>, eps: f64) -> Option<DVector<f64>> {
+    let e = nalgebra::SymmetricEigen::try_new(k.clone(), f64::EPSILON, 0)?;
+    let mut c = e.eigenvectors.tr_mul(r);
+    for (ci, l) in c.iter_mut().zip(e.eigenvalues.iter()) {
+        *ci = if l.abs() > eps { *ci / l } else { 0.0 };
+    }
+    Some(e.eigenvectors * c)
 }
 
 /// The minimum-norm split ([`distribute`] with G = I, τ₀ = 0).
@@ -159,14 +172,15 @@ pub fn static_load(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], 
     // τ₀: the links' weights alone; column k of G: the torques of a unit force at contact k.
     let tau0 = leg_torques(robot, body, frames, &[], g);
     let tau0 = DVector::from_iterator(16, tau0.iter().flatten().copied());
+    // A unit force e_d at p on leg i gives τ_j = −a_j · ((p − o_j) × e_d) on that leg's
+    // joints only (step 2 with no weights): G's column, component d of −a_j × (p − o_j).
+    let axes = joint_axes(robot, body, frames);
     let mut gm = DMatrix::zeros(16, 3 * found.len());
     for (k, &(leg, point)) in found.iter().enumerate() {
-        for d in 0..3 {
-            let mut force = Vector3::zeros();
-            force[d] = 1.0;
-            let unit = leg_torques(robot, body, frames, &[ContactForce { leg, point, force }], 0.0);
-            for (r, v) in unit.iter().flatten().enumerate() {
-                gm[(r, 3 * k + d)] = *v;
+        for (j, (o, a)) in axes[leg].iter().enumerate() {
+            let col = (point - o).cross(a);
+            for d in 0..3 {
+                gm[(4 * leg + j, 3 * k + d)] = col[d];
             }
         }
     }
@@ -182,13 +196,12 @@ pub fn static_load(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], 
 pub fn leg_torques(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], contacts: &[ContactForce], g: f64) -> [[f64; 4]; 4] {
     let t = body.isometry();
     let down = Vector3::new(0.0, 0.0, -g);
+    let axes = joint_axes(robot, body, frames);
     let mut out = [[0.0; 4]; 4];
     for (i, leg) in robot.legs.iter().enumerate() {
         let links = &leg.chain().links;
         for j in 0..4 {
-            let frame = t * frames[i].links[j];
-            let o = frame * Point3::origin();
-            let a = frame.rotation * links[j].axis.into_inner();
+            let (o, a) = axes[i][j];
             let mut moment = Vector3::zeros();
             for c in contacts.iter().filter(|c| c.leg == i) {
                 moment += (c.point - o).cross(&c.force);
@@ -201,6 +214,18 @@ pub fn leg_torques(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], 
         }
     }
     out
+}
+
+/// Origin o_j [m] and unit axis a_j (world) of every leg joint, FL, FR, RL, RR.
+fn joint_axes(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4]) -> [[(Point3<f64>, Vector3<f64>); 4]; 4] {
+    let t = body.isometry();
+    std::array::from_fn(|i| {
+        let links = &robot.legs[i].chain().links;
+        std::array::from_fn(|j| {
+            let frame = t * frames[i].links[j];
+            (frame * Point3::origin(), frame.rotation * links[j].axis.into_inner())
+        })
+    })
 }
 
 /// Largest |τ_j| / τ_max of a state over every joint of the four legs [-]: the static load
@@ -256,6 +281,19 @@ mod tests {
         // minimum-norm split has none.
         let f = min_norm_forces(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [0.2, 0.3, 0.0], 10.0).unwrap();
         assert!((f[0][2] - 5.0).abs() < 1e-9 && (f[1][2] - 2.0).abs() < 1e-9 && (f[2][2] - 3.0).abs() < 1e-9, "{f:?}");
+    }
+
+    #[test]
+    fn the_eigen_solve_is_the_svds_pseudo_inverse() {
+        // Second method: nalgebra's SVD solve. A singular symmetric KKT-like system (rank 4
+        // of 6) with a consistent right-hand side, and the home stance's own statics system.
+        let b = DMatrix::from_fn(6, 4, |r, c| ((r * 7 + c * 3) % 5) as f64 - 2.0 + 0.1 * r as f64);
+        let k = &b * b.transpose();
+        let rhs = &b * DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0]);
+        let x = min_norm_solve(&k, &rhs, 1e-10).unwrap();
+        let y = k.clone().svd(true, true).solve(&rhs, 1e-10).unwrap();
+        assert!((&x - &y).amax() < 1e-9 * y.amax(), "{x} vs {y}");
+        assert!((&k * &x - &rhs).amax() < 1e-9 * rhs.amax());
     }
 
     #[test]
