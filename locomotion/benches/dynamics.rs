@@ -29,9 +29,7 @@ fn bench_chain(c: &mut Criterion, group: &str, chain: &SerialChain) {
         b.iter(|| inverse_dynamics(chain, &mut ws, black_box(&q), black_box(&qd), black_box(&qdd), G, None).unwrap()[0])
     });
     g.bench_function("forward", |b| {
-        b.iter(|| {
-            forward_dynamics(chain, &mut ws, black_box(&q), black_box(&qd), black_box(tau.as_slice()), G, None).unwrap()[0]
-        })
+        b.iter(|| forward_dynamics(chain, &mut ws, black_box(&q), black_box(&qd), black_box(tau.as_slice()), G, None).unwrap()[0])
     });
     g.bench_function("mass_matrix", |b| b.iter(|| mass_matrix(chain, &mut ws, black_box(&q)).unwrap()[(0, 0)]));
     g.finish();
@@ -62,10 +60,7 @@ fn long_chains(c: &mut Criterion) {
             b.iter(|| inverse_dynamics(&chain, &mut ws, black_box(&q), black_box(&qd), black_box(&qdd), G, None).unwrap()[0])
         });
         g.bench_with_input(BenchmarkId::new("forward", n), &n, |b, _| {
-            b.iter(|| {
-                forward_dynamics(&chain, &mut ws, black_box(&q), black_box(&qd), black_box(tau.as_slice()), G, None)
-                    .unwrap()[0]
-            })
+            b.iter(|| forward_dynamics(&chain, &mut ws, black_box(&q), black_box(&qd), black_box(tau.as_slice()), G, None).unwrap()[0])
         });
         g.bench_with_input(BenchmarkId::new("mass_matrix", n), &n, |b, _| {
             b.iter(|| mass_matrix(&chain, &mut ws, black_box(&q)).unwrap()[(0, 0)])

@@ -17,7 +17,13 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("predict");
     g.sample_size(10);
     g.bench_function("planning the h_t gait", |b| {
-        b.iter(|| std::hint::black_box(plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap().duration_s))
+        b.iter(|| {
+            std::hint::black_box(
+                plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap())
+                    .unwrap()
+                    .duration_s,
+            )
+        })
     });
     g.bench_function("whole h_t plan", |b| b.iter(|| std::hint::black_box(predict(&robot, &plan, &cfg).unwrap().total_j)));
     g.finish();

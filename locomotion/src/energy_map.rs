@@ -11,7 +11,6 @@
 //! The grid runs on several threads (points are handed out one at a time, since a climb costs
 //! ten times a roll over a low step); a callback reports each finished point.
 
-
 use crate::decision::{self, Decision, Threshold};
 use crate::rolling::{self, RollingParams};
 use crate::walking::WalkingModel;

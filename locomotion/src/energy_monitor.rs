@@ -89,7 +89,9 @@ pub struct Accepted {
 #[derive(Debug, Clone, PartialEq)]
 pub enum EventOutcome {
     /// Negotiation `n` started: the whole-negotiation window is open.
-    WholeOpened { negotiation: u32 },
+    WholeOpened {
+        negotiation: u32,
+    },
     RearOpened,
     /// Both open windows closed at the event's stamp.
     Closed,
@@ -286,9 +288,7 @@ impl EnergyMonitor {
             total_e += m.energy.energy();
         }
         self.history.push_back((s.stamp_s, total_e, total_p));
-        while self.history.len() > 2
-            && self.history.get(1).is_some_and(|&(t, _, _)| t < s.stamp_s - self.cfg.event_lookback_s)
-        {
+        while self.history.len() > 2 && self.history.get(1).is_some_and(|&(t, _, _)| t < s.stamp_s - self.cfg.event_lookback_s) {
             self.history.pop_front();
         }
         self.index = idx;
@@ -420,12 +420,7 @@ mod tests {
     use super::*;
 
     fn cfg() -> MonitorConfig {
-        MonitorConfig {
-            resistance_rules: vec![("track".into(), 0.5)],
-            default_resistance_ohm: 2.0,
-            max_gap_s: 0.05,
-            event_lookback_s: 1.0,
-        }
+        MonitorConfig { resistance_rules: vec![("track".into(), 0.5)], default_resistance_ohm: 2.0, max_gap_s: 0.05, event_lookback_s: 1.0 }
     }
 
     fn names() -> Vec<String> {
@@ -468,9 +463,10 @@ mod tests {
             let i = 1.0 + 0.5 * (3.0 * t).sin();
             add(&mut m, t, [i * r, 0.0], [i, 0.0]).unwrap();
             // Events arrive a little after the sample past their stamp.
-            for (k, (ev, at)) in [(NegotiationEvent::FrontReached, front), (NegotiationEvent::RearReached, rear), (NegotiationEvent::Finished, finish)]
-                .into_iter()
-                .enumerate()
+            for (k, (ev, at)) in
+                [(NegotiationEvent::FrontReached, front), (NegotiationEvent::RearReached, rear), (NegotiationEvent::Finished, finish)]
+                    .into_iter()
+                    .enumerate()
             {
                 if !fired[k] && t > at + 0.01 {
                     m.event(ev, at);

@@ -29,6 +29,6 @@ pub mod rolling;
 pub mod stability;
 pub mod sweep;
 pub mod thresholds;
-pub mod transition;
 pub mod trajectory;
+pub mod transition;
 pub mod walking;

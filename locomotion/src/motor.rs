@@ -85,8 +85,7 @@ impl MotorParams {
 
     /// Joint torque for an applied voltage, eq. 4.7: τ = n K_t (U − K_emf θ̇) / R [N·m].
     pub fn torque_for_voltage(&self, voltage: f64, joint_speed: f64) -> f64 {
-        self.joint_torque_constant() * (voltage - self.joint_back_emf_constant() * joint_speed)
-            / self.resistance_ohm
+        self.joint_torque_constant() * (voltage - self.joint_back_emf_constant() * joint_speed) / self.resistance_ohm
     }
 
     /// The operating point the driver can deliver for a requested joint torque at a joint
@@ -94,21 +93,14 @@ impl MotorParams {
     /// ±`voltage_limit_v` (which lowers the current again). The returned torque is the one
     /// the motor really applies, and `voltage`/`current` are the same numbers.
     pub fn operating_point(&self, requested_torque: f64, joint_speed: f64) -> OperatingPoint {
-        let mut current = self
-            .current_for_torque(requested_torque)
-            .clamp(-self.current_limit_a, self.current_limit_a);
+        let mut current = self.current_for_torque(requested_torque).clamp(-self.current_limit_a, self.current_limit_a);
         let mut voltage = self.voltage(current, joint_speed);
         if voltage.abs() > self.voltage_limit_v {
             voltage = voltage.clamp(-self.voltage_limit_v, self.voltage_limit_v);
             current = (voltage - self.joint_back_emf_constant() * joint_speed) / self.resistance_ohm;
             current = current.clamp(-self.current_limit_a, self.current_limit_a);
         }
-        OperatingPoint {
-            torque: current * self.joint_torque_constant(),
-            current,
-            voltage,
-            speed: joint_speed,
-        }
+        OperatingPoint { torque: current * self.joint_torque_constant(), current, voltage, speed: joint_speed }
     }
 
     /// Power drawn by the thesis's rule, eq. 6.3: f(τω) + τ² R / (n K_t)² [W], where

@@ -278,8 +278,7 @@ pub fn integrate<S: OdeSystem + ?Sized>(
                 dense.r[1][i] = ydiff;
                 dense.r[2][i] = bspl;
                 dense.r[3][i] = ydiff - h * k[6][i] - bspl;
-                dense.r[4][i] =
-                    h * (D1 * k[0][i] + D3 * k[2][i] + D4 * k[3][i] + D5 * k[4][i] + D6 * k[5][i] + D7 * k[6][i]);
+                dense.r[4][i] = h * (D1 * k[0][i] + D3 * k[2][i] + D4 * k[3][i] + D5 * k[4][i] + D6 * k[5][i] + D7 * k[6][i]);
             }
             dense.t0 = t;
             dense.h = h;
@@ -371,14 +370,7 @@ fn locate<S: OdeSystem + ?Sized>(
 }
 
 /// Hairer's starting step: h such that an Euler step changes y by about 1 % of its scale.
-fn initial_step<S: OdeSystem + ?Sized>(
-    sys: &S,
-    t: f64,
-    y: &[f64],
-    f0: &[f64],
-    opts: &Options,
-    stats: &mut Stats,
-) -> f64 {
+fn initial_step<S: OdeSystem + ?Sized>(sys: &S, t: f64, y: &[f64], f0: &[f64], opts: &Options, stats: &mut Stats) -> f64 {
     let n = y.len();
     let sc: Vec<f64> = y.iter().map(|v| opts.atol + opts.rtol * v.abs()).collect();
     let norm = |v: &[f64]| (v.iter().zip(&sc).map(|(a, s)| (a / s).powi(2)).sum::<f64>() / n as f64).sqrt();
@@ -495,17 +487,8 @@ mod tests {
     #[test]
     fn bad_input_is_an_error_not_a_panic() {
         let o = Options::default();
-        assert!(matches!(
-            integrate(&Osc { w: 1.0 }, 0.0, &[1.0], 1.0, &o, |_, _| {}),
-            Err(OdeError::BadState { .. })
-        ));
-        assert!(matches!(
-            integrate(&Osc { w: 1.0 }, 0.0, &[f64::NAN, 0.0], 1.0, &o, |_, _| {}),
-            Err(OdeError::NotFinite { .. })
-        ));
-        assert!(matches!(
-            integrate(&Osc { w: 1.0 }, 1.0, &[1.0, 0.0], 0.0, &o, |_, _| {}),
-            Err(OdeError::BadOptions(_))
-        ));
+        assert!(matches!(integrate(&Osc { w: 1.0 }, 0.0, &[1.0], 1.0, &o, |_, _| {}), Err(OdeError::BadState { .. })));
+        assert!(matches!(integrate(&Osc { w: 1.0 }, 0.0, &[f64::NAN, 0.0], 1.0, &o, |_, _| {}), Err(OdeError::NotFinite { .. })));
+        assert!(matches!(integrate(&Osc { w: 1.0 }, 1.0, &[1.0, 0.0], 0.0, &o, |_, _| {}), Err(OdeError::BadOptions(_))));
     }
 }

@@ -51,8 +51,8 @@ impl ParamValue {
 
     /// Parse a value as `-p name:=value` gives it (YAML scalar or flow sequence).
     pub fn parse_cli(text: &str) -> Result<Self, ParamError> {
-        let v: serde_yaml_ng::Value = serde_yaml_ng::from_str(text)
-            .map_err(|e| ParamError::Syntax { source_name: "-p".into(), message: e.to_string() })?;
+        let v: serde_yaml_ng::Value =
+            serde_yaml_ng::from_str(text).map_err(|e| ParamError::Syntax { source_name: "-p".into(), message: e.to_string() })?;
         Self::from_yaml(&v).ok_or_else(|| ParamError::Syntax {
             source_name: "-p".into(),
             message: format!("`{text}` is not a bool, integer, double, string or array of one of them"),
@@ -73,9 +73,7 @@ impl ParamValue {
                     ParamValue::IntegerArray(items.iter().map(|i| i.as_i64()).collect::<Option<_>>()?)
                 }
                 Y::Number(_) => ParamValue::DoubleArray(items.iter().map(|i| i.as_f64()).collect::<Option<_>>()?),
-                Y::String(_) => ParamValue::StringArray(
-                    items.iter().map(|i| i.as_str().map(str::to_owned)).collect::<Option<_>>()?,
-                ),
+                Y::String(_) => ParamValue::StringArray(items.iter().map(|i| i.as_str().map(str::to_owned)).collect::<Option<_>>()?),
                 _ => return None,
             },
             _ => return None,
@@ -91,9 +89,9 @@ impl ParamValue {
             ParamValue::String(s) => J::from(s.clone()),
             ParamValue::BoolArray(a) => J::from(a.clone()),
             ParamValue::IntegerArray(a) => J::from(a.clone()),
-            ParamValue::DoubleArray(a) => J::Array(
-                a.iter().map(|d| serde_json::Number::from_f64(*d).map(J::Number).unwrap_or(J::Null)).collect(),
-            ),
+            ParamValue::DoubleArray(a) => {
+                J::Array(a.iter().map(|d| serde_json::Number::from_f64(*d).map(J::Number).unwrap_or(J::Null)).collect())
+            }
             ParamValue::StringArray(a) => J::from(a.clone()),
         }
     }
@@ -167,12 +165,7 @@ impl ParamSet {
         Ok(set)
     }
 
-    fn flatten_into(
-        &mut self,
-        prefix: &str,
-        v: &serde_yaml_ng::Value,
-        syntax: &dyn Fn(String) -> ParamError,
-    ) -> Result<(), ParamError> {
+    fn flatten_into(&mut self, prefix: &str, v: &serde_yaml_ng::Value, syntax: &dyn Fn(String) -> ParamError) -> Result<(), ParamError> {
         match v {
             serde_yaml_ng::Value::Mapping(m) => {
                 for (k, child) in m {
@@ -186,9 +179,8 @@ impl ParamSet {
                 Ok(())
             }
             other => {
-                let value = ParamValue::from_yaml(other).ok_or_else(|| {
-                    syntax(format!("`{prefix}` is not a bool, integer, double, string or uniform array"))
-                })?;
+                let value = ParamValue::from_yaml(other)
+                    .ok_or_else(|| syntax(format!("`{prefix}` is not a bool, integer, double, string or uniform array")))?;
                 self.values.insert(prefix.to_string(), value);
                 Ok(())
             }
@@ -197,8 +189,7 @@ impl ParamSet {
 
     /// Read a parameter file for the node `node_fqn`.
     pub fn from_file(path: &Path, node_fqn: &str) -> Result<Self, ParamError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ParamError::Io { path: path.to_path_buf(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| ParamError::Io { path: path.to_path_buf(), message: e.to_string() })?;
         Self::from_yaml_str(&text, &path.display().to_string(), node_fqn)
     }
 
@@ -260,10 +251,7 @@ impl ParamSet {
                     .entry(p.to_string())
                     .or_insert_with(|| serde_json::Value::Object(Default::default()))
                     .as_object_mut()
-                    .ok_or_else(|| ParamError::Invalid {
-                        name: name.clone(),
-                        message: "is both a value and a group".into(),
-                    })?;
+                    .ok_or_else(|| ParamError::Invalid { name: name.clone(), message: "is both a value and a group".into() })?;
             }
             node.insert(parts[parts.len() - 1].to_string(), value.to_json());
         }
@@ -307,11 +295,7 @@ pub fn sprocket_radius_m(track_height_m: f64) -> f64 {
 /// the sim, the chapter 4/5 models and the gait planner's statics all take it from there.
 pub fn gravity_m_s2() -> Result<f64, ParamError> {
     let g = load_default("sim.yaml", "/cricket_sim")?.double("sim.gravity_m_s2")?;
-    if g > 0.0 {
-        Ok(g)
-    } else {
-        Err(ParamError::Invalid { name: "sim.gravity_m_s2".into(), message: format!("must be > 0, got {g}") })
-    }
+    if g > 0.0 { Ok(g) } else { Err(ParamError::Invalid { name: "sim.gravity_m_s2".into(), message: format!("must be > 0, got {g}") }) }
 }
 
 #[cfg(test)]

@@ -68,8 +68,7 @@ impl SupportPolygon {
         let mut hull: Vec<Point2<f64>> = Vec::with_capacity(2 * pts.len());
         for pass in 0..2 {
             let start = hull.len();
-            let iter: Box<dyn Iterator<Item = &Point2<f64>>> =
-                if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
+            let iter: Box<dyn Iterator<Item = &Point2<f64>>> = if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
             for p in iter {
                 while hull.len() >= start + 2 && cross(&hull[hull.len() - 2], &hull[hull.len() - 1], p) <= 0.0 {
                     hull.pop();
@@ -203,18 +202,19 @@ mod tests {
             (0..v.len()).all(|i| cross(&v[i], &v[(i + 1) % v.len()], p) >= 0.0)
         };
         for _ in 0..200 {
-            let pts: Vec<Point2<f64>> =
-                (0..8).map(|_| p2(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))).collect();
+            let pts: Vec<Point2<f64>> = (0..8).map(|_| p2(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))).collect();
             let h = SupportPolygon::from_ground_points(&pts).unwrap();
             // Every input point is inside the hull or on it.
             assert!(pts.iter().all(|p| h.margin(p).unwrap() >= -1e-12));
             let c = p2(rng.random_range(-1.2..1.2), rng.random_range(-1.2..1.2));
             let m = h.margin(&c).unwrap();
             if m > 1e-3 {
-                let ring = |r: f64| (0..720).map(move |k| {
-                    let a = k as f64 * std::f64::consts::TAU / 720.0;
-                    p2(c.x + r * a.cos(), c.y + r * a.sin())
-                });
+                let ring = |r: f64| {
+                    (0..720).map(move |k| {
+                        let a = k as f64 * std::f64::consts::TAU / 720.0;
+                        p2(c.x + r * a.cos(), c.y + r * a.sin())
+                    })
+                };
                 assert!(ring(0.999 * m).all(|p| inside(&h, &p)));
                 assert!(ring(1.001 * m).any(|p| !inside(&h, &p)));
             } else if m < -1e-3 {

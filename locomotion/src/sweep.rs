@@ -46,11 +46,8 @@ pub fn edges(points: &[(f64, Vec<bool>)]) -> Vec<Edge> {
 /// Midpoints of every edge wider than `resolution`, rounded to 1e-6 and without repeats:
 /// what to evaluate next. Empty once every edge is bracketed to `resolution`.
 pub fn refine(points: &[(f64, Vec<bool>)], resolution: f64) -> Vec<f64> {
-    let mut mids: Vec<f64> = edges(points)
-        .iter()
-        .filter(|e| e.hi - e.lo > resolution + 1e-12)
-        .map(|e| (0.5 * (e.lo + e.hi) * 1e6).round() / 1e6)
-        .collect();
+    let mut mids: Vec<f64> =
+        edges(points).iter().filter(|e| e.hi - e.lo > resolution + 1e-12).map(|e| (0.5 * (e.lo + e.hi) * 1e6).round() / 1e6).collect();
     mids.sort_by(f64::total_cmp);
     mids.dedup();
     mids
@@ -119,7 +116,8 @@ mod tests {
 
     #[test]
     fn every_change_of_a_non_monotone_outcome_is_an_edge() {
-        let pts: Vec<(f64, Vec<bool>)> = [(0.0, false), (1.0, true), (2.0, false), (3.0, false)].iter().map(|(x, b)| (*x, vec![*b])).collect();
+        let pts: Vec<(f64, Vec<bool>)> =
+            [(0.0, false), (1.0, true), (2.0, false), (3.0, false)].iter().map(|(x, b)| (*x, vec![*b])).collect();
         let e = edges(&pts);
         assert_eq!(e.len(), 2);
         assert_eq!((e[0].lo, e[0].hi, e[1].lo, e[1].hi), (0.0, 1.0, 1.0, 2.0));

@@ -200,10 +200,7 @@ impl ThresholdTable {
                 return Err(bad("heights_m", format!("[{i}] = {h} is not a finite height >= 0")));
             }
             if i > 0 && *h <= heights_m[i - 1] {
-                return Err(bad(
-                    "heights_m",
-                    format!("is not strictly increasing: [{}] = {} then [{i}] = {h}", i - 1, heights_m[i - 1]),
-                ));
+                return Err(bad("heights_m", format!("is not strictly increasing: [{}] = {} then [{i}] = {h}", i - 1, heights_m[i - 1])));
             }
         }
         let n = heights_m.len();
@@ -217,11 +214,9 @@ impl ThresholdTable {
             return Err(bad("notes", format!("has {} entries, heights_m has {n}", notes.len())));
         }
         let check = |name: &str, i: usize, g: &GaitEntry| -> Result<(), ThresholdError> {
-            for (field, v, nonneg) in [
-                ("energy_j", g.energy_j, true),
-                ("duration_s", g.duration_s, true),
-                ("min_margin_m", g.min_margin_m, false),
-            ] {
+            for (field, v, nonneg) in
+                [("energy_j", g.energy_j, true), ("duration_s", g.duration_s, true), ("min_margin_m", g.min_margin_m, false)]
+            {
                 if !v.is_finite() || (nonneg && v < 0.0) {
                     let need = if nonneg { "a finite number >= 0" } else { "a finite number" };
                     return Err(bad(&format!("{name}_{field}"), format!("[{i}] = {v} is not {need}")));
@@ -256,10 +251,8 @@ impl ThresholdTable {
 
     /// Parse a parameter file's text (for tests and for tools that hold the text).
     pub fn from_yaml_str(text: &str, source_name: &str, node_fqn: &str) -> Result<Self, ThresholdError> {
-        let set = ParamSet::from_yaml_str(text, source_name, node_fqn).map_err(|e| ThresholdError::File {
-            path: PathBuf::from(source_name),
-            message: e.to_string(),
-        })?;
+        let set = ParamSet::from_yaml_str(text, source_name, node_fqn)
+            .map_err(|e| ThresholdError::File { path: PathBuf::from(source_name), message: e.to_string() })?;
         Self::from_params(&set, source_name)
     }
 
@@ -515,16 +508,8 @@ mod tests {
         // itself everywhere (an independent closed form), at and between the nodes.
         let (a, b, c, d) = (700.0, 500.0, 200.0, 900.0);
         let hs = [0.1, 0.15, 0.25, 0.4];
-        let fmt = |f: &dyn Fn(f64) -> f64| {
-            format!("[{}]", hs.iter().map(|&h| format!("{:?}", f(h))).collect::<Vec<_>>().join(", "))
-        };
-        let t = table(
-            &fmt(&|h| h),
-            &fmt(&|h| a + b * h),
-            &fmt(&|h| c + d * h),
-            None,
-        )
-        .unwrap();
+        let fmt = |f: &dyn Fn(f64) -> f64| format!("[{}]", hs.iter().map(|&h| format!("{:?}", f(h))).collect::<Vec<_>>().join(", "));
+        let t = table(&fmt(&|h| h), &fmt(&|h| a + b * h), &fmt(&|h| c + d * h), None).unwrap();
         for k in 0..=300 {
             let h = 0.1 + 0.3 * k as f64 / 300.0;
             let th = t.lookup(h).unwrap();

@@ -36,10 +36,7 @@ use crate::thresholds::{ThresholdError, ThresholdSource, Thresholds};
 /// does the measured rolling energy `measured_j` [J] exceed the threshold `threshold_j` [J]?
 /// An energy the rule refuses (NaN, negative) never triggers a switch.
 fn fires(measured_j: f64, threshold_j: f64) -> bool {
-    matches!(
-        Threshold::from_walking_prediction(threshold_j).and_then(|t| decide(measured_j, t)),
-        Ok(Decision::SwitchToWalking)
-    )
+    matches!(Threshold::from_walking_prediction(threshold_j).and_then(|t| decide(measured_j, t)), Ok(Decision::SwitchToWalking))
 }
 
 /// Which criterion of Fig. 9-2 fired.
@@ -287,15 +284,9 @@ impl TryFrom<ConfirmationParams> for Confirmation {
     fn try_from(p: ConfirmationParams) -> Result<Self, String> {
         match p.kind.as_str() {
             "off" => Ok(Confirmation::Off),
-            "time" => Ok(Confirmation::Time {
-                duration_s: p.duration_s,
-            }),
-            "distance" => Ok(Confirmation::Distance {
-                distance_m: p.distance_m,
-            }),
-            other => Err(format!(
-                "confirmation.kind `{other}` is not `off`, `time` or `distance`"
-            )),
+            "time" => Ok(Confirmation::Time { duration_s: p.duration_s }),
+            "distance" => Ok(Confirmation::Distance { distance_m: p.distance_m }),
+            other => Err(format!("confirmation.kind `{other}` is not `off`, `time` or `distance`")),
         }
     }
 }
@@ -358,9 +349,7 @@ impl TransitionParams {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(TransitionError::Param(format!(
-                    "`transition.{name}` = {v}: must be finite and > 0"
-                )))
+                Err(TransitionError::Param(format!("`transition.{name}` = {v}: must be finite and > 0")))
             }
         };
         pos("rolling_speed_m_per_s", self.rolling_speed_m_per_s)?;
@@ -581,11 +570,7 @@ impl TransitionMachine {
 
     fn on_step(&mut self, t_s: f64, height_m: f64, riser_x_m: f64, out: &mut Output) {
         if !height_m.is_finite() || !riser_x_m.is_finite() || height_m < 0.0 {
-            self.stop(
-                t_s,
-                StopReason::CannotNegotiate(format!("step height {height_m} m is not valid")),
-                out,
-            );
+            self.stop(t_s, StopReason::CannotNegotiate(format!("step height {height_m} m is not valid")), out);
             return;
         }
         self.step_height_m = height_m;
@@ -628,10 +613,7 @@ impl TransitionMachine {
                 self.phase = Phase::Finished;
                 if let Some(p) = self.pending.take() {
                     // The confirmation window did its job: the step was done without walking.
-                    let r = format!(
-                        "negotiation finished inside the confirmation window of {} trigger: no switch",
-                        p.trigger.name()
-                    );
+                    let r = format!("negotiation finished inside the confirmation window of {} trigger: no switch", p.trigger.name());
                     if self.mode == Mode::Rolling {
                         self.switch(t_s, Mode::Rolling, r, out);
                     }
@@ -661,9 +643,7 @@ impl TransitionMachine {
             // fails above 3 h_t "due to the track traction forces limitation").
             Mode::Rolling
                 if matches!(self.phase, Phase::FrontOn | Phase::RearOn)
-                    && !(self.params.enabled
-                        && !self.transitioned
-                        && self.thresholds.is_some_and(|t| t.walking_available())) =>
+                    && !(self.params.enabled && !self.transitioned && self.thresholds.is_some_and(|t| t.walking_available())) =>
             {
                 self.check_stall(t_s, x_m, out)
             }
@@ -734,11 +714,7 @@ impl TransitionMachine {
             return;
         }
         let x = self.x_m.unwrap_or(0.0);
-        let req = GaitRequest {
-            gait,
-            step_height_m: self.step_height_m,
-            step_distance_m: self.riser_x_m - x,
-        };
+        let req = GaitRequest { gait, step_height_m: self.step_height_m, step_distance_m: self.riser_x_m - x };
         self.gait_started = false;
         self.settling = None;
         let reason = format!(
@@ -755,18 +731,12 @@ impl TransitionMachine {
         let dt = t_s - self.entered_t_s;
         match self.mode {
             Mode::Preparing(_) if dt > self.params.preparation_timeout_s => {
-                let why = format!(
-                    "backing up did not cover {} m in {} s",
-                    self.params.preparation_distance_m, self.params.preparation_timeout_s
-                );
+                let why =
+                    format!("backing up did not cover {} m in {} s", self.params.preparation_distance_m, self.params.preparation_timeout_s);
                 self.stop(t_s, StopReason::Timeout(why), out);
             }
             Mode::Walking(g) if !self.gait_started && dt > self.params.gait_start_timeout_s => {
-                let why = format!(
-                    "the gait node did not start the {} gait within {} s",
-                    g.name(),
-                    self.params.gait_start_timeout_s
-                );
+                let why = format!("the gait node did not start the {} gait within {} s", g.name(), self.params.gait_start_timeout_s);
                 self.stop(t_s, StopReason::Timeout(why), out);
             }
             _ => {}
@@ -775,10 +745,7 @@ impl TransitionMachine {
 
     /// The decision of Fig. 9-2, only while rolling during a negotiation not yet switched.
     fn decide(&mut self, t_s: f64, out: &mut Output) {
-        if self.mode != Mode::Rolling
-            || !self.params.enabled
-            || self.transitioned
-            || !matches!(self.phase, Phase::FrontOn | Phase::RearOn)
+        if self.mode != Mode::Rolling || !self.params.enabled || self.transitioned || !matches!(self.phase, Phase::FrontOn | Phase::RearOn)
         {
             return;
         }
@@ -792,11 +759,7 @@ impl TransitionMachine {
         } else if whole_fires {
             // Whole-body gait if the whole window fired before the rear legs reached the
             // step; rear-body otherwise (where that gait applies at this height).
-            let gait = if rear_reached && th.rear_body.is_some() {
-                Gait::RearBody
-            } else {
-                Gait::WholeBody
-            };
+            let gait = if rear_reached && th.rear_body.is_some() { Gait::RearBody } else { Gait::WholeBody };
             Some((Trigger::WholeBody, gait))
         } else {
             None
@@ -808,12 +771,7 @@ impl TransitionMachine {
         let x = self.x_m.unwrap_or(0.0);
         let pending = match self.pending {
             Some(p) if p.trigger == trigger && p.gait == gait => p,
-            _ => Pending {
-                trigger,
-                gait,
-                since_t_s: t_s,
-                since_x_m: x,
-            },
+            _ => Pending { trigger, gait, since_t_s: t_s, since_x_m: x },
         };
         let confirmed = match self.params.confirmation {
             Confirmation::Off => true,
@@ -829,21 +787,13 @@ impl TransitionMachine {
         self.transitioned = true;
         let reason = match trigger {
             Trigger::RearBody => {
-                format!(
-                    "E_Rr {:.1} J > T_rb {:.1} J: prepare for the rear_body gait",
-                    e.e_rr_j,
-                    th.t_rb_j().unwrap_or(f64::NAN)
-                )
+                format!("E_Rr {:.1} J > T_rb {:.1} J: prepare for the rear_body gait", e.e_rr_j, th.t_rb_j().unwrap_or(f64::NAN))
             }
             Trigger::WholeBody => format!(
                 "E_Rw {:.1} J > T_wb {:.1} J{}: prepare for the {} gait",
                 e.e_rw_j,
                 th.t_wb_j().unwrap_or(f64::NAN),
-                if rear_reached {
-                    " after the rear legs reached the step"
-                } else {
-                    " before the rear legs reached the step"
-                },
+                if rear_reached { " after the rear legs reached the step" } else { " before the rear legs reached the step" },
                 gait.name()
             ),
         };
@@ -874,11 +824,7 @@ mod tests {
 
     /// T_wb = 800 + 1000 h, T_rb = 300 + 500 h over h in [0.1, 0.4]; rear-body not at 0.4.
     fn table() -> ThresholdTable {
-        let g = |e: f64| GaitEntry {
-            energy_j: e,
-            duration_s: 30.0,
-            min_margin_m: 0.02,
-        };
+        let g = |e: f64| GaitEntry { energy_j: e, duration_s: 30.0, min_margin_m: 0.02 };
         let hs = vec![0.1, 0.2, 0.3, 0.4];
         ThresholdTable::new(
             "test".into(),
@@ -900,13 +846,7 @@ mod tests {
     impl Run {
         fn new(p: TransitionParams, h: f64) -> Self {
             let mut m = TransitionMachine::new(p, table(), 0.0);
-            m.handle(
-                0.0,
-                Input::Step {
-                    height_m: h,
-                    riser_x_m: 1.0,
-                },
-            );
+            m.handle(0.0, Input::Step { height_m: h, riser_x_m: 1.0 });
             m.handle(0.0, Input::Odometry { x_m: 0.0 });
             Run { m, t: 0.0, x: 0.0 }
         }
@@ -956,11 +896,7 @@ mod tests {
         r.at(0.1, Input::Event(NegotiationEvent::RearReached));
         for k in 0..50 {
             r.go(0.1, 0.02);
-            assert!(
-                r.energy(Some(500.0 + 7.0 * k as f64), Some(6.9 * k as f64))
-                    .report
-                    .is_none()
-            );
+            assert!(r.energy(Some(500.0 + 7.0 * k as f64), Some(6.9 * k as f64)).report.is_none());
             assert_eq!(r.m.track_speed_m_per_s(), Some(0.2));
         }
         r.at(0.1, Input::Event(NegotiationEvent::Finished));
@@ -980,10 +916,7 @@ mod tests {
         r.energy(Some(200.0), None);
         r.at(0.1, Input::Event(NegotiationEvent::RearReached));
         r.go(0.1, 0.05);
-        assert!(
-            r.energy(Some(500.0), Some(400.0)).report.is_none(),
-            "400 = T_rb is not > T_rb"
-        );
+        assert!(r.energy(Some(500.0), Some(400.0)).report.is_none(), "400 = T_rb is not > T_rb");
         let out = r.energy(Some(501.0), Some(400.5));
         let rep = out.report.expect("switch");
         assert_eq!(rep.mode, Mode::Preparing(Gait::RearBody));
@@ -999,20 +932,8 @@ mod tests {
         assert_eq!(req.step_height_m, 0.2);
         assert_eq!(r.m.mode(), &Mode::Walking(Gait::RearBody));
         assert_eq!(r.m.track_speed_m_per_s(), None);
-        r.at(
-            0.1,
-            Input::Gait {
-                gait: Some(Gait::RearBody),
-                state: GaitState::Running { progress: 0.1 },
-            },
-        );
-        r.at(
-            0.1,
-            Input::Gait {
-                gait: Some(Gait::RearBody),
-                state: GaitState::Done,
-            },
-        );
+        r.at(0.1, Input::Gait { gait: Some(Gait::RearBody), state: GaitState::Running { progress: 0.1 } });
+        r.at(0.1, Input::Gait { gait: Some(Gait::RearBody), state: GaitState::Done });
         assert_eq!(r.m.mode(), &Mode::Rolling);
         r.at(0.1, Input::Event(NegotiationEvent::Finished));
         assert_eq!(r.modes(), ["rolling", "preparing", "walking", "rolling", "rolling"]);
@@ -1062,41 +983,17 @@ mod tests {
         r.back_up();
         // During the gait: energies far above both thresholds, events, odometry, idle or
         // other-gait status: still walking, nothing asked.
-        r.at(
-            0.1,
-            Input::Gait {
-                gait: Some(Gait::RearBody),
-                state: GaitState::Running { progress: 0.2 },
-            },
-        );
+        r.at(0.1, Input::Gait { gait: Some(Gait::RearBody), state: GaitState::Running { progress: 0.2 } });
         for k in 0..20 {
             let o = r.energy(Some(5000.0 + k as f64), Some(5000.0));
             assert_eq!(o, Output::default());
             assert_eq!(r.go(1.0, 0.05), Output::default());
-            r.at(
-                0.1,
-                Input::Gait {
-                    gait: Some(Gait::WholeBody),
-                    state: GaitState::Done,
-                },
-            );
-            r.at(
-                0.1,
-                Input::Gait {
-                    gait: None,
-                    state: GaitState::Idle,
-                },
-            );
+            r.at(0.1, Input::Gait { gait: Some(Gait::WholeBody), state: GaitState::Done });
+            r.at(0.1, Input::Gait { gait: None, state: GaitState::Idle });
             r.at(0.1, Input::Event(NegotiationEvent::RearReached));
             assert_eq!(r.m.mode(), &Mode::Walking(Gait::RearBody), "k={k}");
         }
-        r.at(
-            0.1,
-            Input::Gait {
-                gait: Some(Gait::RearBody),
-                state: GaitState::Done,
-            },
-        );
+        r.at(0.1, Input::Gait { gait: Some(Gait::RearBody), state: GaitState::Done });
         assert_eq!(r.m.mode(), &Mode::Rolling);
         // Rolling again with energies above the thresholds: no second switch.
         for _ in 0..5 {
@@ -1155,11 +1052,7 @@ mod tests {
             }
         }
         let t = switched_at.expect("switch after the window");
-        assert!(
-            t - t_cross >= 1.0 - 1e-9 && t - t_cross < 1.0 + 0.011,
-            "{}",
-            t - t_cross
-        );
+        assert!(t - t_cross >= 1.0 - 1e-9 && t - t_cross < 1.0 + 0.011, "{}", t - t_cross);
         // Case 2: the negotiation finishes inside the window: no switch at all.
         let mut r = Run::new(p, 0.2);
         r.at(0.1, Input::Event(NegotiationEvent::FrontReached));
@@ -1207,28 +1100,10 @@ mod tests {
             r.energy(Some(600.0), Some(401.0));
             r.back_up();
             if running_first {
-                r.at(
-                    0.1,
-                    Input::Gait {
-                        gait: Some(Gait::RearBody),
-                        state: GaitState::Running { progress },
-                    },
-                );
+                r.at(0.1, Input::Gait { gait: Some(Gait::RearBody), state: GaitState::Running { progress } });
             }
-            let state = GaitState::Failed {
-                progress,
-                message: "out of workspace".into(),
-            };
-            let rep = r
-                .at(
-                    0.1,
-                    Input::Gait {
-                        gait: Some(Gait::RearBody),
-                        state,
-                    },
-                )
-                .report
-                .unwrap();
+            let state = GaitState::Failed { progress, message: "out of workspace".into() };
+            let rep = r.at(0.1, Input::Gait { gait: Some(Gait::RearBody), state }).report.unwrap();
             match rep.mode {
                 Mode::Stopped(StopReason::CannotNegotiate(m)) if want_cannot => assert!(m.contains("refused"), "{m}"),
                 Mode::Stopped(StopReason::GaitFailed(m)) if !want_cannot => assert!(m.contains("40 %"), "{m}"),
@@ -1241,33 +1116,14 @@ mod tests {
     #[test]
     fn out_of_table_step_and_timeouts_stop_the_robot() {
         let mut m = TransitionMachine::new(params(), table(), 0.0);
-        let rep = m
-            .handle(
-                0.0,
-                Input::Step {
-                    height_m: 0.5,
-                    riser_x_m: 1.0,
-                },
-            )
-            .report
-            .unwrap();
+        let rep = m.handle(0.0, Input::Step { height_m: 0.5, riser_x_m: 1.0 }).report.unwrap();
         match rep.mode {
             Mode::Stopped(StopReason::CannotNegotiate(msg)) => assert!(msg.contains("outside"), "{msg}"),
             other => panic!("{other:?}"),
         }
         // Flat ground is not a step: keeps rolling.
         let mut m = TransitionMachine::new(params(), table(), 0.0);
-        assert!(
-            m.handle(
-                0.0,
-                Input::Step {
-                    height_m: 0.0,
-                    riser_x_m: 0.0
-                }
-            )
-            .report
-            .is_none()
-        );
+        assert!(m.handle(0.0, Input::Step { height_m: 0.0, riser_x_m: 0.0 }).report.is_none());
         assert_eq!(m.mode(), &Mode::Rolling);
         // Backing up blocked: preparation timeout.
         let mut r = Run::new(params(), 0.2);
@@ -1277,11 +1133,7 @@ mod tests {
         for _ in 0..60 {
             r.go(0.1, 0.0);
         }
-        assert!(
-            matches!(r.m.mode(), Mode::Stopped(StopReason::Timeout(_))),
-            "{:?}",
-            r.m.mode()
-        );
+        assert!(matches!(r.m.mode(), Mode::Stopped(StopReason::Timeout(_))), "{:?}", r.m.mode());
         // The gait node never answers: gait start timeout.
         let mut r = Run::new(params(), 0.2);
         r.at(0.1, Input::Event(NegotiationEvent::FrontReached));
@@ -1339,17 +1191,9 @@ mod tests {
             assert_eq!(r.m.mode(), &Mode::Preparing(Gait::RearBody));
         }
         let (t, req) = asked.expect("gait request after settling");
-        assert!(
-            t - t_covered >= 0.5 - 1e-9 && t - t_covered < 0.5 + 0.051,
-            "{}",
-            t - t_covered
-        );
+        assert!(t - t_covered >= 0.5 - 1e-9 && t - t_covered < 0.5 + 0.051, "{}", t - t_covered);
         assert_eq!(req.gait, Gait::RearBody);
-        assert!(
-            r.m.history().last().unwrap().reason.contains("settled"),
-            "{:?}",
-            r.m.history().last()
-        );
+        assert!(r.m.history().last().unwrap().reason.contains("settled"), "{:?}", r.m.history().last());
     }
 
     #[test]
@@ -1424,11 +1268,7 @@ mod tests {
     #[test]
     fn shipped_parameters_load_and_validate() {
         let p = TransitionParams::load_default().unwrap();
-        assert_eq!(
-            p.confirmation,
-            Confirmation::Off,
-            "the confirmation window is off by default"
-        );
+        assert_eq!(p.confirmation, Confirmation::Off, "the confirmation window is off by default");
         assert!(p.enabled);
         let mut bad = p.clone();
         bad.stall_time_s = f64::NAN;

@@ -6,9 +6,7 @@ mod common;
 use common::*;
 use locomotion::chains::planar_arm::PlanarArm;
 use locomotion::chains::walking_leg::WalkingLegParams;
-use locomotion::dynamics::{
-    DynamicsError, DynamicsWorkspace, TipWrench, convective, forward_dynamics, inverse_dynamics, mass_matrix,
-};
+use locomotion::dynamics::{DynamicsError, DynamicsWorkspace, TipWrench, convective, forward_dynamics, inverse_dynamics, mass_matrix};
 use locomotion::model::SerialChain;
 use nalgebra::{DMatrix, DVector, Vector2, Vector3};
 use rand::Rng;
@@ -300,10 +298,7 @@ fn bad_input_is_an_error_not_nan() {
     bad.links[1].inertia = nalgebra::Matrix3::identity();
     bad.links[1].mass = -1.0;
     assert!(DynamicsWorkspace::new(&bad).is_err());
-    assert!(matches!(
-        DynamicsWorkspace::new(&SerialChain { base_link: "b".into(), links: vec![] }),
-        Err(DynamicsError::EmptyChain)
-    ));
+    assert!(matches!(DynamicsWorkspace::new(&SerialChain { base_link: "b".into(), links: vec![] }), Err(DynamicsError::EmptyChain)));
 }
 
 #[test]

@@ -5,9 +5,7 @@ mod common;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use locomotion::dynamics::{
-    DynamicsWorkspace, TipWrench, convective, forward_dynamics, inverse_dynamics, mass_matrix,
-};
+use locomotion::dynamics::{DynamicsWorkspace, TipWrench, convective, forward_dynamics, inverse_dynamics, mass_matrix};
 use nalgebra::Vector3;
 
 struct Counting;

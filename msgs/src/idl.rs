@@ -21,8 +21,8 @@ pub struct MsgParseError {
 }
 
 const PRIMITIVES: &[&str] = &[
-    "bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16", "int32", "uint32",
-    "int64", "uint64", "string", "wstring",
+    "bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64", "string",
+    "wstring",
 ];
 
 /// Make a field type explicit: package for nested types of the same package, and the
@@ -58,20 +58,14 @@ pub fn parse_msg(text: &str, package: &str, file: &str) -> Result<Vec<MsgItem>, 
         if line.is_empty() {
             continue;
         }
-        let (ty, rest) = line
-            .split_once(char::is_whitespace)
-            .ok_or_else(|| err(format!("`{line}` has a type but no name")))?;
+        let (ty, rest) = line.split_once(char::is_whitespace).ok_or_else(|| err(format!("`{line}` has a type but no name")))?;
         let rest = rest.trim();
         if let Some((name, value)) = rest.split_once('=') {
             let name = name.trim();
             if name.is_empty() || !name.chars().all(|c| c.is_ascii_uppercase() || c.is_ascii_digit() || c == '_') {
                 return Err(err(format!("constant name `{name}` must be UPPER_CASE")));
             }
-            items.push(MsgItem::Constant {
-                ty: qualify(ty, package),
-                name: name.to_string(),
-                value: value.trim().to_string(),
-            });
+            items.push(MsgItem::Constant { ty: qualify(ty, package), name: name.to_string(), value: value.trim().to_string() });
         } else {
             let name = rest.split_whitespace().next().unwrap_or("");
             if name.is_empty() || !name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') {

@@ -235,8 +235,5 @@ pub fn all_types() -> Vec<(&'static str, String)> {
 /// Full definition of a type by its name (`pkg/msg/Type` or `pkg/Type`), if the crate has it.
 pub fn definition_of(type_name: &str) -> Option<String> {
     let want = type_name.replacen("/msg/", "/", 1);
-    all_types()
-        .into_iter()
-        .find(|(n, _)| n.replacen("/msg/", "/", 1) == want)
-        .map(|(_, d)| d)
+    all_types().into_iter().find(|(n, _)| n.replacen("/msg/", "/", 1) == want).map(|(_, d)| d)
 }

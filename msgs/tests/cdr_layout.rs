@@ -18,11 +18,8 @@ fn round_trip<T: RosMessage + PartialEq>(m: &T) -> Vec<u8> {
 
 #[test]
 fn odometry_has_the_ros_layout() {
-    let mut o = Odometry {
-        header: Header::new(Time { sec: 7, nanosec: 9 }, "odom"),
-        child_frame_id: "base_link".into(),
-        ..Default::default()
-    };
+    let mut o =
+        Odometry { header: Header::new(Time { sec: 7, nanosec: 9 }, "odom"), child_frame_id: "base_link".into(), ..Default::default() };
     o.pose.pose.orientation = Quaternion::identity();
     o.pose.covariance.0[35] = 2.5;
     let b = round_trip(&o);

@@ -7,14 +7,12 @@ use cricket_msgs::idl::{constants, fields, parse_msg};
 use cricket_msgs::*;
 
 fn check<T: RosMessage>() {
-    let items = parse_msg(T::DEFINITION, T::package(), T::TYPE_NAME)
-        .unwrap_or_else(|e| panic!("{}: {e}", T::TYPE_NAME));
+    let items = parse_msg(T::DEFINITION, T::package(), T::TYPE_NAME).unwrap_or_else(|e| panic!("{}: {e}", T::TYPE_NAME));
     let from_file = fields(&items);
     let from_struct: Vec<(String, String)> = T::fields().into_iter().map(|(t, n)| (t, n.to_string())).collect();
     assert_eq!(from_file, from_struct, "{}: .msg fields vs Rust struct", T::TYPE_NAME);
     let mut cf = constants(&items);
-    let mut cs: Vec<(String, String, String)> =
-        T::constants().into_iter().map(|(t, n, v)| (t, n.to_string(), v)).collect();
+    let mut cs: Vec<(String, String, String)> = T::constants().into_iter().map(|(t, n, v)| (t, n.to_string(), v)).collect();
     cf.sort();
     cs.sort();
     assert_eq!(cf, cs, "{}: .msg constants vs Rust constants", T::TYPE_NAME);

@@ -3,14 +3,14 @@
 //! `params/bag.yaml`. Criterion reports messages/s (and bytes/s in the second group).
 use std::hint::black_box;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use cricket_msgs::RosMessage;
 use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::sensor_msgs::JointState;
 use cricket_msgs::std_msgs::Header;
-use cricket_msgs::RosMessage;
 use cricket_nodes::bag::{BagQos, BagReader, BagWriter, TopicSpec, WriterOptions};
-use ros2_client::dds::rustdds::no_key::SerializerAdapter;
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use ros2_client::dds::rustdds::CDRSerializerAdapter;
+use ros2_client::dds::rustdds::no_key::SerializerAdapter;
 
 const N: u64 = 10_000;
 
@@ -60,10 +60,9 @@ fn bench(c: &mut Criterion) {
     let bytes: u64 = msgs.iter().map(|m| m.len() as u64).sum();
     let defaults = WriterOptions::load_default().unwrap();
     let mut run = 0u64;
-    for (label, opts) in [
-        ("zstd (params/bag.yaml)", defaults.clone()),
-        ("uncompressed", WriterOptions { compression: "none".into(), ..defaults.clone() }),
-    ] {
+    for (label, opts) in
+        [("zstd (params/bag.yaml)", defaults.clone()), ("uncompressed", WriterOptions { compression: "none".into(), ..defaults.clone() })]
+    {
         let mut g = c.benchmark_group(format!("bag write 10k JointState, {label}"));
         g.throughput(Throughput::Elements(N));
         g.sample_size(10);

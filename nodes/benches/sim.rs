@@ -4,10 +4,10 @@
 //! `sim.time_step_s`. `cricket sim bench` gives the same figures with peak memory.
 use std::hint::black_box;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use cricket_nodes::sim::World;
 use cricket_nodes::sim::load::{default_spec_with, track_height_m};
 use cricket_nodes::sim::scenario::world_with_step;
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn rolling_world(h: f64) -> World {
     let v = default_spec_with(Default::default()).unwrap().sim.study.speed_m_s;

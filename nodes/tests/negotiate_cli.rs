@@ -82,7 +82,10 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
     let sim_pid = dir.join("cricket_sim.pid");
     script(
         "cricket_gait",
-        &format!("while [ ! -f {} ]; do sleep 0.05; done; sleep 0.5; echo 'gait: joint limit table corrupt' >&2; exit 9", sim_pid.display()),
+        &format!(
+            "while [ ! -f {} ]; do sleep 0.05; done; sleep 0.5; echo 'gait: joint limit table corrupt' >&2; exit 9",
+            sim_pid.display()
+        ),
     );
     std::os::unix::fs::symlink(Path::new(env!("CARGO_BIN_EXE_cricket_transition")), nodes.join("cricket_transition")).unwrap();
     let out = cricket()
@@ -261,7 +264,15 @@ fn two_track_heights_are_negotiated_by_the_whole_body_gait() {
     let firsts: Vec<&str> = live_l.iter().map(|(l, _)| l.as_str()).filter(|l| !l.starts_with("end of")).collect();
     assert_eq!(
         firsts,
-        ["rolling", "front tracks reach the step", "preparing (whole_body)", "walking (whole_body)", "rear tracks reach the step", "on top of the step", "rolling"],
+        [
+            "rolling",
+            "front tracks reach the step",
+            "preparing (whole_body)",
+            "walking (whole_body)",
+            "rear tracks reach the step",
+            "on top of the step",
+            "rolling"
+        ],
         "{live_l:?}"
     );
     let r = cricket().args(["bag", "render", "--json", "--out"]).arg(dir.join("strip_bag.png")).arg(dir.join("bag")).output().unwrap();

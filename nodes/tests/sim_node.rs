@@ -6,9 +6,9 @@
 use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 
+use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::cricket::{MotorStates, NegotiationEvent};
 use cricket_msgs::geometry_msgs::Twist;
-use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::std_msgs::Header;
 use cricket_msgs::trajectory_msgs::{JointTrajectory, JointTrajectoryPoint};
@@ -60,8 +60,7 @@ fn run(domain: u16, rt: &tokio::runtime::Runtime) -> Option<Run> {
     unsafe { std::env::set_var("ROS_DOMAIN_ID", domain.to_string()) };
     rt.block_on(async {
         let argv = vec!["sim_test".to_string()];
-        let mut me =
-            RosNode::start_with_args(NodeSpec { name: "sim_test", default_param_files: &[], params: vec![] }, &argv).unwrap();
+        let mut me = RosNode::start_with_args(NodeSpec { name: "sim_test", default_param_files: &[], params: vec![] }, &argv).unwrap();
         let odom = me.subscription::<Odometry>("odom", qos::reliable()).unwrap();
         let motors = me.subscription::<MotorStates>("motor_states", qos::reliable()).unwrap();
         let events = me.subscription::<NegotiationEvent>("negotiation_events", qos::reliable()).unwrap();

@@ -274,7 +274,10 @@ fn dropping_covered_roller_contacts_keeps_the_physics() {
         });
         let dx = w.body_state().position[0] - x0;
         let drawn = w.energy().drawn_j - e0;
-        println!("drop {drop}: {} contact points standing, support {support:.2} N of {weight:.2} N; rolled {dx:.4} m drawing {drawn:.3} J", contacts.len());
+        println!(
+            "drop {drop}: {} contact points standing, support {support:.2} N of {weight:.2} N; rolled {dx:.4} m drawing {drawn:.3} J",
+            contacts.len()
+        );
         runs.push((contacts.len(), dx, drawn));
     }
     let ((n_drop, dx_drop, e_drop), (n_all, dx_all, e_all)) = (runs[0], runs[1]);
@@ -319,7 +322,10 @@ fn a_roller_on_the_riser_keeps_its_contacts() {
     // one roller radius on).
     let front = w.robot_extent().1[0];
     let (riser_x, _, _) = w.step_geometry();
-    println!("steps of 100 with a riser contact (FL, FR) {steps_with:?}, pushing {push:.1} N on average; front-most point {:.4} m from the riser", front - riser_x);
+    println!(
+        "steps of 100 with a riser contact (FL, FR) {steps_with:?}, pushing {push:.1} N on average; front-most point {:.4} m from the riser",
+        front - riser_x
+    );
     assert!(front - riser_x < 0.002, "the rollers stop at the riser: {} m past it", front - riser_x);
     assert!(steps_with.iter().all(|&n| n >= 25), "both front rollers on the riser: {steps_with:?} of 100 steps");
     assert!(push > 10.0, "they carry the push: {push} N");
@@ -341,7 +347,11 @@ fn idle_limit_rows_left_out_change_nothing() {
                 w.hold_joints();
                 w.set_belt_speed_all(0.25).unwrap();
                 let t = k as f64 * 0.002;
-                let target = JointTarget { position: q0 + 0.2 * (1.0 - (3.0 * t).cos()), velocity: 0.6 * (3.0 * t).sin(), acceleration: 1.8 * (3.0 * t).cos() };
+                let target = JointTarget {
+                    position: q0 + 0.2 * (1.0 - (3.0 * t).cos()),
+                    velocity: 0.6 * (3.0 * t).sin(),
+                    acceleration: 1.8 * (3.0 * t).cos(),
+                };
                 w.set_joint_target("RL_knee", target).unwrap();
             }
         });
@@ -406,7 +416,10 @@ fn each_surface_has_its_own_friction() {
             let slot = if c.on_step { &mut on_step } else { &mut on_floor };
             *slot = slot.max(ratio);
         }
-        println!("floor {floor}, step {step}: largest |F_t| / F_n {on_floor:.4} on the floor, {on_step:.4} on the step ({} contacts)", contacts.len());
+        println!(
+            "floor {floor}, step {step}: largest |F_t| / F_n {on_floor:.4} on the floor, {on_step:.4} on the step ({} contacts)",
+            contacts.len()
+        );
         assert!((on_floor - floor).abs() < 0.01 * floor, "floor: {on_floor} vs {floor}");
         assert!((on_step - step).abs() < 0.01 * step, "step: {on_step} vs {step}");
     }

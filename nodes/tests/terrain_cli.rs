@@ -85,7 +85,14 @@ fn decision_map_shards_merge_and_resume() {
     let mut shard_csvs = vec![];
     for (i, mode) in [(1, "transition"), (2, "rolling_only")] {
         let csv = dir.join(format!("shard{i}.csv"));
-        let out = cricket().args(grid).args(["--shard", &format!("{i}/2"), "--csv"]).arg(&csv).arg("--plot").arg(dir.join(format!("s{i}.png"))).output().unwrap();
+        let out = cricket()
+            .args(grid)
+            .args(["--shard", &format!("{i}/2"), "--csv"])
+            .arg(&csv)
+            .arg("--plot")
+            .arg(dir.join(format!("s{i}.png")))
+            .output()
+            .unwrap();
         assert!(out.status.success(), "shard {i}: {}", String::from_utf8_lossy(&out.stderr));
         let rows = csv_rows(&csv);
         assert_eq!(rows.len(), 1, "shard {i}: {rows:?}");

@@ -57,8 +57,7 @@ fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
     rt.block_on(async {
         let argv = vec!["transition_test".to_string()];
         let mut me =
-            RosNode::start_with_args(NodeSpec { name: "transition_test", default_param_files: &[], params: vec![] }, &argv)
-                .unwrap();
+            RosNode::start_with_args(NodeSpec { name: "transition_test", default_param_files: &[], params: vec![] }, &argv).unwrap();
         let modes = me.subscription::<LocomotionMode>("locomotion_mode", qos::latched()).unwrap();
         let cmd = me.subscription::<Twist>("cmd_vel", qos::reliable()).unwrap();
         let gait_cmd = me.subscription::<GaitCommand>("gait_command", qos::reliable()).unwrap();

@@ -47,10 +47,8 @@ impl PlanarArm {
     /// d12 = m2 (lc2² + l1 lc2 cos q2) + I2, d22 = m2 lc2² + I2.
     pub fn mass_matrix(&self, q: &Vector2<f64>) -> Matrix2<f64> {
         let c2 = q[1].cos();
-        let d11 = self.m1 * self.lc1.powi(2)
-            + self.m2 * (self.l1.powi(2) + self.lc2.powi(2) + 2.0 * self.l1 * self.lc2 * c2)
-            + self.i1
-            + self.i2;
+        let d11 =
+            self.m1 * self.lc1.powi(2) + self.m2 * (self.l1.powi(2) + self.lc2.powi(2) + 2.0 * self.l1 * self.lc2 * c2) + self.i1 + self.i2;
         let d12 = self.m2 * (self.lc2.powi(2) + self.l1 * self.lc2 * c2) + self.i2;
         let d22 = self.m2 * self.lc2.powi(2) + self.i2;
         Matrix2::new(d11, d12, d12, d22)
@@ -67,9 +65,6 @@ impl PlanarArm {
     /// [(m1 lc1 + m2 l1) g cos q1 + m2 lc2 g cos(q1 + q2); m2 lc2 g cos(q1 + q2)].
     pub fn gravity(&self, q: &Vector2<f64>, g: f64) -> Vector2<f64> {
         let c12 = (q[0] + q[1]).cos();
-        Vector2::new(
-            (self.m1 * self.lc1 + self.m2 * self.l1) * g * q[0].cos() + self.m2 * self.lc2 * g * c12,
-            self.m2 * self.lc2 * g * c12,
-        )
+        Vector2::new((self.m1 * self.lc1 + self.m2 * self.l1) * g * q[0].cos() + self.m2 * self.lc2 * g * c12, self.m2 * self.lc2 * g * c12)
     }
 }

@@ -129,11 +129,7 @@ impl WalkingLegParams {
         };
         SerialChain {
             base_link: "body".into(),
-            links: vec![
-                rod("hip", "link1", 0.0, l1, self.link1_mass_kg),
-                rod("knee", "link2", -l1, l2, self.link2_mass_kg),
-                wheel,
-            ],
+            links: vec![rod("hip", "link1", 0.0, l1, self.link1_mass_kg), rod("knee", "link2", -l1, l2, self.link2_mass_kg), wheel],
         }
     }
 }

@@ -53,13 +53,7 @@ pub(crate) fn check_inputs(gravity: &Vector3<f64>, tip: Option<&TipWrench>) -> R
 
 /// Both recursions of eq. 5.28-5.33 on kinematics already updated for q: leaves w̃_i in
 /// `ws.wrench`. `qdd = None` means θ̈ = 0 (the convective and gravity terms alone).
-pub(crate) fn recurse(
-    ws: &mut DynamicsWorkspace,
-    qd: &[f64],
-    qdd: Option<&[f64]>,
-    gravity: Vector3<f64>,
-    tip: Option<&TipWrench>,
-) {
+pub(crate) fn recurse(ws: &mut DynamicsWorkspace, qd: &[f64], qdd: Option<&[f64]>, gravity: Vector3<f64>, tip: Option<&TipWrench>) {
     let n = ws.n;
     // Step 1: forward recursion (kinematic equations).
     let mut t_prev = Vec6::ZERO;
@@ -71,10 +65,7 @@ pub(crate) fn recurse(
         let t = b_mul(&k.c, &t_prev) + p_times(k, rate);
         // ċ_{i,i−1} = −(ω_{i−1} × r_{i−1} + ω_i × d_i) (Appendix B eq. Y, Z).
         let c_dot = -(t_prev.ang.cross(&k.r_prev) + t.ang.cross(&k.d));
-        let t_dot = b_mul(&k.c, &t_dot_prev)
-            + b_dot_mul(&c_dot, &t_prev)
-            + p_times(k, acc)
-            + p_dot_times(k, &t.ang, rate);
+        let t_dot = b_mul(&k.c, &t_dot_prev) + b_dot_mul(&c_dot, &t_prev) + p_times(k, acc) + p_dot_times(k, &t.ang, rate);
         ws.twist[i] = t;
         ws.twist_rate[i] = t_dot;
         t_prev = t;

@@ -11,11 +11,7 @@ use crate::model::SerialChain;
 /// (Appendix B eq. T: links i..n welded together, about C_i), then
 /// i_ij = p_i^T M̃_i B_ij p_j for j ≤ i (eq. V), with B_ij^T = B_{j+1,j}^T ⋯ B_{i,i−1}^T
 /// applied to the wrench M̃_i p_i one link at a time. O(n²), allocates nothing.
-pub fn mass_matrix<'w>(
-    chain: &SerialChain,
-    ws: &'w mut DynamicsWorkspace,
-    q: &[f64],
-) -> Result<&'w DMatrix<f64>, DynamicsError> {
+pub fn mass_matrix<'w>(chain: &SerialChain, ws: &'w mut DynamicsWorkspace, q: &[f64]) -> Result<&'w DMatrix<f64>, DynamicsError> {
     ws.check_chain(chain)?;
     ws.check_vector(chain, "q", q)?;
     ws.update_kinematics(chain, q);

@@ -78,10 +78,10 @@ pub enum DynamicsError {
     Workspace { expected: usize, got: usize },
     #[error("{0}")]
     Model(#[from] crate::model::ModelError),
-    #[error("the tree branches below movable joint `{joint}` (towards `{first}` and `{second}`): its branches are coupled, not serial chains")]
-    Branch { joint: String, first: String, second: String },
     #[error(
-        "joint `{joint}` moves no mass or inertia (articulated inertia {value:e} about its axis): forward dynamics is singular"
+        "the tree branches below movable joint `{joint}` (towards `{first}` and `{second}`): its branches are coupled, not serial chains"
     )]
+    Branch { joint: String, first: String, second: String },
+    #[error("joint `{joint}` moves no mass or inertia (articulated inertia {value:e} about its axis): forward dynamics is singular")]
     Singular { joint: String, value: f64 },
 }

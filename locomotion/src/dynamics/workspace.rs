@@ -75,12 +75,7 @@ impl DynamicsWorkspace {
     }
 
     /// Check the chain matches and a joint-space vector is whole and finite.
-    pub(crate) fn check_vector(
-        &self,
-        chain: &SerialChain,
-        name: &'static str,
-        v: &[f64],
-    ) -> Result<(), DynamicsError> {
+    pub(crate) fn check_vector(&self, chain: &SerialChain, name: &'static str, v: &[f64]) -> Result<(), DynamicsError> {
         if v.len() != self.n {
             return Err(DynamicsError::Length { name, got: v.len(), expected: self.n });
         }
@@ -154,10 +149,7 @@ fn check_link(l: &crate::model::ChainLink) -> Result<(), DynamicsError> {
         return Err(bad(format!("inertia tensor has a negative principal moment {:e} kg·m²", ev[0])));
     }
     if ev[0] + ev[1] < ev[2] - tol {
-        return Err(bad(format!(
-            "principal moments {:e}, {:e}, {:e} kg·m² break the triangle inequality",
-            ev[0], ev[1], ev[2]
-        )));
+        return Err(bad(format!("principal moments {:e}, {:e}, {:e} kg·m² break the triangle inequality", ev[0], ev[1], ev[2])));
     }
     Ok(())
 }

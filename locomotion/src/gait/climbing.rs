@@ -772,9 +772,8 @@ mod tests {
         let iso = end.body.isometry();
         let r = robot.roller_radius_m;
         for f in &frames {
-            let on_top = [iso * f.tip, iso * f.ankle()]
-                .iter()
-                .any(|p| p.x >= step.riser_x_m + r - 1e-9 && (p.z - (step.height_m + r)).abs() < 1e-6);
+            let on_top =
+                [iso * f.tip, iso * f.ankle()].iter().any(|p| p.x >= step.riser_x_m + r - 1e-9 && (p.z - (step.height_m + r)).abs() < 1e-6);
             assert!(on_top);
         }
         // Phases in the thesis's order, rear-body window inside the plan.
@@ -966,7 +965,12 @@ mod tests {
                 for iy in -5i64..=5 {
                     for ix in -10i64..=15 {
                         for iz in -8i64..=8 {
-                            let pose = BodyPose { x: c.x + 0.02 * ix as f64, y: 0.02 * iy as f64, z: c.z + 0.02 * iz as f64, pitch: 0.1 * ip as f64 };
+                            let pose = BodyPose {
+                                x: c.x + 0.02 * ix as f64,
+                                y: 0.02 * iy as f64,
+                                z: c.z + 0.02 * iz as f64,
+                                pitch: 0.1 * ip as f64,
+                            };
                             let inv = pose.isometry().inverse();
                             let mut q = s0.q;
                             let mut ok = true;
@@ -988,7 +992,12 @@ mod tests {
                                 continue;
                             }
                             let mut ql = s0.q;
-                            ql[lifted] = match robot.legs[lifted].solve(&(inv * landing), &q[lifted], Closure::Level { body_pitch: pose.pitch }, guard) {
+                            ql[lifted] = match robot.legs[lifted].solve(
+                                &(inv * landing),
+                                &q[lifted],
+                                Closure::Level { body_pitch: pose.pitch },
+                                guard,
+                            ) {
                                 Ok(v) => v,
                                 Err(_) => continue,
                             };
@@ -1050,7 +1059,14 @@ mod tests {
             let t0 = std::time::Instant::now();
             match plan_whole_body(&robot, &params, start, step) {
                 Ok(p) => {
-                    println!("h {h:.3}: {:.1} s, min margin {:.4}, {} segments, phases {:?} ({:?})", p.duration_s, p.min_margin_m, p.segments.len(), p.phase_durations(), t0.elapsed());
+                    println!(
+                        "h {h:.3}: {:.1} s, min margin {:.4}, {} segments, phases {:?} ({:?})",
+                        p.duration_s,
+                        p.min_margin_m,
+                        p.segments.len(),
+                        p.phase_durations(),
+                        t0.elapsed()
+                    );
                     println!("  max static torque / motor limit by phase: {:?}", torque_by_phase(&robot, &p));
                     let t1 = std::time::Instant::now();
                     match plan_rear_body(&robot, &params, rear_body_start(&p).unwrap(), step) {
@@ -1090,7 +1106,10 @@ mod tests {
                     let moves = pl.segments.iter().filter(|s| s.is_swing()).count();
                     let margin = pl.segments.iter().map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
                     match out {
-                        Ok(_) => println!("k {k} tip_rise {tip_rise} stride {stride}: planned, {moves} leg moves, {:.1} s, min margin {margin:.4}", pl.t),
+                        Ok(_) => println!(
+                            "k {k} tip_rise {tip_rise} stride {stride}: planned, {moves} leg moves, {:.1} s, min margin {margin:.4}",
+                            pl.t
+                        ),
                         Err(e) => println!("k {k} tip_rise {tip_rise} stride {stride}: after {moves} moves ({:.1} s): {e}", pl.t),
                     }
                 }
@@ -1110,7 +1129,14 @@ mod tests {
         let on_end = GaitParams { front_tip_rise: 0.4, ..params };
         let p = plan_whole_body(&robot, &on_end, start, step).unwrap();
         let swings = |p: &Plan| p.segments.iter().filter(|s| s.is_swing()).count();
-        assert!(swings(&p) < swings(&today) && p.duration_s < today.duration_s, "{} moves {:.1} s against {} moves {:.1} s", swings(&p), p.duration_s, swings(&today), today.duration_s);
+        assert!(
+            swings(&p) < swings(&today) && p.duration_s < today.duration_s,
+            "{} moves {:.1} s against {} moves {:.1} s",
+            swings(&p),
+            p.duration_s,
+            swings(&today),
+            today.duration_s
+        );
         assert!(p.min_margin_m >= params.safety_margin_m, "{}", p.min_margin_m);
         let phase2: Vec<_> = p.segments.iter().filter(|s| s.phase.starts_with('2')).collect();
         assert!(!phase2.is_empty());
@@ -1120,7 +1146,11 @@ mod tests {
                 let f = robot.legs[leg].frames(&s.start.q[leg]);
                 let iso = s.start.body.isometry();
                 let (roller, tip) = (iso * f.ankle(), iso * f.tip);
-                assert!((roller.z - step.height_m - robot.roller_radius_m).abs() < 1e-6 && roller.x > step.riser_x_m + robot.roller_radius_m, "{}: roller at {roller}", s.description);
+                assert!(
+                    (roller.z - step.height_m - robot.roller_radius_m).abs() < 1e-6 && roller.x > step.riser_x_m + robot.roller_radius_m,
+                    "{}: roller at {roller}",
+                    s.description
+                );
                 assert!(tip.z > roller.z + 0.05, "{}: tip at {tip}", s.description);
             }
         }

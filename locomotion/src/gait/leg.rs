@@ -335,7 +335,14 @@ impl WalkingLeg {
     /// the IK tolerance (each pass shrinks the miss by about the track length times the
     /// cosine of its slope over the leg's reach); where the passes stall, Levenberg-Marquardt
     /// on the roller point itself from `guess`. Refusals as [`Self::solve`].
-    pub fn solve_on_ankle_roller(&self, target: &Point3<f64>, guess: &LegAngles, body_pitch: f64, tip_rise: f64, guard: f64) -> Result<LegAngles, GaitError> {
+    pub fn solve_on_ankle_roller(
+        &self,
+        target: &Point3<f64>,
+        guess: &LegAngles,
+        body_pitch: f64,
+        tip_rise: f64,
+        guard: f64,
+    ) -> Result<LegAngles, GaitError> {
         if !(target.coords.iter().all(|v| v.is_finite()) && tip_rise.is_finite()) {
             return Err(GaitError::NotFinite("ankle roller target"));
         }
@@ -456,7 +463,11 @@ mod tests {
                 assert!((fs.ankle() - f.ankle()).norm() < 1e-8, "{leg}: roller off by {}", (fs.ankle() - f.ankle()).norm());
                 let ds = fs.links[3].rotation * Vector3::x();
                 // The IK tolerance (1e-8 m) over the track length, where the iterations decide.
-                assert!((ds.dot(&world_up(pitch)) - tip_rise).abs() < 1e-7, "{leg}: slope off by {:e}", ds.dot(&world_up(pitch)) - tip_rise);
+                assert!(
+                    (ds.dot(&world_up(pitch)) - tip_rise).abs() < 1e-7,
+                    "{leg}: slope off by {:e}",
+                    ds.dot(&world_up(pitch)) - tip_rise
+                );
                 let dist = |a: &LegAngles| (0..4).map(|k| (a[k] - guess[k]).powi(2)).sum::<f64>().sqrt();
                 assert!(dist(&s) <= dist(&q) + 1e-4, "{leg}: {s:?} farther from the guess than {q:?}");
                 all += 1;
@@ -489,7 +500,10 @@ mod tests {
                 assert!(matches!(w.solve(&out, &w.home, closure, 0.0), Err(GaitError::Unreachable { .. })), "{leg} {closure:?}");
             }
             // Steeper than any track can stand: no direction in the leg plane has the slope.
-            assert!(matches!(w.solve(&w.tip(&w.home), &w.home, Closure::Sloped { body_pitch: 0.0, ankle_rise: 1.5 }, 0.0), Err(GaitError::Unreachable { .. })));
+            assert!(matches!(
+                w.solve(&w.tip(&w.home), &w.home, Closure::Sloped { body_pitch: 0.0, ankle_rise: 1.5 }, 0.0),
+                Err(GaitError::Unreachable { .. })
+            ));
             // Reachable, but only with the knee within the guard of its limit.
             let mut q = w.home;
             q[2] = w.limits[2].1 - 0.01;
@@ -506,8 +520,11 @@ mod tests {
         let target = Point3::new(0.3, -0.2, -0.25);
         for leg in Leg::ALL {
             let w = WalkingLeg::new(&m, leg, dh()).unwrap();
-            for q in [[0.2, w.home[1] - 0.3, w.home[2] + 0.4, w.home[3] - 0.2], [-0.35, w.home[1] + 0.5, w.home[2] - 0.7, w.home[3] + 0.6]] {
-                for closure in [Closure::Level { body_pitch: 0.15 }, Closure::Sloped { body_pitch: -0.2, ankle_rise: 0.4 }, Closure::HeldAnkle] {
+            for q in [[0.2, w.home[1] - 0.3, w.home[2] + 0.4, w.home[3] - 0.2], [-0.35, w.home[1] + 0.5, w.home[2] - 0.7, w.home[3] + 0.6]]
+            {
+                for closure in
+                    [Closure::Level { body_pitch: 0.15 }, Closure::Sloped { body_pitch: -0.2, ankle_rise: 0.4 }, Closure::HeldAnkle]
+                {
                     let k = ClosureTerms::new(closure, q[3] - 0.1, w.tip_in_distal.norm());
                     let j = w.jacobian(&w.frames(&q), &k);
                     let h = 1e-6;

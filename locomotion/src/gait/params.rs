@@ -57,7 +57,10 @@ impl GaitParams {
     /// Every value finite; lengths, times and steps positive where zero makes no sense.
     pub fn validate(&self) -> Result<(), GaitError> {
         if self.planning_threads == 0 {
-            return Err(GaitError::Param(ParamError::Invalid { name: "gait.planning_threads".into(), message: "must be at least 1, got 0".into() }));
+            return Err(GaitError::Param(ParamError::Invalid {
+                name: "gait.planning_threads".into(),
+                message: "must be at least 1, got 0".into(),
+            }));
         }
         if !self.extra_spread_m.is_finite() {
             return Err(GaitError::Param(ParamError::Invalid {

@@ -20,11 +20,20 @@ use super::terrain::Step;
 /// What a segment does.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Motion {
-    Body { from: BodyPose, to: BodyPose },
+    Body {
+        from: BodyPose,
+        to: BodyPose,
+    },
     /// `in_contact`: the leg keeps its contact while it moves (a track turning about an end
     /// roller that stays down): it counts as standing, and its rollers that touch the
     /// terrain as support.
-    Swing { leg: usize, knots: Vec<LegAngles>, durations: Vec<f64>, trajectories: Vec<[Quintic; 4]>, in_contact: bool },
+    Swing {
+        leg: usize,
+        knots: Vec<LegAngles>,
+        durations: Vec<f64>,
+        trajectories: Vec<[Quintic; 4]>,
+        in_contact: bool,
+    },
 }
 
 /// One move of the plan.
@@ -105,13 +114,7 @@ impl Plan {
         let Motion::Body { from, to } = &seg.motion else { unreachable!() };
         let (s, _, _) = time_law(t / seg.duration_s);
         let pose = from.lerp(to, s);
-        let guess = seg
-            .samples
-            .iter()
-            .rev()
-            .find(|(ts, _)| *ts <= t)
-            .map(|(_, q)| *q)
-            .unwrap_or(seg.start.q);
+        let guess = seg.samples.iter().rev().find(|(ts, _)| *ts <= t).map(|(_, q)| *q).unwrap_or(seg.start.q);
         let anchors = robot.anchors_world(&seg.start);
         let inv = pose.isometry().inverse();
         let mut q = seg.start.q;
@@ -150,11 +153,7 @@ impl Plan {
             return Err(GaitError::NotFinite("sample time"));
         }
         let t = t.clamp(0.0, self.duration_s);
-        let k = self
-            .segments
-            .iter()
-            .position(|s| t < s.start_s + s.duration_s)
-            .unwrap_or(self.segments.len() - 1);
+        let k = self.segments.iter().position(|s| t < s.start_s + s.duration_s).unwrap_or(self.segments.len() - 1);
         let seg = &self.segments[k];
         let local = (t - seg.start_s).clamp(0.0, seg.duration_s);
         let zero = [[0.0; 4]; 4];

@@ -81,7 +81,18 @@ pub struct Planner<'a> {
 
 impl<'a> Planner<'a> {
     pub fn new(robot: &'a GaitRobot, params: &'a GaitParams, step: Step, start: GaitState) -> Self {
-        Planner { robot, params, step, state: start, segments: Vec::new(), t: 0.0, swing_outward_m: 0.0, land_ankle_rise: None, land_on_ankle_roller: None, ground_step: false }
+        Planner {
+            robot,
+            params,
+            step,
+            state: start,
+            segments: Vec::new(),
+            t: 0.0,
+            swing_outward_m: 0.0,
+            land_ankle_rise: None,
+            land_on_ankle_roller: None,
+            ground_step: false,
+        }
     }
 
     fn world_tips(&self) -> [Point3<f64>; 4] {
@@ -106,7 +117,14 @@ impl<'a> Planner<'a> {
     /// nearest to the previous knot's first (13 values): a swinging track may point where it
     /// needs to, the landing is checked against the terrain like every other sample.
     /// `landing`: the touchdown knot of a leg that keeps its track level must be level.
-    fn solve_knot(&self, leg: usize, target: &Point3<f64>, prev: &LegAngles, pose: &BodyPose, landing: bool) -> Result<LegAngles, GaitError> {
+    fn solve_knot(
+        &self,
+        leg: usize,
+        target: &Point3<f64>,
+        prev: &LegAngles,
+        pose: &BodyPose,
+        landing: bool,
+    ) -> Result<LegAngles, GaitError> {
         let w = &self.robot.legs[leg];
         let guard = self.params.joint_limit_guard_rad;
         let clear = |q: &LegAngles| {
@@ -178,10 +196,8 @@ impl<'a> Planner<'a> {
         let p = self.params;
         let from = self.state.body;
         let q_end = self.stance_ik(&to, &self.state.q, p.joint_limit_guard_rad)?;
-        let dq = (0..4)
-            .flat_map(|i| (0..4).map(move |j| (i, j)))
-            .map(|(i, j)| (q_end[i][j] - self.state.q[i][j]).abs())
-            .fold(0.0, f64::max);
+        let dq =
+            (0..4).flat_map(|i| (0..4).map(move |j| (i, j))).map(|(i, j)| (q_end[i][j] - self.state.q[i][j]).abs()).fold(0.0, f64::max);
         let dpos = ((to.x - from.x).powi(2) + (to.y - from.y).powi(2) + (to.z - from.z).powi(2)).sqrt();
         let dur = self.duration_for(dq.max((to.pitch - from.pitch).abs()), dpos).max(p.min_body_move_s);
         let n = ((dur / p.check_step_s).ceil() as usize).max(2);
@@ -202,10 +218,9 @@ impl<'a> Planner<'a> {
             }
             q = match self.stance_ik(&pose, &q, p.joint_limit_guard_rad) {
                 Ok(v) => v,
-                Err(_) => self.stance_ik(&pose, &blend, p.joint_limit_guard_rad).map_err(|e| GaitError::NoSafeMove {
-                    phase,
-                    what: format!("{description}: {e}"),
-                })?,
+                Err(_) => self
+                    .stance_ik(&pose, &blend, p.joint_limit_guard_rad)
+                    .map_err(|e| GaitError::NoSafeMove { phase, what: format!("{description}: {e}") })?,
             };
             let frames = self.robot.frames(&q);
             let m = self.robot.margin_with(&pose, &frames, &self.state.stance, &self.step);
@@ -324,12 +339,21 @@ impl<'a> Planner<'a> {
     /// ranges, the margin at least the safety margin, nothing in the terrain. The margin is
     /// the other legs' contacts', and with `in_contact` also those of the moving leg's end
     /// rollers that touch the terrain (a track turning about a roller that stays down).
-    fn swing_segment(&self, phase: &'static str, description: &str, leg: usize, knots: Vec<LegAngles>, rests: &[usize], in_contact: bool) -> Result<Segment, GaitError> {
+    fn swing_segment(
+        &self,
+        phase: &'static str,
+        description: &str,
+        leg: usize,
+        knots: Vec<LegAngles>,
+        rests: &[usize],
+        in_contact: bool,
+    ) -> Result<Segment, GaitError> {
         let p = self.params;
         let no = |what: String| GaitError::NoSafeMove { phase, what: format!("{description}: {what}") };
         // One time law between corners, its peak joint acceleration the gait's limit (knot k of
         // `knots` is point k - 1: the first knot is the start).
-        let (durations, trajectories) = super::swing::timed_swing(&knots, rests, p.joint_acceleration_rad_per_s2).map_err(|e| no(e.to_string()))?;
+        let (durations, trajectories) =
+            super::swing::timed_swing(&knots, rests, p.joint_acceleration_rad_per_s2).map_err(|e| no(e.to_string()))?;
         let mut stance = self.state.stance;
         stance[leg] = in_contact;
         let total: f64 = durations.iter().sum();
@@ -431,7 +455,9 @@ impl<'a> Planner<'a> {
             let ankle_rise = rise * (1.0 - k as f64 / n as f64);
             let prev = *path.last().unwrap();
             let closure = if k == n { Closure::Level { body_pitch: pitch } } else { Closure::Sloped { body_pitch: pitch, ankle_rise } };
-            path.push(w.solve(&tip, &prev, closure, guard).map_err(|e| GaitError::NoSafeMove { phase, what: format!("{description}: {e}") })?);
+            path.push(
+                w.solve(&tip, &prev, closure, guard).map_err(|e| GaitError::NoSafeMove { phase, what: format!("{description}: {e}") })?,
+            );
         }
         let mut s = self.swing_segment(phase, &description, leg, path, &[n], true)?;
         s.end.track[leg] = TrackHold::Level;
@@ -529,20 +555,17 @@ impl<'a> Planner<'a> {
                 best_margin = best_margin.max(col.best_margin);
                 n += col.out.len();
             }
-            eprintln!("  search (sideways {sideways}, pitch free {pitch_free}): {n} ok; rejected: stance IK {}, swing IK {}, margin {} (by via point {via_fail:?}), terrain {}; best margin {best_margin:.4}", why[0], why[1], why[2], why[3]);
+            eprintln!(
+                "  search (sideways {sideways}, pitch free {pitch_free}): {n} ok; rejected: stance IK {}, swing IK {}, margin {} (by via point {via_fail:?}), terrain {}; best margin {best_margin:.4}",
+                why[0], why[1], why[2], why[3]
+            );
         }
         cols.into_iter().flat_map(|col| col.out).collect()
     }
 
     /// Move the body so `leg` can lift safely, then swing it to the world point `target`
     /// (thesis 8.2: "the body is always moved first").
-    pub fn body_then_swing(
-        &mut self,
-        phase: &'static str,
-        leg: usize,
-        target: Point3<f64>,
-        sideways: bool,
-    ) -> Result<(), GaitError> {
+    pub fn body_then_swing(&mut self, phase: &'static str, leg: usize, target: Point3<f64>, sideways: bool) -> Result<(), GaitError> {
         let name = self.robot.legs[leg].leg;
         let description = format!("{name} to ({:.3}, {:.3}, {:.3})", target.x, target.y, target.z);
         let mut last_err = None;
@@ -604,7 +627,10 @@ impl<'a> Planner<'a> {
             let tips = self.world_tips();
             eprintln!("gait debug: phase {phase} {description} failed at body {:?}", self.state.body);
             for (i, t) in tips.iter().enumerate() {
-                eprintln!("  {} tip ({:.3}, {:.3}, {:.3}) q {:?} track {:?}", self.robot.legs[i].leg, t.x, t.y, t.z, self.state.q[i], self.state.track[i]);
+                eprintln!(
+                    "  {} tip ({:.3}, {:.3}, {:.3}) q {:?} track {:?}",
+                    self.robot.legs[i].leg, t.x, t.y, t.z, self.state.q[i], self.state.track[i]
+                );
             }
             let mut counts = std::collections::BTreeMap::new();
             for pitch_free in [false, true] {
@@ -627,7 +653,15 @@ impl<'a> Planner<'a> {
     /// The plan of the moves built so far.
     pub fn into_plan(self, gait: crate::negotiation::Gait, rear_start_s: f64) -> super::plan::Plan {
         let min_margin = self.segments.iter().map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
-        super::plan::Plan { gait, step: self.step, segments: self.segments, duration_s: self.t, min_margin_m: min_margin, rear_start_s, replan_at_s: None }
+        super::plan::Plan {
+            gait,
+            step: self.step,
+            segments: self.segments,
+            duration_s: self.t,
+            min_margin_m: min_margin,
+            rear_start_s,
+            replan_at_s: None,
+        }
     }
 
     /// Final body move: level, centred over the four feet (tips, or ankle rollers a track

@@ -96,7 +96,12 @@ impl PredictConfig {
         if !(self.dt_s.is_finite() && self.dt_s > 0.0) {
             return Err(GaitError::NotFinite("the prediction's sampling period (> 0)"));
         }
-        if !(ok(self.hold_s) && ok(self.rotor_inertia_kg_m2) && ok(self.sprocket_radius_m) && ok(self.floor_friction) && ok(self.step_friction)) {
+        if !(ok(self.hold_s)
+            && ok(self.rotor_inertia_kg_m2)
+            && ok(self.sprocket_radius_m)
+            && ok(self.floor_friction)
+            && ok(self.step_friction))
+        {
             return Err(GaitError::NotFinite("a prediction constant (hold, rotor inertia, sprocket radius, friction; >= 0)"));
         }
         Ok(())
@@ -190,7 +195,13 @@ fn predict_by(
         let e = mean(p0.total(), p1.total());
         out.total_j += e;
         // The share of this interval at or after the rear start.
-        let rear = if t0 >= rear_start_s { 1.0 } else if t1 > rear_start_s { (t1 - rear_start_s) / dt } else { 0.0 };
+        let rear = if t0 >= rear_start_s {
+            1.0
+        } else if t1 > rear_start_s {
+            (t1 - rear_start_s) / dt
+        } else {
+            0.0
+        };
         out.rear_j += rear * e;
         out.rear_tracks_j += rear * mean(p0.tracks, p1.tracks);
     };
@@ -227,7 +238,13 @@ struct Torques {
     contacts: Vec<super::statics::ContactForce>,
 }
 
-fn torques(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, ws: &mut [DynamicsWorkspace]) -> Result<Torques, GaitError> {
+fn torques(
+    robot: &GaitRobot,
+    step: &Step,
+    s: &GaitSample,
+    cfg: &PredictConfig,
+    ws: &mut [DynamicsWorkspace],
+) -> Result<Torques, GaitError> {
     let frames = robot.frames(&s.q);
     let g = robot.gravity_m_s2;
     let (held, contacts) = match static_load(robot, &s.body, &frames, &s.stance, step, g) {
@@ -248,7 +265,14 @@ fn torques(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, 
 }
 
 /// Drawn power at one sample; counts the sample (and an unsolved stance) into `out`.
-fn power(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, ws: &mut [DynamicsWorkspace], out: &mut Prediction) -> Result<Power, GaitError> {
+fn power(
+    robot: &GaitRobot,
+    step: &Step,
+    s: &GaitSample,
+    cfg: &PredictConfig,
+    ws: &mut [DynamicsWorkspace],
+    out: &mut Prediction,
+) -> Result<Power, GaitError> {
     out.samples += 1;
     let t = torques(robot, step, s, cfg, ws)?;
     if t.contacts.is_empty() {
@@ -385,7 +409,10 @@ impl PredictedThresholds {
     pub fn thresholds(&self, height_m: f64) -> (Thresholds, String) {
         match self.predict_step(height_m) {
             Ok(p) => (p.thresholds(), String::new()),
-            Err(e) => (Thresholds { height_m, whole_body: None, rear_body: None }, format!("predicted: the whole-body gait cannot be planned: {e}")),
+            Err(e) => (
+                Thresholds { height_m, whole_body: None, rear_body: None },
+                format!("predicted: the whole-body gait cannot be planned: {e}"),
+            ),
         }
     }
 }
@@ -394,7 +421,8 @@ impl PredictedStep {
     /// T_wb and T_rb with the plan's durations and planned margins.
     pub fn thresholds(&self) -> Thresholds {
         let plan = &self.plan;
-        let rear_margin = plan.segments.iter().filter(|s| s.start_s >= plan.rear_start_s).map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
+        let rear_margin =
+            plan.segments.iter().filter(|s| s.start_s >= plan.rear_start_s).map(|s| s.min_margin_m).fold(f64::INFINITY, f64::min);
         Thresholds {
             height_m: plan.step.height_m,
             whole_body: Some(GaitEntry { energy_j: self.prediction.total_j, duration_s: plan.duration_s, min_margin_m: plan.min_margin_m }),
@@ -472,13 +500,21 @@ mod tests {
         // Over a plan: no friction, no belt load (the tracks' energy is then zero, the legs'
         // unchanged), and the tracks' energy never falls as friction rises.
         let (robot, params, plan) = crate::gait::ht_plan();
-        let at = |mu: f64| predict(&robot, &plan, &PredictConfig { floor_friction: mu, step_friction: mu, dt_s: 0.05, ..cfg(&params) }).unwrap();
+        let at =
+            |mu: f64| predict(&robot, &plan, &PredictConfig { floor_friction: mu, step_friction: mu, dt_s: 0.05, ..cfg(&params) }).unwrap();
         let (none, low, sim, high) = (at(0.0), at(0.3), at(0.87), at(100.0));
         assert_eq!(none.tracks_j, 0.0);
         assert!((none.joule_j - sim.joule_j).abs() < 1e-9 && (none.mechanical_j - sim.mechanical_j).abs() < 1e-9);
-        assert!(0.0 < low.tracks_j && low.tracks_j < sim.tracks_j && sim.tracks_j < high.tracks_j, "{} {} {}", low.tracks_j, sim.tracks_j, high.tracks_j);
+        assert!(
+            0.0 < low.tracks_j && low.tracks_j < sim.tracks_j && sim.tracks_j < high.tracks_j,
+            "{} {} {}",
+            low.tracks_j,
+            sim.tracks_j,
+            high.tracks_j
+        );
         // The step's own coefficient bounds only the contacts on the step.
-        let step_only = predict(&robot, &plan, &PredictConfig { floor_friction: 0.87, step_friction: 0.0, dt_s: 0.05, ..cfg(&params) }).unwrap();
+        let step_only =
+            predict(&robot, &plan, &PredictConfig { floor_friction: 0.87, step_friction: 0.0, dt_s: 0.05, ..cfg(&params) }).unwrap();
         assert!(0.0 < step_only.tracks_j && step_only.tracks_j < sim.tracks_j);
     }
 

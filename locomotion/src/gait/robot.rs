@@ -12,8 +12,8 @@ use crate::motor::MotorParams;
 
 use super::GaitError;
 use super::leg::{Closure, LegAngles, LegFrames, WalkingLeg};
-use crate::stability::stability_margin;
 use super::terrain::Step;
+use crate::stability::stability_margin;
 
 /// An end roller this close to the terrain [m] counts as a support contact.
 const ANKLE_CONTACT_TOL_M: f64 = 1e-3;
@@ -30,10 +30,7 @@ pub struct BodyPose {
 
 impl BodyPose {
     pub fn isometry(&self) -> Isometry3<f64> {
-        Isometry3::from_parts(
-            Translation3::new(self.x, self.y, self.z),
-            UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -self.pitch),
-        )
+        Isometry3::from_parts(Translation3::new(self.x, self.y, self.z), UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -self.pitch))
     }
 
     /// Linear blend a + s (b − a).
@@ -233,7 +230,15 @@ impl GaitRobot {
     /// Angles of standing leg `i`, held as `hold`, with its anchor ([`Self::anchors_world`])
     /// at `anchor` [m, body frame] and the body pitched by `pitch` [rad], by IK from `guess`
     /// [rad].
-    pub fn solve_stance(&self, i: usize, hold: TrackHold, anchor: &Point3<f64>, pitch: f64, guess: &LegAngles, guard: f64) -> Result<LegAngles, GaitError> {
+    pub fn solve_stance(
+        &self,
+        i: usize,
+        hold: TrackHold,
+        anchor: &Point3<f64>,
+        pitch: f64,
+        guess: &LegAngles,
+        guard: f64,
+    ) -> Result<LegAngles, GaitError> {
         let leg = &self.legs[i];
         match hold {
             TrackHold::OnAnkleRoller(tip_rise) => leg.solve_on_ankle_roller(anchor, guess, pitch, tip_rise, guard),
@@ -371,9 +376,14 @@ mod tests {
         s.q[2][3] += 0.1;
         let mut q = model.home_pose();
         for (i, leg) in Leg::ALL.iter().enumerate() {
-            for (k, j) in [crate::model::LegJoint::ShoulderAbduction, crate::model::LegJoint::ShoulderFlexion, crate::model::LegJoint::Knee, crate::model::LegJoint::Ankle]
-                .iter()
-                .enumerate()
+            for (k, j) in [
+                crate::model::LegJoint::ShoulderAbduction,
+                crate::model::LegJoint::ShoulderFlexion,
+                crate::model::LegJoint::Knee,
+                crate::model::LegJoint::Ankle,
+            ]
+            .iter()
+            .enumerate()
             {
                 q[model.movable_position(&leg.joint_name(*j)).unwrap()] = s.q[i][k];
             }

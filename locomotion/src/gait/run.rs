@@ -18,6 +18,7 @@
 //! Times are the walk's own, from its start [s].
 use crate::negotiation::Gait;
 
+use super::GaitError;
 use super::climbing::{plan_rear_body, plan_whole_body};
 use super::control::{self, Measured};
 use super::params::GaitParams;
@@ -25,7 +26,6 @@ use super::plan::{GaitSample, Plan};
 use super::robot::GaitRobot;
 use super::terrain::Step;
 use super::walk::Walk;
-use super::GaitError;
 
 /// What the walk is doing after an answer.
 #[derive(Debug, Clone, PartialEq)]

@@ -68,7 +68,13 @@ pub enum StaticsError {
 /// The equality-constrained least squares is solved through its KKT system by SVD; a
 /// contact whose vertical force comes out negative (pull) is dropped, the most negative
 /// first, and the rest solved again (active set without re-entry).
-pub fn distribute(points: &[[f64; 3]], com: [f64; 3], weight_n: f64, g: &DMatrix<f64>, tau0: &DVector<f64>) -> Result<Vec<[f64; 3]>, StaticsError> {
+pub fn distribute(
+    points: &[[f64; 3]],
+    com: [f64; 3],
+    weight_n: f64,
+    g: &DMatrix<f64>,
+    tau0: &DVector<f64>,
+) -> Result<Vec<[f64; 3]>, StaticsError> {
     if !(weight_n.is_finite() && com.iter().all(|v| v.is_finite())) {
         return Err(StaticsError::NotFinite("the weight or the centre of mass"));
     }
@@ -165,7 +171,14 @@ pub struct StaticLoad {
 
 /// Static load of the robot at body pose `body` with leg frames `frames`, legs `stance`
 /// standing on `step`, gravity `g` [m/s^2] along world −z.
-pub fn static_load(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step, g: f64) -> Result<StaticLoad, StaticsError> {
+pub fn static_load(
+    robot: &GaitRobot,
+    body: &BodyPose,
+    frames: &[LegFrames; 4],
+    stance: &[bool; 4],
+    step: &Step,
+    g: f64,
+) -> Result<StaticLoad, StaticsError> {
     let found = robot.contacts(body, frames, stance, step);
     let com = robot.center_of_mass(body, frames);
     let pts: Vec<[f64; 3]> = found.iter().map(|(_, p)| [p.x, p.y, p.z]).collect();
@@ -231,7 +244,13 @@ fn joint_axes(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4]) -> [[
 /// Largest |τ_j| / τ_max of a state over every joint of the four legs [-]: the static load
 /// ([`static_load`], under the robot's gravity) against the leg motor's torque at its
 /// current limit.
-pub fn utilisation(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], stance: &[bool; 4], step: &Step) -> Result<f64, StaticsError> {
+pub fn utilisation(
+    robot: &GaitRobot,
+    body: &BodyPose,
+    frames: &[LegFrames; 4],
+    stance: &[bool; 4],
+    step: &Step,
+) -> Result<f64, StaticsError> {
     let load = static_load(robot, body, frames, stance, step, robot.gravity_m_s2)?;
     let limit = robot.leg_motor.torque_limit();
     let mut worst: f64 = 0.0;

@@ -72,17 +72,26 @@ pub fn timed_swing(knots: &[LegAngles], rests: &[usize], max_acceleration: f64) 
 /// [`timed_swing`] of knots with no rest between the first and the last.
 fn rest_to_rest(knots: &[LegAngles], max_acceleration: f64) -> Result<(Vec<f64>, Vec<[Quintic; 4]>), GaitError> {
     let n = knots.len();
-    let lengths: Vec<f64> = knots
-        .windows(2)
-        .map(|w| (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max).max(MIN_INTERVAL_RAD))
-        .collect();
+    let lengths: Vec<f64> =
+        knots.windows(2).map(|w| (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max).max(MIN_INTERVAL_RAD)).collect();
     let total: f64 = lengths.iter().sum();
     let mut sigma = vec![0.0; n];
     for k in 1..n {
         sigma[k] = sigma[k - 1] + lengths[k - 1] / total;
     }
     sigma[n - 1] = 1.0;
-    let tau: Vec<f64> = sigma.iter().map(|&s| if s <= 0.0 { 0.0 } else if s >= 1.0 { 1.0 } else { inverse_time_law(s) }).collect();
+    let tau: Vec<f64> = sigma
+        .iter()
+        .map(|&s| {
+            if s <= 0.0 {
+                0.0
+            } else if s >= 1.0 {
+                1.0
+            } else {
+                inverse_time_law(s)
+            }
+        })
+        .collect();
     // Tangent dq/dσ at each knot: central differences inside, one-sided at the ends (where
     // ṡ = s̈ = 0, so it does not matter).
     let tangent = |k: usize, j: usize| -> f64 {
@@ -203,7 +212,10 @@ mod tests {
         let at3: f64 = d[..3].iter().sum();
         assert!(sample(&d, &p, at3).iter().all(|s| s.vel.abs() < 1e-12));
         // One time law between rests is faster than resting at every knot.
-        let rest_to_rest: f64 = knots.windows(2).map(|w| (TIME_LAW_PEAK_ACC * (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max) / a_max).sqrt()).sum();
+        let rest_to_rest: f64 = knots
+            .windows(2)
+            .map(|w| (TIME_LAW_PEAK_ACC * (0..4).map(|j| (w[1][j] - w[0][j]).abs()).fold(0.0, f64::max) / a_max).sqrt())
+            .sum();
         assert!(total < rest_to_rest, "{total} s against {rest_to_rest} s");
     }
 

@@ -50,7 +50,13 @@ impl Step {
         use nalgebra::Vector3;
         let (r, h) = (self.riser_x_m, self.height_m);
         let (to_block, n) = if x >= r {
-            if z >= h { (z - h, Vector3::z()) } else if h - z <= x - r { (-(h - z), Vector3::z()) } else { (-(x - r), -Vector3::x()) }
+            if z >= h {
+                (z - h, Vector3::z())
+            } else if h - z <= x - r {
+                (-(h - z), Vector3::z())
+            } else {
+                (-(x - r), -Vector3::x())
+            }
         } else if z <= h {
             (r - x, -Vector3::x())
         } else {

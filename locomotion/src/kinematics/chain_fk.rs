@@ -23,12 +23,7 @@ impl ChainFk {
 
     /// Poses of the chain's links in the frame where the base sits at `base_pose`, for joint
     /// values `q` [rad] in chain order: `poses()[i]` is the frame of `chain.links[i]` [m, rad].
-    pub fn compute(
-        &mut self,
-        chain: &SerialChain,
-        base_pose: &Isometry3<f64>,
-        q: &[f64],
-    ) -> Result<&[Isometry3<f64>], KinematicsError> {
+    pub fn compute(&mut self, chain: &SerialChain, base_pose: &Isometry3<f64>, q: &[f64]) -> Result<&[Isometry3<f64>], KinematicsError> {
         if q.len() != chain.dof() {
             return Err(KinematicsError::WrongLength { given: q.len(), expected: chain.dof() });
         }

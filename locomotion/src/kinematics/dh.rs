@@ -58,9 +58,7 @@ impl DhParams {
     pub fn from_params(p: &ParamSet) -> Result<Self, KinematicsError> {
         let t: DhTable = p.section("robot.dh")?;
         let four = |name: &str, v: &[f64]| -> Result<[f64; 4], KinematicsError> {
-            let arr: [f64; 4] = v
-                .try_into()
-                .map_err(|_| KinematicsError::BadDh(format!("`{name}` needs 4 values, has {}", v.len())))?;
+            let arr: [f64; 4] = v.try_into().map_err(|_| KinematicsError::BadDh(format!("`{name}` needs 4 values, has {}", v.len())))?;
             if let Some(x) = arr.iter().find(|x| !x.is_finite()) {
                 return Err(KinematicsError::BadDh(format!("`{name}` holds {x}")));
             }
@@ -88,9 +86,7 @@ impl DhParams {
         if ok {
             Ok(())
         } else {
-            Err(KinematicsError::BadDh(
-                "the closed forms need b1 = a1 = 0, alpha = (pi/2, 0, 0, 0) as in Table 7-1".into(),
-            ))
+            Err(KinematicsError::BadDh("the closed forms need b1 = a1 = 0, alpha = (pi/2, 0, 0, 0) as in Table 7-1".into()))
         }
     }
 
@@ -106,10 +102,22 @@ pub fn dh_transform(theta: f64, b: f64, a: f64, alpha: f64) -> Matrix4<f64> {
     let (st, ct) = theta.sin_cos();
     let (sa, ca) = alpha.sin_cos();
     Matrix4::new(
-        ct, -st * ca, st * sa, a * ct, //
-        st, ct * ca, -ct * sa, a * st, //
-        0.0, sa, ca, b, //
-        0.0, 0.0, 0.0, 1.0,
+        ct,
+        -st * ca,
+        st * sa,
+        a * ct, //
+        st,
+        ct * ca,
+        -ct * sa,
+        a * st, //
+        0.0,
+        sa,
+        ca,
+        b, //
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     )
 }
 
@@ -131,10 +139,22 @@ pub fn leg_tip_closed_form(p: &DhParams, theta: &[f64; 4]) -> Matrix4<f64> {
     let reach = p.a[1] * c2 + p.a[2] * c23 + p.a[3] * c234;
     let height = p.a[1] * s2 + p.a[2] * s23 + p.a[3] * s234;
     Matrix4::new(
-        c1 * c234, -c1 * s234, s1, bsum * s1 + c1 * reach, //
-        s1 * c234, -s1 * s234, -c1, -bsum * c1 + s1 * reach, //
-        s234, c234, 0.0, height, //
-        0.0, 0.0, 0.0, 1.0,
+        c1 * c234,
+        -c1 * s234,
+        s1,
+        bsum * s1 + c1 * reach, //
+        s1 * c234,
+        -s1 * s234,
+        -c1,
+        -bsum * c1 + s1 * reach, //
+        s234,
+        c234,
+        0.0,
+        height, //
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     )
 }
 
@@ -166,16 +186,12 @@ impl DhLeg {
             let j = model.joint(name)?;
             let a = j.axis.into_inner();
             if a.x.abs() > STRUCTURE_TOL || a.y.abs() > STRUCTURE_TOL {
-                return Err(KinematicsError::NotDh {
-                    joint: name.clone(),
-                    why: format!("axis ({}, {}, {}) is not +-z", a.x, a.y, a.z),
-                });
+                return Err(KinematicsError::NotDh { joint: name.clone(), why: format!("axis ({}, {}, {}) is not +-z", a.x, a.y, a.z) });
             }
             signs[k] = a.z.signum();
-            limits[k] = j.limits().ok_or_else(|| KinematicsError::NotDh {
-                joint: name.clone(),
-                why: "has no position limits (not revolute)".into(),
-            })?;
+            limits[k] = j
+                .limits()
+                .ok_or_else(|| KinematicsError::NotDh { joint: name.clone(), why: "has no position limits (not revolute)".into() })?;
         }
         let mount = model.joint(&joint_names[0])?.origin;
         Ok(DhLeg { leg, params, mount, signs, joint_names, limits })
@@ -201,10 +217,7 @@ impl DhLeg {
             let urdf_tip = fk.compute(&chain, &Isometry3::identity(), &qc)?[4].translation.vector;
             let d = (urdf_tip - self.tip_in_body(&q)?).norm();
             if d > DH_MATCH_TOL_M {
-                return Err(KinematicsError::BadDh(format!(
-                    "{} tip {d:.3e} m off the URDF chain's at q = {q:?}",
-                    self.leg
-                )));
+                return Err(KinematicsError::BadDh(format!("{} tip {d:.3e} m off the URDF chain's at q = {q:?}", self.leg)));
             }
         }
         Ok(())
@@ -266,7 +279,8 @@ mod tests {
         // Independent construction from elementary transforms.
         let mut rng = StdRng::seed_from_u64(1);
         for _ in 0..50 {
-            let (t, b, a, al) = (rng.random_range(-4.0..4.0), rng.random_range(-1.0..1.0), rng.random_range(0.0..1.0), rng.random_range(-4.0..4.0));
+            let (t, b, a, al) =
+                (rng.random_range(-4.0..4.0), rng.random_range(-1.0..1.0), rng.random_range(0.0..1.0), rng.random_range(-4.0..4.0));
             let m = Rotation3::from_axis_angle(&Vector3::z_axis(), t).to_homogeneous()
                 * Translation3::new(0.0, 0.0, b).to_homogeneous()
                 * Translation3::new(a, 0.0, 0.0).to_homogeneous()
@@ -341,9 +355,7 @@ mod tests {
         let chain = m.leg(Leg::FL).unwrap();
         let mut fk = ChainFk::new(&chain);
         let q = [0.1, -0.5, 0.6, -1.2];
-        let urdf_tip = fk.compute(&chain, &nalgebra::Isometry3::identity(), &[q[0], q[1], q[2], q[3], 0.0]).unwrap()[4]
-            .translation
-            .vector;
+        let urdf_tip = fk.compute(&chain, &nalgebra::Isometry3::identity(), &[q[0], q[1], q[2], q[3], 0.0]).unwrap()[4].translation.vector;
         let d = (urdf_tip - dh.tip_in_body(&q).unwrap()).norm();
         assert!((d - 1e-3).abs() < 1e-9, "{d}");
         let e = dh.check_against(&m).unwrap_err().to_string();

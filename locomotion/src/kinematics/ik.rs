@@ -88,16 +88,20 @@ impl NoSolution {
         use KinematicsError as E;
         match self {
             NoSolution::TooFar { d, max } => E::Unreachable(format!("{d:.6} m from the flexion axis, the leg reaches {max:.6} m")),
-            NoSolution::TooNear { d, min } => E::Unreachable(format!("{d:.6} m from the flexion axis, the leg folds no closer than {min:.6} m")),
+            NoSolution::TooNear { d, min } => {
+                E::Unreachable(format!("{d:.6} m from the flexion axis, the leg folds no closer than {min:.6} m"))
+            }
             NoSolution::OnFlexionAxis => E::Singular("the target is on the flexion axis: any flexion reaches it".into()),
             NoSolution::ZeroLink { l1, l2 } => E::Singular(format!("a link of the planar pair has length {l1} / {l2}")),
             NoSolution::InsideOffset { rho, offset } => {
                 E::Unreachable(format!("{rho:.6} m from the abduction axis, less than the leg's lateral offset {offset:.6} m"))
             }
-            NoSolution::OffPlane { offset, off } => {
-                E::Unreachable(format!("with abduction 0 the tip stays {offset:.6} m off the abduction axis's plane, the target is {off:.6} m off"))
+            NoSolution::OffPlane { offset, off } => E::Unreachable(format!(
+                "with abduction 0 the tip stays {offset:.6} m off the abduction axis's plane, the target is {off:.6} m off"
+            )),
+            NoSolution::NoSlope { rise, max } => {
+                E::Unreachable(format!("no track direction in the leg plane has slope {rise:.6}, at most {max:.6}"))
             }
-            NoSolution::NoSlope { rise, max } => E::Unreachable(format!("no track direction in the leg plane has slope {rise:.6}, at most {max:.6}")),
             NoSolution::NotFinite => E::NonFiniteTarget(format!("[{}, {}, {}] with {case:?}", target.x, target.y, target.z)),
             NoSolution::Structure => match leg.params.check_cricket_structure() {
                 Err(e) => e,
@@ -265,9 +269,7 @@ fn into_range(leg: &DhLeg, q: [f64; 4]) -> ([f64; 4], bool) {
     for k in 0..4 {
         let (lo, hi) = leg.limits[k];
         let w = wrap(q[k]);
-        let found = [w, w - 2.0 * PI, w + 2.0 * PI]
-            .into_iter()
-            .find(|v| *v >= lo - LIMIT_TOL && *v <= hi + LIMIT_TOL);
+        let found = [w, w - 2.0 * PI, w + 2.0 * PI].into_iter().find(|v| *v >= lo - LIMIT_TOL && *v <= hi + LIMIT_TOL);
         match found {
             Some(v) => out[k] = v.clamp(lo, hi),
             None => {
@@ -328,16 +330,9 @@ pub fn nearest(leg: &DhLeg, target_in_shoulder: &Vector3<f64>, case: IkCase, see
 /// Euclidean norm of the wrapped differences), or an error naming why none fits.
 pub fn choose<'a>(solutions: &'a [IkSolution], seed: &[f64; 4]) -> Result<&'a IkSolution, KinematicsError> {
     let dist = |s: &IkSolution| s.q.iter().zip(seed).map(|(a, b)| wrap(a - b).powi(2)).sum::<f64>();
-    solutions
-        .iter()
-        .filter(|s| s.within_limits)
-        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
-        .ok_or_else(|| {
-            KinematicsError::OutsideLimits(format!(
-                "{} solution(s) reach the target but each breaks a joint limit",
-                solutions.len()
-            ))
-        })
+    solutions.iter().filter(|s| s.within_limits).min_by(|a, b| dist(a).total_cmp(&dist(b))).ok_or_else(|| {
+        KinematicsError::OutsideLimits(format!("{} solution(s) reach the target but each breaks a joint limit", solutions.len()))
+    })
 }
 
 #[cfg(test)]
@@ -535,7 +530,8 @@ mod tests {
         let level = IkCase::TrackSlope { up: Vector3::z(), rise: 0.0 };
         assert!(matches!(solve(&dh, &far, level), Err(KinematicsError::Unreachable(_))));
         // Steeper than vertical: no track direction has it.
-        let e = solve(&dh, &urdf_tip(&m, Leg::FL, &[0.0, -0.7, 0.7, -FRAC_PI_2]), IkCase::TrackSlope { up: Vector3::z(), rise: 1.2 }).unwrap_err();
+        let e = solve(&dh, &urdf_tip(&m, Leg::FL, &[0.0, -0.7, 0.7, -FRAC_PI_2]), IkCase::TrackSlope { up: Vector3::z(), rise: 1.2 })
+            .unwrap_err();
         assert!(e.to_string().contains("no track direction"), "{e}");
         // On the abduction axis: closer than the lateral offset b2 + b3 + b4.
         let on_axis = shoulder + Vector3::new(0.05, 0.0, 0.0);

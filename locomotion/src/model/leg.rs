@@ -115,15 +115,9 @@ pub enum LegJoint {
 
 impl LegJoint {
     /// The four D-H joints in chain order.
-    pub const DH: [LegJoint; 4] =
-        [LegJoint::ShoulderAbduction, LegJoint::ShoulderFlexion, LegJoint::Knee, LegJoint::Ankle];
-    pub const ALL: [LegJoint; 5] = [
-        LegJoint::ShoulderAbduction,
-        LegJoint::ShoulderFlexion,
-        LegJoint::Knee,
-        LegJoint::Ankle,
-        LegJoint::Track,
-    ];
+    pub const DH: [LegJoint; 4] = [LegJoint::ShoulderAbduction, LegJoint::ShoulderFlexion, LegJoint::Knee, LegJoint::Ankle];
+    pub const ALL: [LegJoint; 5] =
+        [LegJoint::ShoulderAbduction, LegJoint::ShoulderFlexion, LegJoint::Knee, LegJoint::Ankle, LegJoint::Track];
 
     pub fn suffix(self) -> &'static str {
         match self {

@@ -125,12 +125,22 @@ pub struct Link {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape {
     /// Full edge lengths along the shape's x, y, z.
-    Box { size: [f64; 3] },
+    Box {
+        size: [f64; 3],
+    },
     /// Axis along the shape's z.
-    Cylinder { radius: f64, length: f64 },
-    Sphere { radius: f64 },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
+    Sphere {
+        radius: f64,
+    },
     /// Axis along the shape's z; `length` between the two sphere centres.
-    Capsule { radius: f64, length: f64 },
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
     /// A mesh file: kept by name only (the model draws and measures primitives).
     Mesh,
 }
@@ -235,10 +245,7 @@ pub struct RobotModel {
 pub fn pose_of(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = p.xyz.0;
     let [r, pi, ya] = p.rpy.0;
-    Isometry3::from_parts(
-        Translation3::new(x, y, z),
-        UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(r, pi, ya)),
-    )
+    Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(r, pi, ya)))
 }
 
 fn all_finite(v: &[f64]) -> bool {
@@ -289,8 +296,8 @@ fn inertial_of(link: &urdf_rs::Link) -> Result<Inertial, ModelError> {
 impl RobotModel {
     /// Read and check a URDF file.
     pub fn from_urdf_file(path: &Path) -> Result<RobotModel, ModelError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ModelError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| ModelError::Io { path: path.display().to_string(), message: e.to_string() })?;
         Self::from_urdf_str(&text)
     }
 
@@ -299,9 +306,8 @@ impl RobotModel {
     /// loop), joint types are revolute / continuous / fixed with a finite unit axis and ordered
     /// finite limits, every inertial is physically valid.
     pub fn from_urdf_str(text: &str) -> Result<RobotModel, ModelError> {
-        let robot = urdf_rs::read_from_string(text).map_err(|e| {
-            ModelError::Parse(e.to_string().lines().next().unwrap_or("unknown error").to_string())
-        })?;
+        let robot = urdf_rs::read_from_string(text)
+            .map_err(|e| ModelError::Parse(e.to_string().lines().next().unwrap_or("unknown error").to_string()))?;
         if robot.links.is_empty() {
             return Err(ModelError::Empty);
         }
@@ -327,10 +333,7 @@ impl RobotModel {
                 return Err(ModelError::DuplicateJoint(j.name.clone()));
             }
             let find = |name: &str| {
-                link_index
-                    .get(name)
-                    .copied()
-                    .ok_or_else(|| ModelError::MissingLink { joint: j.name.clone(), link: name.to_string() })
+                link_index.get(name).copied().ok_or_else(|| ModelError::MissingLink { joint: j.name.clone(), link: name.to_string() })
             };
             let parent = find(&j.parent.link)?;
             let child = find(&j.child.link)?;
@@ -348,27 +351,18 @@ impl RobotModel {
                         return Err(invalid("a revolute joint needs <limit lower upper effort velocity>".into()));
                     }
                     if !lim.lower.is_finite() || !lim.upper.is_finite() || lim.lower > lim.upper {
-                        return Err(invalid(format!(
-                            "revolute limits [{}, {}] are not finite and ordered",
-                            lim.lower, lim.upper
-                        )));
+                        return Err(invalid(format!("revolute limits [{}, {}] are not finite and ordered", lim.lower, lim.upper)));
                     }
                     JointType::Revolute { lower: lim.lower, upper: lim.upper }
                 }
                 urdf_rs::JointType::Continuous => JointType::Continuous,
                 urdf_rs::JointType::Fixed => JointType::Fixed,
                 ref other => {
-                    return Err(ModelError::UnsupportedJoint {
-                        joint: j.name.clone(),
-                        kind: format!("{other:?}").to_lowercase(),
-                    });
+                    return Err(ModelError::UnsupportedJoint { joint: j.name.clone(), kind: format!("{other:?}").to_lowercase() });
                 }
             };
             if !lim.effort.is_finite() || lim.effort < 0.0 || !lim.velocity.is_finite() || lim.velocity < 0.0 {
-                return Err(invalid(format!(
-                    "effort {} and velocity {} limits must be finite and >= 0",
-                    lim.effort, lim.velocity
-                )));
+                return Err(invalid(format!("effort {} and velocity {} limits must be finite and >= 0", lim.effort, lim.velocity)));
             }
             let a = Vector3::from(j.axis.xyz.0);
             let axis = if kind == JointType::Fixed {
@@ -497,8 +491,7 @@ impl RobotModel {
 
     /// Mass of the subtree hanging from a link, the link included [kg].
     pub fn subtree_mass(&self, link: usize) -> f64 {
-        self.links[link].inertial.mass
-            + self.links[link].child_joints.iter().map(|&j| self.subtree_mass(self.joints[j].child)).sum::<f64>()
+        self.links[link].inertial.mass + self.links[link].child_joints.iter().map(|&j| self.subtree_mass(self.joints[j].child)).sum::<f64>()
     }
 
     /// Mass of the links of one leg (everything below its abduction joint) [kg].
@@ -540,28 +533,14 @@ impl RobotModel {
     /// Like [`Self::chain`], but movable joints off the path (below the tip, or side branches)
     /// are held at `locked(joint_name)` [rad] and their links lumped rigidly into the chain
     /// link they hang from (e.g. a leg with its track held: the sprocket joins the distal).
-    pub fn chain_locked(
-        &self,
-        base_link: &str,
-        tip_link: &str,
-        locked: &dyn Fn(&str) -> f64,
-    ) -> Result<SerialChain, ModelError> {
+    pub fn chain_locked(&self, base_link: &str, tip_link: &str, locked: &dyn Fn(&str) -> f64) -> Result<SerialChain, ModelError> {
         self.chain_impl(base_link, tip_link, Some(locked))
     }
 
-    fn chain_impl(
-        &self,
-        base_link: &str,
-        tip_link: &str,
-        locked: Option<&dyn Fn(&str) -> f64>,
-    ) -> Result<SerialChain, ModelError> {
+    fn chain_impl(&self, base_link: &str, tip_link: &str, locked: Option<&dyn Fn(&str) -> f64>) -> Result<SerialChain, ModelError> {
         let base = self.link_idx(base_link)?;
         let tip = self.link_idx(tip_link)?;
-        let not_chain = |why: &str| ModelError::NotAChain {
-            base: base_link.into(),
-            tip: tip_link.into(),
-            why: why.into(),
-        };
+        let not_chain = |why: &str| ModelError::NotAChain { base: base_link.into(), tip: tip_link.into(), why: why.into() };
         let mut path = Vec::new();
         let mut l = tip;
         while l != base {
@@ -648,7 +627,11 @@ impl RobotModel {
 
     /// Pose of every link with the root at `root_pose`, composed down the tree from each
     /// joint's child-in-parent pose `edge(joint index)`; `None` if an edge is missing.
-    pub fn compose(&self, root_pose: &Isometry3<f64>, mut edge: impl FnMut(usize) -> Option<Isometry3<f64>>) -> Option<Vec<Isometry3<f64>>> {
+    pub fn compose(
+        &self,
+        root_pose: &Isometry3<f64>,
+        mut edge: impl FnMut(usize) -> Option<Isometry3<f64>>,
+    ) -> Option<Vec<Isometry3<f64>>> {
         let mut poses = vec![Isometry3::identity(); self.links.len()];
         poses[self.root] = *root_pose;
         let mut stack = vec![self.root];
@@ -803,18 +786,11 @@ mod tests {
     /// are one 2 x 1 x 1 box.
     #[test]
     fn combined_inertia_matches_the_box_formula() {
-        let cube = |x: f64| Inertial {
-            mass: 1.0,
-            com: Vector3::new(x, 0.0, 0.0),
-            inertia: Matrix3::from_diagonal_element(1.0 / 6.0),
-        };
+        let cube = |x: f64| Inertial { mass: 1.0, com: Vector3::new(x, 0.0, 0.0), inertia: Matrix3::from_diagonal_element(1.0 / 6.0) };
         let both = cube(-0.5).combined(&cube(0.5));
         let (m, a, b, c) = (2.0, 2.0, 1.0, 1.0);
-        let want = Matrix3::from_diagonal(&Vector3::new(
-            m / 12.0 * (b * b + c * c),
-            m / 12.0 * (a * a + c * c),
-            m / 12.0 * (a * a + b * b),
-        ));
+        let want =
+            Matrix3::from_diagonal(&Vector3::new(m / 12.0 * (b * b + c * c), m / 12.0 * (a * a + c * c), m / 12.0 * (a * a + b * b)));
         assert!((both.inertia - want).norm() < 1e-15 && both.com.norm() < 1e-15);
         // A rotated inertial is the same body: R I R^T keeps the trace and the eigenvalues.
         let r = Isometry3::rotation(Vector3::new(0.3, -0.2, 1.1));

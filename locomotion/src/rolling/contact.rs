@@ -117,13 +117,7 @@ pub fn arc_contact(centre: [f64; 2], r_c: f64, r_w: f64, p: [f64; 2], v: [f64; 2
 fn kinematics(n: [f64; 2], depth: f64, r_w: f64, v: [f64; 2], omega: f64) -> ContactKinematics {
     let lever = r_w - depth;
     let (tx, ty) = (-n[1], n[0]);
-    ContactKinematics {
-        normal: n,
-        depth,
-        depth_rate: -(v[0] * n[0] + v[1] * n[1]),
-        lever,
-        slip: v[0] * tx + v[1] * ty - lever * omega,
-    }
+    ContactKinematics { normal: n, depth, depth_rate: -(v[0] * n[0] + v[1] * n[1]), lever, slip: v[0] * tx + v[1] * ty - lever * omega }
 }
 
 #[cfg(test)]

@@ -165,8 +165,7 @@ mod tests {
         }
         // Fixed speed: a higher step costs more energy (Fig. 6-5).
         for v in [3.0, 5.0] {
-            let e: Vec<f64> =
-                [0.0, 0.05, 0.15, 0.25, 0.392].iter().map(|&h| simulate(&p, h, v, false).unwrap().energy).collect();
+            let e: Vec<f64> = [0.0, 0.05, 0.15, 0.25, 0.392].iter().map(|&h| simulate(&p, h, v, false).unwrap().energy).collect();
             assert!(e.windows(2).all(|w| w[1] > w[0]), "v = {v}: {e:?}");
         }
     }

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use crate::motor::{MotorParams, MotorParamError};
+use crate::motor::{MotorParamError, MotorParams};
 use crate::ode::OdeError;
 use crate::params::{ParamError, ParamSet};
 
@@ -195,10 +195,7 @@ impl RollingParams {
         if !height.is_finite() || height < 0.0 || height > self.max_step_height_m * (1.0 + 1e-12) {
             return Err(RollingError::BadHeight(height, self.max_step_height_m));
         }
-        if !speed.is_finite()
-            || speed < self.min_speed_m_per_s * (1.0 - 1e-12)
-            || speed > self.max_speed_m_per_s * (1.0 + 1e-12)
-        {
+        if !speed.is_finite() || speed < self.min_speed_m_per_s * (1.0 - 1e-12) || speed > self.max_speed_m_per_s * (1.0 + 1e-12) {
             return Err(RollingError::BadSpeed(speed, self.min_speed_m_per_s, self.max_speed_m_per_s));
         }
         Ok(())

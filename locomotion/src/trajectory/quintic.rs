@@ -62,8 +62,7 @@ impl Quintic {
         let (t2, t3) = (t * t, t * t * t);
         let delta = end.pos - start.pos;
         let a3 = (20.0 * delta - (8.0 * end.vel + 12.0 * start.vel) * t - (3.0 * start.acc - end.acc) * t2) / (2.0 * t3);
-        let a4 = (-30.0 * delta + (14.0 * end.vel + 16.0 * start.vel) * t + (3.0 * start.acc - 2.0 * end.acc) * t2)
-            / (2.0 * t3 * t);
+        let a4 = (-30.0 * delta + (14.0 * end.vel + 16.0 * start.vel) * t + (3.0 * start.acc - 2.0 * end.acc) * t2) / (2.0 * t3 * t);
         let a5 = (12.0 * delta - 6.0 * (end.vel + start.vel) * t - (start.acc - end.acc) * t2) / (2.0 * t3 * t2);
         let coefficients = [start.pos, start.vel, start.acc / 2.0, a3, a4, a5];
         if coefficients.iter().any(|c| !c.is_finite()) {
@@ -90,12 +89,42 @@ impl Quintic {
     pub fn boundary_matrix(t_f: f64) -> nalgebra::Matrix6<f64> {
         let t = t_f;
         nalgebra::Matrix6::from_row_slice(&[
-            1.0, 0.0, 0.0, 0.0, 0.0, 0.0, //
-            1.0, t, t.powi(2), t.powi(3), t.powi(4), t.powi(5), //
-            0.0, 1.0, 0.0, 0.0, 0.0, 0.0, //
-            0.0, 1.0, 2.0 * t, 3.0 * t.powi(2), 4.0 * t.powi(3), 5.0 * t.powi(4), //
-            0.0, 0.0, 2.0, 0.0, 0.0, 0.0, //
-            0.0, 0.0, 2.0, 6.0 * t, 12.0 * t.powi(2), 20.0 * t.powi(3),
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0, //
+            1.0,
+            t,
+            t.powi(2),
+            t.powi(3),
+            t.powi(4),
+            t.powi(5), //
+            0.0,
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0, //
+            0.0,
+            1.0,
+            2.0 * t,
+            3.0 * t.powi(2),
+            4.0 * t.powi(3),
+            5.0 * t.powi(4), //
+            0.0,
+            0.0,
+            2.0,
+            0.0,
+            0.0,
+            0.0, //
+            0.0,
+            0.0,
+            2.0,
+            6.0 * t,
+            12.0 * t.powi(2),
+            20.0 * t.powi(3),
         ])
     }
 }

@@ -66,16 +66,7 @@ pub fn plan(leg: &WalkingLegParams, p: &WalkingParams, height: f64) -> Result<Ga
     let rel = |w: [f64; 2], hip: [f64; 2]| ik::inverse_branch(l1, l2, w[0] - hip[0], w[1] - hip[1], knee_sign);
     let q = [rel(w1, hip_start)?, rel(w2, hip_start)?, rel(w3, hip_start)?];
     let q_end = rel(w3, hip_end)?;
-    Ok(GaitPlan {
-        height,
-        hip_start,
-        hip_end,
-        wheel: [w1, w2, w3],
-        q,
-        knee_sign,
-        body_start: reversed(q[2]),
-        body_end: reversed(q_end),
-    })
+    Ok(GaitPlan { height, hip_start, hip_end, wheel: [w1, w2, w3], q, knee_sign, body_start: reversed(q[2]), body_end: reversed(q_end) })
 }
 
 /// The reversed leg of the body moving phase: base at the wheel axle (the wheel stands
@@ -135,10 +126,6 @@ impl Line {
     pub fn at(&self, t: f64) -> Result<[[f64; 2]; 3], crate::trajectory::TrajectoryError> {
         let s = self.scaling.at(t.clamp(0.0, self.scaling.duration))?;
         let d = [self.to[0] - self.from[0], self.to[1] - self.from[1]];
-        Ok([
-            [self.from[0] + s.pos * d[0], self.from[1] + s.pos * d[1]],
-            [s.vel * d[0], s.vel * d[1]],
-            [s.acc * d[0], s.acc * d[1]],
-        ])
+        Ok([[self.from[0] + s.pos * d[0], self.from[1] + s.pos * d[1]], [s.vel * d[0], s.vel * d[1]], [s.acc * d[0], s.acc * d[1]]])
     }
 }

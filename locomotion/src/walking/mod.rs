@@ -111,13 +111,7 @@ impl WalkingModel {
     pub fn new(gait: WalkingParams, leg: WalkingLegParams, leg_motor: MotorParams) -> Result<Self, WalkingError> {
         gait.validate()?;
         leg_motor.validate()?;
-        Ok(WalkingModel {
-            stepping_chain: leg.chain(),
-            body_chain: gait::body_chain(&leg, gait.body_share_mass_kg),
-            gait,
-            leg,
-            leg_motor,
-        })
+        Ok(WalkingModel { stepping_chain: leg.chain(), body_chain: gait::body_chain(&leg, gait.body_share_mass_kg), gait, leg, leg_motor })
     }
 
     /// From `params/walking.yaml`, `params/walking_leg.yaml` and `params/motors.yaml`.
@@ -165,12 +159,9 @@ impl WalkingModel {
         for (si, seg) in [Segment::Lift, Segment::Forward, Segment::Body].into_iter().enumerate() {
             let dur = durations[si];
             let (chain, ws, motors, line) = match seg {
-                Segment::Lift | Segment::Forward => (
-                    &self.stepping_chain,
-                    &mut ws_step,
-                    [self.leg_motor; 3],
-                    gait::Line::new(plan.wheel[si], plan.wheel[si + 1], dur)?,
-                ),
+                Segment::Lift | Segment::Forward => {
+                    (&self.stepping_chain, &mut ws_step, [self.leg_motor; 3], gait::Line::new(plan.wheel[si], plan.wheel[si + 1], dur)?)
+                }
                 Segment::Body => (&self.body_chain, &mut ws_body, [self.leg_motor; 3], gait::Line::new(plan.hip_start, plan.hip_end, dur)?),
             };
             let n = g.samples_per_segment;
@@ -219,13 +210,18 @@ impl WalkingModel {
                     }
                 }
                 // Simpson weights 1, 4, 2, ..., 4, 1.
-                let wk = if k == 0 || k == n { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+                let wk = if k == 0 || k == n {
+                    1.0
+                } else if k % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
                 e_seg += wk * power;
                 w_seg += wk * work;
                 let (wheel, hip) = match seg {
                     Segment::Lift | Segment::Forward => {
-                        run.min_clearance =
-                            run.min_clearance.min(gait::step_clearance(pos, self.leg.step_distance(), height, rw));
+                        run.min_clearance = run.min_clearance.min(gait::step_clearance(pos, self.leg.step_distance(), height, rw));
                         (pos, plan.hip_start)
                     }
                     Segment::Body => (plan.wheel[2], pos),

@@ -4,8 +4,8 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use super::reader::BagReader;
 use super::BagResult;
+use super::reader::BagReader;
 
 /// One topic in a [`BagInfo`].
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -99,25 +99,18 @@ impl BagInfo {
         let problems_before_metadata = problems.len();
         if let Some(meta) = &bag.metadata {
             if meta.message_count != n {
-                problems.push(format!(
-                    "metadata.yaml counts {} messages, the data holds {} readable ones",
-                    meta.message_count, n
-                ));
+                problems.push(format!("metadata.yaml counts {} messages, the data holds {} readable ones", meta.message_count, n));
             }
             for tm in &meta.topics {
                 let found = topics.iter().find(|t| t.name == tm.name);
                 match found {
-                    Some(t) if t.count != tm.message_count => problems.push(format!(
-                        "topic {}: metadata.yaml counts {}, the data holds {}",
-                        tm.name, tm.message_count, t.count
-                    )),
-                    Some(t) if t.type_name != tm.type_name => problems.push(format!(
-                        "topic {}: metadata.yaml says type {}, the data {}",
-                        tm.name, tm.type_name, t.type_name
-                    )),
-                    None if tm.message_count > 0 => {
-                        problems.push(format!("topic {} of metadata.yaml is not in the data", tm.name))
+                    Some(t) if t.count != tm.message_count => {
+                        problems.push(format!("topic {}: metadata.yaml counts {}, the data holds {}", tm.name, tm.message_count, t.count))
                     }
+                    Some(t) if t.type_name != tm.type_name => {
+                        problems.push(format!("topic {}: metadata.yaml says type {}, the data {}", tm.name, tm.type_name, t.type_name))
+                    }
+                    None if tm.message_count > 0 => problems.push(format!("topic {} of metadata.yaml is not in the data", tm.name)),
                     _ => {}
                 }
             }
@@ -126,11 +119,7 @@ impl BagInfo {
         let finished = summary.finished_files == summary.files && it.damage().is_empty();
         let metadata_wrong = problems.len() > problems_before_metadata || (path.is_dir() && bag.metadata.is_none());
         Ok(BagInfo {
-            files: bag
-                .mcap_files
-                .iter()
-                .map(|p| p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default())
-                .collect(),
+            files: bag.mcap_files.iter().map(|p| p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default()).collect(),
             size_bytes: summary.bytes,
             storage_id: "mcap".into(),
             ros_distro: bag.metadata.as_ref().map(|m| m.ros_distro.clone()).unwrap_or_default(),
@@ -189,7 +178,12 @@ impl std::fmt::Display for BagInfo {
         if self.problems.is_empty() {
             writeln!(f, "Status:            complete ({} chunks)", self.chunks)?;
         } else {
-            writeln!(f, "Status:            {} ({} complete chunks readable)", if self.finished { "problems" } else { "DAMAGED or UNFINISHED" }, self.chunks)?;
+            writeln!(
+                f,
+                "Status:            {} ({} complete chunks readable)",
+                if self.finished { "problems" } else { "DAMAGED or UNFINISHED" },
+                self.chunks
+            )?;
             for p in &self.problems {
                 writeln!(f, "  - {p}")?;
             }

@@ -24,7 +24,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::qos::{profiles_from_value, profiles_to_value, BagQos};
+use super::qos::{BagQos, profiles_from_value, profiles_to_value};
 use super::{BagError, BagResult};
 
 /// The metadata version Jazzy writes.
@@ -176,8 +176,7 @@ impl BagMetadata {
 
     /// The whole `metadata.yaml` text.
     pub fn to_yaml(&self) -> String {
-        serde_yaml_ng::to_string(&Root { rosbag2_bagfile_information: self.to_info() })
-            .unwrap_or_default()
+        serde_yaml_ng::to_string(&Root { rosbag2_bagfile_information: self.to_info() }).unwrap_or_default()
     }
 
     /// The inner map alone: what rosbag2's MCAP plugin stores as `serialized_metadata` in
@@ -284,8 +283,7 @@ mod tests {
         assert!(text.starts_with("rosbag2_bagfile_information:"), "{text}");
         // v9: the QoS profiles are a YAML list, not a string.
         let v: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text).unwrap();
-        let q = &v["rosbag2_bagfile_information"]["topics_with_message_count"][0]
-            ["topic_metadata"]["offered_qos_profiles"];
+        let q = &v["rosbag2_bagfile_information"]["topics_with_message_count"][0]["topic_metadata"]["offered_qos_profiles"];
         assert!(q.is_sequence(), "{text}");
         assert_eq!(q[0]["reliability"].as_str(), Some("reliable"));
         assert_eq!(BagMetadata::from_yaml(&text, "t").unwrap(), m);
@@ -293,9 +291,7 @@ mod tests {
 
     #[test]
     fn broken_metadata_is_a_one_line_error() {
-        let e = BagMetadata::from_yaml("rosbag2_bagfile_information: {version: x}", "m.yaml")
-            .unwrap_err()
-            .to_string();
+        let e = BagMetadata::from_yaml("rosbag2_bagfile_information: {version: x}", "m.yaml").unwrap_err().to_string();
         assert!(e.starts_with("m.yaml: metadata.yaml:"), "{e}");
     }
 }

@@ -22,15 +22,15 @@ pub mod metadata;
 pub mod qos;
 pub mod reader;
 pub mod reindex;
-pub mod writer;
 #[cfg(test)]
 mod tests;
+pub mod writer;
 
 pub use info::BagInfo;
 pub use metadata::BagMetadata;
 pub use qos::BagQos;
 pub use reader::{BagMessage, BagReader, ReadDamage, TopicRecord};
-pub use reindex::{reindex, ReindexReport};
+pub use reindex::{ReindexReport, reindex};
 pub use writer::{BagWriter, TopicSpec, WriterOptions};
 
 /// What can go wrong reading or writing a bag: one line each, for the `cricket` command.

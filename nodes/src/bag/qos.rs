@@ -222,8 +222,7 @@ pub fn profiles_from_str(text: &str) -> Result<Vec<BagQos>, String> {
     if text.trim().is_empty() {
         return Ok(Vec::new());
     }
-    let list: Vec<QosYaml> =
-        serde_yaml_ng::from_str(text).map_err(|e| format!("offered_qos_profiles: {e}"))?;
+    let list: Vec<QosYaml> = serde_yaml_ng::from_str(text).map_err(|e| format!("offered_qos_profiles: {e}"))?;
     Ok(list.iter().map(BagQos::from_yaml).collect())
 }
 
@@ -233,8 +232,7 @@ pub(crate) fn profiles_from_value(v: &serde_yaml_ng::Value) -> Result<Vec<BagQos
         serde_yaml_ng::Value::Null => Ok(Vec::new()),
         serde_yaml_ng::Value::String(s) => profiles_from_str(s),
         other => {
-            let list: Vec<QosYaml> = serde_yaml_ng::from_value(other.clone())
-                .map_err(|e| format!("offered_qos_profiles: {e}"))?;
+            let list: Vec<QosYaml> = serde_yaml_ng::from_value(other.clone()).map_err(|e| format!("offered_qos_profiles: {e}"))?;
             Ok(list.iter().map(BagQos::from_yaml).collect())
         }
     }

@@ -16,9 +16,9 @@ use std::sync::Arc;
 use mcap::records::Record;
 
 use super::metadata::{BagMetadata, METADATA_FILE};
-use super::qos::{profiles_from_str, BagQos};
+use super::qos::{BagQos, profiles_from_str};
 use super::writer::PROFILE;
-use super::{io_err, BagError, BagResult};
+use super::{BagError, BagResult, io_err};
 
 /// Largest uncompressed chunk the reader accepts. rosbag2 and our writer make chunks of
 /// about 1 MiB (`params/bag.yaml`); a header claiming more than 1 GiB is taken as corrupt
@@ -301,7 +301,8 @@ impl MessageIter {
         match read_full(&mut scan.input, &mut magic) {
             Ok(8) if magic == mcap::MAGIC => scan.pos = 8,
             _ => {
-                let what = if file_len < 8 { "file too short to be MCAP".to_string() } else { "not an MCAP file (bad magic bytes)".to_string() };
+                let what =
+                    if file_len < 8 { "file too short to be MCAP".to_string() } else { "not an MCAP file (bad magic bytes)".to_string() };
                 self.push_damage(&scan, 0, what, false);
                 scan.state = FileState::Done;
             }
@@ -368,10 +369,7 @@ impl MessageIter {
             return;
         }
         if len > remaining {
-            let what = format!(
-                "{} record of {len} bytes cut off ({remaining} bytes of it in the file)",
-                record_name(opcode)
-            );
+            let what = format!("{} record of {len} bytes cut off ({remaining} bytes of it in the file)", record_name(opcode));
             self.push_damage(&scan, start, what, false);
             scan.state = FileState::Done;
             self.current = Some(scan);
@@ -392,11 +390,8 @@ impl MessageIter {
             }
             Ok(Record::Header(h)) => {
                 if h.profile != PROFILE {
-                    self.profile_problem = Some(format!(
-                        "{}: MCAP profile is `{}`, not `ros2`: ROS 2 tools will refuse it",
-                        scan.path.display(),
-                        h.profile
-                    ));
+                    self.profile_problem =
+                        Some(format!("{}: MCAP profile is `{}`, not `ros2`: ROS 2 tools will refuse it", scan.path.display(), h.profile));
                 }
             }
             Ok(Record::Chunk { header, data }) => match self.read_chunk(header, &data) {
@@ -451,18 +446,14 @@ impl MessageIter {
     fn absorb(&mut self, rec: Record<'_>) -> Option<BagMessage> {
         match rec {
             Record::Schema { header, data } => {
-                self.schemas.insert(
-                    header.id,
-                    (header.name.clone(), header.encoding.clone(), String::from_utf8_lossy(&data).into_owned()),
-                );
+                self.schemas.insert(header.id, (header.name.clone(), header.encoding.clone(), String::from_utf8_lossy(&data).into_owned()));
                 None
             }
             Record::Channel(c) => {
                 if self.channels.contains_key(&c.id) {
                     return None;
                 }
-                let (type_name, schema_encoding, schema_text) =
-                    self.schemas.get(&c.schema_id).cloned().unwrap_or_default();
+                let (type_name, schema_encoding, schema_text) = self.schemas.get(&c.schema_id).cloned().unwrap_or_default();
                 let qos_text = c.metadata.get("offered_qos_profiles").cloned().unwrap_or_default();
                 let (qos, qos_problem) = match profiles_from_str(&qos_text) {
                     Ok(q) => (q, None),

@@ -12,10 +12,10 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use super::metadata::{BagMetadata, TopicMetadata, METADATA_FILE};
+use super::metadata::{BagMetadata, METADATA_FILE, TopicMetadata};
 use super::reader::{BagReader, TopicRecord};
 use super::writer::{TopicId, TopicSpec};
-use super::{io_err, BagError, BagResult, BagWriter, WriterOptions};
+use super::{BagError, BagResult, BagWriter, WriterOptions, io_err};
 
 /// What reindexing did to one file.
 #[derive(Debug, Clone, PartialEq, Serialize)]

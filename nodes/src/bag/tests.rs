@@ -441,7 +441,13 @@ fn reindex_refuses_what_is_not_a_bag_directory() {
 /// Writes `n` Float64 (log time T0 + i * `dt_ns`) with `opts`, calling `between` after each,
 /// kills the writer as SIGKILL would, reindexes, and returns the wall time of each write,
 /// the kill's, and the log times kept.
-fn kill_after(name: &str, opts: &WriterOptions, n: u64, dt_ns: u64, between: impl Fn()) -> (Vec<std::time::Instant>, std::time::Instant, Vec<u64>) {
+fn kill_after(
+    name: &str,
+    opts: &WriterOptions,
+    n: u64,
+    dt_ns: u64,
+    between: impl Fn(),
+) -> (Vec<std::time::Instant>, std::time::Instant, Vec<u64>) {
     let dir = tmp(name);
     let mut w = BagWriter::create(&dir, opts).unwrap();
     let e = w.add_topic(&float64_topic()).unwrap();

@@ -20,9 +20,9 @@ use std::time::{Duration, Instant};
 use locomotion::params::ParamSet;
 use serde::Deserialize;
 
-use super::metadata::{BagMetadata, FileMetadata, TopicMetadata, METADATA_VERSION};
-use super::qos::{profiles_to_string, BagQos};
-use super::{io_err, mcap_err, BagError, BagResult};
+use super::metadata::{BagMetadata, FileMetadata, METADATA_VERSION, TopicMetadata};
+use super::qos::{BagQos, profiles_to_string};
+use super::{BagError, BagResult, io_err, mcap_err};
 
 /// MCAP schema encoding of ROS 2 `.msg` definitions.
 pub const SCHEMA_ENCODING: &str = "ros2msg";
@@ -70,9 +70,8 @@ pub struct WriterOptions {
 impl WriterOptions {
     /// Reads the `bag_writer.*` parameters.
     pub fn from_params(params: &ParamSet) -> BagResult<Self> {
-        let o: WriterOptions = params
-            .section("bag_writer")
-            .map_err(|e| BagError::Option { name: "bag_writer".into(), message: e.to_string() })?;
+        let o: WriterOptions =
+            params.section("bag_writer").map_err(|e| BagError::Option { name: "bag_writer".into(), message: e.to_string() })?;
         o.validate()?;
         Ok(o)
     }
@@ -127,10 +126,7 @@ impl WriterOptions {
             "zstd" => Ok(Some(mcap::Compression::Zstd)),
             "lz4" => Ok(Some(mcap::Compression::Lz4)),
             "none" | "" => Ok(None),
-            other => Err(BagError::Option {
-                name: "compression".into(),
-                message: format!("`{other}` is not one of zstd, lz4, none"),
-            }),
+            other => Err(BagError::Option { name: "compression".into(), message: format!("`{other}` is not one of zstd, lz4, none") }),
         }
     }
 }
@@ -177,11 +173,7 @@ impl BagWriter {
             return Err(BagError::Exists(dir.display().to_string()));
         }
         std::fs::create_dir_all(dir).map_err(io_err(dir))?;
-        let stem = dir
-            .file_name()
-            .map(|s| s.to_string_lossy().into_owned())
-            .filter(|s| !s.is_empty())
-            .unwrap_or_else(|| "bag".into());
+        let stem = dir.file_name().map(|s| s.to_string_lossy().into_owned()).filter(|s| !s.is_empty()).unwrap_or_else(|| "bag".into());
         let mut w = Self::create_file(dir, &format!("{stem}_0.mcap"), options)?;
         w.owns_dir = true;
         Ok(w)
@@ -244,15 +236,11 @@ impl BagWriter {
         }
         let path = self.mcap_path.clone();
         let w = self.writer()?;
-        let schema_id = w
-            .add_schema(&spec.type_name, SCHEMA_ENCODING, spec.schema_text.as_bytes())
-            .map_err(mcap_err(&path))?;
+        let schema_id = w.add_schema(&spec.type_name, SCHEMA_ENCODING, spec.schema_text.as_bytes()).map_err(mcap_err(&path))?;
         let mut meta = BTreeMap::new();
         meta.insert("offered_qos_profiles".to_string(), profiles_to_string(&spec.qos));
         meta.insert("topic_type_hash".to_string(), spec.type_hash.clone());
-        let channel_id = w
-            .add_channel(schema_id, &spec.name, MESSAGE_ENCODING, &meta)
-            .map_err(mcap_err(&path))?;
+        let channel_id = w.add_channel(schema_id, &spec.name, MESSAGE_ENCODING, &meta).map_err(mcap_err(&path))?;
         self.topics.push(TopicState { spec: spec.clone(), channel_id, count: 0 });
         self.by_name.insert(spec.name.clone(), self.topics.len() - 1);
         Ok(TopicId(self.topics.len() - 1))
@@ -378,8 +366,7 @@ impl BagWriter {
         let mut record = BTreeMap::new();
         record.insert("serialized_metadata".to_string(), meta.to_inner_yaml());
         record.insert("ROS_DISTRO".to_string(), ROS_DISTRO.to_string());
-        w.write_metadata(&mcap::records::Metadata { name: "rosbag2".into(), metadata: record })
-            .map_err(mcap_err(&path))?;
+        w.write_metadata(&mcap::records::Metadata { name: "rosbag2".into(), metadata: record }).map_err(mcap_err(&path))?;
         w.finish().map_err(mcap_err(&path))?;
         let mut file = w.into_inner();
         std::io::Write::flush(&mut file).map_err(io_err(&path))?;

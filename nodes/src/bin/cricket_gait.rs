@@ -190,7 +190,16 @@ async fn gait_node() -> Result<(), RosError> {
         status_pub.publish(status(stamp, gait, GaitStatus::STATE_FAILED, ("", ""), 0.0, 0.0, min, why));
     };
     let stop_tracks = || cmd_pub.publish(Twist::default());
-    status_pub.publish(status(node.clock().now(), LocomotionMode::GAIT_NONE, GaitStatus::STATE_IDLE, ("", ""), 0.0, 0.0, 0.0, String::new()));
+    status_pub.publish(status(
+        node.clock().now(),
+        LocomotionMode::GAIT_NONE,
+        GaitStatus::STATE_IDLE,
+        ("", ""),
+        0.0,
+        0.0,
+        0.0,
+        String::new(),
+    ));
     loop {
         // What arrived: a command to handle now (real time), or new joint states to answer.
         let mut now_cmd: Option<GaitCommand> = None;
@@ -243,14 +252,18 @@ async fn gait_node() -> Result<(), RosError> {
             }
         }
         // A plan made: walk it (from the START's period in lockstep, from now in real time).
-        if let Some((result, PlanRequest { kind, stamp_c, purpose: Purpose::Rest { from_s }, .. })) = planned.take_if(|(_, q)| q.is_rest()) {
+        if let Some((result, PlanRequest { kind, stamp_c, purpose: Purpose::Rest { from_s }, .. })) = planned.take_if(|(_, q)| q.is_rest())
+        {
             // The rest of the running walk: go on with it (lockstep: from the walk time of
             // the joint state waiting for its answer; real time: from now, the robot held).
             match (result, running.as_mut()) {
                 (Ok(plan), Some((r, _))) => {
                     log.info(&format!(
                         "rest of the {} gait planned from the measured state: {:.1} s, {} moves, planned min margin {:.3} m",
-                        kind.name(), plan.duration_s, plan.segments.len(), plan.min_margin_m
+                        kind.name(),
+                        plan.duration_s,
+                        plan.segments.len(),
+                        plan.min_margin_m
                     ));
                     let t = from_s.unwrap_or_else(|| node.clock().now().as_secs() - r.t0);
                     r.run.go_on(t, plan);
@@ -260,7 +273,16 @@ async fn gait_node() -> Result<(), RosError> {
                     // Phase and progress of the point the walk held at.
                     let held = r.run.walk().first().replan_at_s.and_then(|tr| r.run.walk().sample(&robot, tr).ok());
                     let (phase, progress) = held.map_or(("", 0.0), |s| (s.phase, s.progress));
-                    status_pub.publish(status(stamp_c, kind.code(), GaitStatus::STATE_FAILED, (phase, ""), progress, 0.0, r.run.min_margin_m(), format!("the rest could not be planned: {e}")));
+                    status_pub.publish(status(
+                        stamp_c,
+                        kind.code(),
+                        GaitStatus::STATE_FAILED,
+                        (phase, ""),
+                        progress,
+                        0.0,
+                        r.run.min_margin_m(),
+                        format!("the rest could not be planned: {e}"),
+                    ));
                     running = None;
                 }
                 (_, None) => {}
@@ -271,7 +293,11 @@ async fn gait_node() -> Result<(), RosError> {
                 Ok(plan) => {
                     log.info(&format!(
                         "{} gait planned for a {:.3} m step: {:.1} s, {} moves, planned min margin {:.3} m",
-                        kind.name(), plan.step.height_m, plan.duration_s, plan.segments.len(), plan.min_margin_m
+                        kind.name(),
+                        plan.step.height_m,
+                        plan.duration_s,
+                        plan.segments.len(),
+                        plan.min_margin_m
                     ));
                     if !lockstep {
                         stop_tracks();
@@ -378,7 +404,8 @@ async fn gait_node() -> Result<(), RosError> {
                         .map_err(|e: GaitError| e.to_string())
                 });
                 let from_s = if lockstep { Some(r.run.acting_time(t)) } else { None };
-                planning = Some(Planning { job, req: PlanRequest { kind, t_c: t, stamp_c: stamp.clone(), purpose: Purpose::Rest { from_s } } });
+                planning =
+                    Some(Planning { job, req: PlanRequest { kind, t_c: t, stamp_c: stamp.clone(), purpose: Purpose::Rest { from_s } } });
                 if lockstep {
                     history.answer_from(t_js); // answer this state after the re-plan
                     break;

@@ -47,10 +47,10 @@ use cricket_msgs::rosgraph_msgs::Clock;
 use cricket_msgs::sensor_msgs::JointState;
 use cricket_msgs::std_msgs::{Header, StringMsg};
 use cricket_msgs::tf2_msgs::TFMessage;
-use cricket_msgs::visualization_msgs::MarkerArray;
-use cricket_nodes::ros::robot_state::{RobotState, Throttle, isometry, step_markers};
 use cricket_msgs::trajectory_msgs::JointTrajectory;
+use cricket_msgs::visualization_msgs::MarkerArray;
 use cricket_nodes::ros::codes::WireCode;
+use cricket_nodes::ros::robot_state::{RobotState, Throttle, isometry, step_markers};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, ParamType, RosError, RosNode, qos};
 use cricket_nodes::sim::events::detected;
 use cricket_nodes::sim::load::{default_param_sets, default_urdf_path, spec_from};
@@ -117,11 +117,7 @@ fn apply_targets(w: &mut World, m: &JointTrajectory) -> Vec<String> {
         return vec!["joint_targets without a point: ignored".into()];
     };
     if p.positions.len() != m.joint_names.len() {
-        return vec![format!(
-            "joint_targets: {} names but {} positions: ignored",
-            m.joint_names.len(),
-            p.positions.len()
-        )];
+        return vec![format!("joint_targets: {} names but {} positions: ignored", m.joint_names.len(), p.positions.len())];
     }
     for (i, name) in m.joint_names.iter().enumerate() {
         let t = JointTarget {
@@ -155,8 +151,8 @@ async fn sim_node() -> Result<(), RosError> {
     let mut tf_rate = Throttle::new(p.double("robot_state.tf_publish_frequency_hz")?)
         .map_err(|e| RosError::Param(format!("robot_state.tf_publish_frequency_hz: {e}")))?;
     let js_names: Vec<String> = world.joint_states().into_iter().map(|j| j.name).collect();
-    let mut robot = RobotState::new(&spec.urdf, &js_names)
-        .map_err(|e| RosError::Param(format!("robot_description {}: {e}", spec.urdf_source)))?;
+    let mut robot =
+        RobotState::new(&spec.urdf, &js_names).map_err(|e| RosError::Param(format!("robot_description {}: {e}", spec.urdf_source)))?;
 
     let clock_pub = node.publisher::<Clock>("/clock", qos::clock_publisher())?;
     let js_pub = node.publisher::<JointState>("joint_states", qos::reliable())?;
@@ -332,12 +328,7 @@ async fn sim_node() -> Result<(), RosError> {
             pose: PoseWithCovariance {
                 pose: Pose {
                     position: Point { x: b.position[0], y: b.position[1], z: b.position[2] },
-                    orientation: Quaternion {
-                        x: b.orientation[0],
-                        y: b.orientation[1],
-                        z: b.orientation[2],
-                        w: b.orientation[3],
-                    },
+                    orientation: Quaternion { x: b.orientation[0], y: b.orientation[1], z: b.orientation[2], w: b.orientation[3] },
                 },
                 ..Default::default()
             },
@@ -374,15 +365,14 @@ async fn sim_node() -> Result<(), RosError> {
                 log.warn_throttled(
                     "late targets",
                     Duration::from_secs(5),
-                    &format!("lockstep: joint targets for {s:.3} s came in the period of {t:.3} s and act late; this run is not reproducible"),
+                    &format!(
+                        "lockstep: joint targets for {s:.3} s came in the period of {t:.3} s and act late; this run is not reproducible"
+                    ),
                 );
             }
         };
-        let deadline = if lockstep {
-            Instant::now() + wait
-        } else {
-            wall0 + Duration::from_secs_f64((t + spec.sim.control_period_s) / rate)
-        };
+        let deadline =
+            if lockstep { Instant::now() + wait } else { wall0 + Duration::from_secs_f64((t + spec.sim.control_period_s) / rate) };
         if !lockstep && Instant::now() > deadline + Duration::from_secs_f64(spec.sim.control_period_s / rate) {
             log.warn_throttled(
                 "behind",

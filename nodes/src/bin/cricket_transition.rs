@@ -31,16 +31,18 @@
 //! predicted from the model when the step is known, `locomotion::gait::predict`), `lockstep`, `lockstep_input_wait_s`. The logic is
 //! `locomotion::transition`; this file only wires it.
 use cricket_msgs::builtin_interfaces::Time;
-use cricket_msgs::cricket::{EnergyState, GaitCommand, GaitStatus, LocomotionMode, MotorStates, NegotiationEvent as EventMsg, StepDescription};
+use cricket_msgs::cricket::{
+    EnergyState, GaitCommand, GaitStatus, LocomotionMode, MotorStates, NegotiationEvent as EventMsg, StepDescription,
+};
 use cricket_msgs::geometry_msgs::Twist;
 use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::std_msgs::Header;
 use cricket_nodes::ros::codes::{OptionalCode, WireCode};
 use cricket_nodes::ros::{self, NodeSpec, ParamDecl, RosError, RosNode, qos};
+use locomotion::gait::predict::PredictedThresholds;
 use locomotion::lockstep::{InputWait, Scheduler};
 use locomotion::negotiation::{Gait, NegotiationEvent};
 use locomotion::params::ParamValue;
-use locomotion::gait::predict::PredictedThresholds;
 use locomotion::thresholds::{ThresholdSource, ThresholdTable};
 use locomotion::transition::{EnergySample, GaitState, Input, ModeReport, StopKind, TransitionMachine, TransitionParams, Trigger};
 
@@ -115,16 +117,14 @@ async fn transition() -> Result<(), RosError> {
             ParamDecl::string("transition.confirmation.kind", "confirmation window: off, time or distance"),
             d("transition.confirmation.duration_s", "time confirmation window [s]"),
             d("transition.confirmation.distance_m", "distance confirmation window [m]"),
-            ParamDecl::double("cmd_keepalive_s", "repeat the track command after this wall time without one [s]")
-                .range(1e-3, 60.0),
+            ParamDecl::double("cmd_keepalive_s", "repeat the track command after this wall time without one [s]").range(1e-3, 60.0),
             ParamDecl::string("thresholds_source", "where the thresholds come from: table or predicted"),
             ParamDecl::string("thresholds_file", "threshold table (empty: params/thresholds.yaml)")
                 .default(ParamValue::String(String::new())),
             ParamDecl::double_array("prediction_friction", "predicted: floor and step friction [-] (empty: params/sim.yaml's)")
                 .default(ParamValue::DoubleArray(vec![])),
             ParamDecl::bool("lockstep", "act on stamps as the lockstep sim's partner").default(ParamValue::Bool(false)),
-            ParamDecl::double("lockstep_input_wait_s", "lockstep: wall time to wait for a period's inputs [s]")
-                .range(1e-3, 3600.0),
+            ParamDecl::double("lockstep_input_wait_s", "lockstep: wall time to wait for a period's inputs [s]").range(1e-3, 3600.0),
         ],
     })?;
     let lockstep = node.params().bool("lockstep")?;

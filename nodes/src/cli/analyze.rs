@@ -122,7 +122,9 @@ fn run_rolling(a: RollingArgs) -> CliResult {
     });
     println!("{}", serde_json::to_string_pretty(&out)?);
     if let Some(dir) = a.out {
-        let mut csv = String::from("t_s,stage,x_m,y_m,theta_rad,vx_m_per_s,vy_m_per_s,omega_rad_per_s,voltage_v,current_a,torque_nm,power_w,energy_j,normal_n\n");
+        let mut csv = String::from(
+            "t_s,stage,x_m,y_m,theta_rad,vx_m_per_s,vy_m_per_s,omega_rad_per_s,voltage_v,current_a,torque_nm,power_w,energy_j,normal_n\n",
+        );
         for s in &r.trajectory {
             let _ = writeln!(
                 csv,
@@ -168,12 +170,29 @@ fn run_walking(a: WalkingArgs) -> CliResult {
     });
     println!("{}", serde_json::to_string_pretty(&out)?);
     if let Some(dir) = a.out {
-        let mut csv = String::from("t_s,segment,q1_rad,q2_rad,q3_rad,qd1_rad_per_s,qd2_rad_per_s,qd3_rad_per_s,tau1_nm,tau2_nm,tau3_nm,power_w,wheel_x_m,wheel_z_m,hip_x_m,hip_z_m\n");
+        let mut csv = String::from(
+            "t_s,segment,q1_rad,q2_rad,q3_rad,qd1_rad_per_s,qd2_rad_per_s,qd3_rad_per_s,tau1_nm,tau2_nm,tau3_nm,power_w,wheel_x_m,wheel_z_m,hip_x_m,hip_z_m\n",
+        );
         for s in &r.trajectory {
             let _ = writeln!(
                 csv,
                 "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-                s.t, s.segment as u8, s.q[0], s.q[1], s.q[2], s.qd[0], s.qd[1], s.qd[2], s.tau[0], s.tau[1], s.tau[2], s.power, s.wheel[0], s.wheel[1], s.hip[0], s.hip[1]
+                s.t,
+                s.segment as u8,
+                s.q[0],
+                s.q[1],
+                s.q[2],
+                s.qd[0],
+                s.qd[1],
+                s.qd[2],
+                s.tau[0],
+                s.tau[1],
+                s.tau[2],
+                s.power,
+                s.wheel[0],
+                s.wheel[1],
+                s.hip[0],
+                s.hip[1]
             );
         }
         write(&dir.join("walking_trajectory.csv"), &csv)?;
@@ -230,14 +249,20 @@ fn run_map(a: MapArgs) -> CliResult {
     write(&a.out.join("energy_map.csv"), &map_csv(&map))?;
     let mut csv = String::from("step_height_m,walking_time_s,walking_energy_j,error\n");
     for (h, t, e) in &walk_sweep {
-        let _ = writeln!(csv, "{h},{t},{},{}", e.as_ref().map(|v| v.to_string()).unwrap_or_default(), e.as_ref().err().cloned().unwrap_or_default());
+        let _ = writeln!(
+            csv,
+            "{h},{t},{},{}",
+            e.as_ref().map(|v| v.to_string()).unwrap_or_default(),
+            e.as_ref().err().cloned().unwrap_or_default()
+        );
     }
     write(&a.out.join("walking_time_sweep.csv"), &csv)?;
     let mut plots = map_plots(&map, &walk_sweep, &a.out)?;
     plots.push(decision_plot(&rp, &wm, &map, &a.out)?);
     let failed = map.points.iter().filter(|p| p.rolling.is_err()).count();
     let cheaper = map.points.iter().filter(|p| p.walking_cheaper() == Some(true)).count();
-    let lowest_walking_cheaper = map.points.iter().filter(|p| p.walking_cheaper() == Some(true)).map(|p| p.height).fold(f64::INFINITY, f64::min);
+    let lowest_walking_cheaper =
+        map.points.iter().filter(|p| p.walking_cheaper() == Some(true)).map(|p| p.height).fold(f64::INFINITY, f64::min);
     let out = json!({
         "points": n, "heights": heights.len(), "speeds": speeds.len(), "threads": threads,
         "sweep_seconds": sweep_elapsed, "total_seconds": start.elapsed().as_secs_f64(),
@@ -322,11 +347,27 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
     };
     save_heat(
         "fig6-1_rolling_energy.png",
-        HeatMap::new("Rolling energy E_r (one wheel motor, eq. 6.3)", "step height h [m]", "desired speed [m/s]", "E_r [J]", hs.clone(), vs.clone(), grid(map, e_r)),
+        HeatMap::new(
+            "Rolling energy E_r (one wheel motor, eq. 6.3)",
+            "step height h [m]",
+            "desired speed [m/s]",
+            "E_r [J]",
+            hs.clone(),
+            vs.clone(),
+            grid(map, e_r),
+        ),
     )?;
     save_heat(
         "fig6-1_rolling_time.png",
-        HeatMap::new("Rolling time to negotiate t_r", "step height h [m]", "desired speed [m/s]", "t_r [s]", hs.clone(), vs.clone(), grid(map, t_r)),
+        HeatMap::new(
+            "Rolling time to negotiate t_r",
+            "step height h [m]",
+            "desired speed [m/s]",
+            "t_r [s]",
+            hs.clone(),
+            vs.clone(),
+            grid(map, t_r),
+        ),
     )?;
     save_heat(
         "fig6-2_walking_energy.png",
@@ -368,7 +409,10 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
     let speed_idx = pick(vs.len(), 5);
     let mut lp = LinePlot::new("Rolling energy over step height (Fig. 6-3 / 6-5)", "step height h [m]", "E_r [J]");
     for &iv in &speed_idx {
-        lp = lp.with(Series::line(format!("{:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], e_r(map.at(ih, iv)).unwrap_or(f64::NAN))).collect()).mark(Mark::LineAndPoints));
+        lp = lp.with(
+            Series::line(format!("{:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], e_r(map.at(ih, iv)).unwrap_or(f64::NAN))).collect())
+                .mark(Mark::LineAndPoints),
+        );
     }
     save_line("fig6-3_rolling_energy_vs_height.png", lp)?;
     let mut lp = LinePlot::new("Walking energy over step height, t_w = t_r (Fig. 6-4)", "step height h [m]", "E_w [J] (log10)");
@@ -386,7 +430,8 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
         lp = lp.with(Series::line(format!("h = {:.3} m", hs[ih]), pts).mark(Mark::Points));
     }
     save_line("fig6-5_rolling_energy_vs_time.png", lp)?;
-    let mut lp = LinePlot::new("Walking energy over cycle time (Fig. 6-6); dots: t_w = t_r of the map", "t_w [s] (log10)", "E_w [J] (log10)");
+    let mut lp =
+        LinePlot::new("Walking energy over cycle time (Fig. 6-6); dots: t_w = t_r of the map", "t_w [s] (log10)", "E_w [J] (log10)");
     let mut heights_seen: Vec<f64> = walk_sweep.iter().map(|w| w.0).collect();
     heights_seen.dedup();
     for (k, h) in heights_seen.iter().enumerate() {
@@ -401,7 +446,9 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
     }
     save_line("fig6-6_walking_energy_vs_time.png", lp)?;
     // The x-y plane of Fig. 6-7/6-8: each point (h, t_r), marked by the cheaper mode.
-    let sel = |w: bool| map.points.iter().filter(|p| p.walking_cheaper() == Some(w)).filter_map(|p| Some((p.height, t_r(p)?))).collect::<Vec<_>>();
+    let sel = |w: bool| {
+        map.points.iter().filter(|p| p.walking_cheaper() == Some(w)).filter_map(|p| Some((p.height, t_r(p)?))).collect::<Vec<_>>()
+    };
     let lp = LinePlot::new("Cheaper mode in the height-time plane (Fig. 6-7 / 6-8)", "step height h [m]", "time t = t_r = t_w [s]")
         .with(Series::points("rolling cheaper", sel(false)).color(0))
         .with(Series::points("walking cheaper", sel(true)).color(1));
@@ -411,8 +458,18 @@ fn map_plots(map: &EnergyMap, walk_sweep: &[(f64, f64, Result<f64, String>)], ou
     let mut lp = LinePlot::new("Rolling and walking energy over step height", "step height h [m]", "energy [J] (log10)");
     for (k, &iv) in [0, vs.len() - 1].iter().enumerate() {
         lp = lp
-            .with(Series::line(format!("rolling, {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], log(e_r(map.at(ih, iv))))).collect()).color(2 * k))
-            .with(Series::line(format!("walking, t_w = t_r at {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], log(e_w(map.at(ih, iv))))).collect()).mark(Mark::Dashed).color(2 * k + 1));
+            .with(
+                Series::line(format!("rolling, {:.1} m/s", vs[iv]), (0..hs.len()).map(|ih| (hs[ih], log(e_r(map.at(ih, iv))))).collect())
+                    .color(2 * k),
+            )
+            .with(
+                Series::line(
+                    format!("walking, t_w = t_r at {:.1} m/s", vs[iv]),
+                    (0..hs.len()).map(|ih| (hs[ih], log(e_w(map.at(ih, iv))))).collect(),
+                )
+                .mark(Mark::Dashed)
+                .color(2 * k + 1),
+            );
     }
     save_line("rolling_vs_walking_energy.png", lp)?;
     Ok(files)
@@ -434,7 +491,13 @@ fn decision_plot(rp: &RollingParams, wm: &WalkingModel, map: &EnergyMap, out: &P
         "energy [J]",
     )
     .with(Series::line("measured rolling energy E_r", e))
-    .with(Series::line(format!("threshold T_t = predicted walking energy E_w = {:.0} J", walk.energy), vec![(0.0, walk.energy), (run.time, walk.energy)]).mark(Mark::Dashed));
+    .with(
+        Series::line(
+            format!("threshold T_t = predicted walking energy E_w = {:.0} J", walk.energy),
+            vec![(0.0, walk.energy), (run.time, walk.energy)],
+        )
+        .mark(Mark::Dashed),
+    );
     if let Some(ts) = locomotion::decision::switch_time(run.trajectory.iter().map(|s| (s.t, s.energy)), threshold) {
         lp = lp.with(Series::points(format!("E_r > T_t: switch to walking at {ts:.3} s"), vec![(ts, walk.energy)]).color(6));
     }

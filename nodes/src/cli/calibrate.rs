@@ -29,8 +29,8 @@ use serde::Serialize;
 
 use super::{CliError, CliResult};
 use crate::plot::{LinePlot, Mark, Series, SeriesLabelPosition, line_plot};
-use crate::sim::{Friction, World};
 use crate::sim::scenario::world_with_step;
+use crate::sim::{Friction, World};
 
 #[derive(Debug, Parser)]
 pub struct Args {
@@ -196,7 +196,12 @@ pub fn drive(w: &mut World, robot: &GaitRobot, params: &GaitParams, run: &mut Ga
 
 /// Roll the robot of a fresh world up to the step (front tip rollers `start_gap_m` before
 /// the riser), settle, and return the world with the measured start state.
-pub fn approach(h: f64, friction: Friction, robot: &GaitRobot, params: &GaitParams) -> Result<Result<(World, GaitState, Step), String>, CliError> {
+pub fn approach(
+    h: f64,
+    friction: Friction,
+    robot: &GaitRobot,
+    params: &GaitParams,
+) -> Result<Result<(World, GaitState, Step), String>, CliError> {
     let mut w = world_with_step(h, friction)?;
     let dt = w.params().time_step_s;
     let every = ((w.params().control_period_s / dt).round() as u64).max(1);
@@ -228,7 +233,13 @@ pub fn approach(h: f64, friction: Friction, robot: &GaitRobot, params: &GaitPara
 }
 
 /// Run the whole-body gait for one height in a fresh world.
-pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictConfig, h: f64, friction: Friction) -> Result<HeightResult, CliError> {
+pub fn run_height(
+    robot: &GaitRobot,
+    params: &GaitParams,
+    predict_cfg: &PredictConfig,
+    h: f64,
+    friction: Friction,
+) -> Result<HeightResult, CliError> {
     let (mut w, start, step) = match approach(h, friction, robot, params)? {
         Ok(v) => v,
         Err(why) => return Ok(failed(h, why, 0.0)),
@@ -261,7 +272,8 @@ pub fn run_height(robot: &GaitRobot, params: &GaitParams, predict_cfg: &PredictC
     }
     let predicted = predict_walk(robot, run.walk(), predict_cfg)?;
     let legs = w.leg_joint_names();
-    let (worst, share) = d.motors.most_saturated(|n| legs.iter().any(|l| l == n)).map_or((String::new(), 0.0), |(m, s)| (m.name.clone(), s));
+    let (worst, share) =
+        d.motors.most_saturated(|n| legs.iter().any(|l| l == n)).map_or((String::new(), 0.0), |(m, s)| (m.name.clone(), s));
     Ok(HeightResult {
         height_m: h,
         ok: true,
@@ -374,7 +386,9 @@ pub fn run(a: Args) -> CliResult {
             .legend_at(SeriesLabelPosition::MiddleRight)
             .with(Series::line("whole-body", curve(|r| r.whole_energy_j)).mark(Mark::LineAndPoints))
             .with(Series::line("rear-body", curve(|r| r.rear_energy_j)).mark(Mark::LineAndPoints))
-            .with(Series::points("refused: no gait (at 0 J)", results.iter().filter(|r| !r.ok).map(|r| (r.height_m, 0.0)).collect()).color(3));
+            .with(
+                Series::points("refused: no gait (at 0 J)", results.iter().filter(|r| !r.ok).map(|r| (r.height_m, 0.0)).collect()).color(3),
+            );
         line_plot(p, &plot)?;
     }
     Ok(())
@@ -383,8 +397,8 @@ pub fn run(a: Args) -> CliResult {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use locomotion::negotiation::Gait;
     use locomotion::gait::planner::Planner;
+    use locomotion::negotiation::Gait;
     use nalgebra::Point3;
 
     /// In the sim, lockstep: the first phase of the whole-body gait at h_t (both front
@@ -429,7 +443,12 @@ mod tests {
         let com = |st: &locomotion::gait::GaitState| robot.center_of_mass(&st.body, &robot.frames(&st.q)).z;
         let gain = robot.total_mass() * robot.gravity_m_s2 * (com(&s) - com(&start));
         assert!(gain > 1.0, "the front legs rose onto the step: {gain} J");
-        assert!(d.peak_leg_power_w * (w.time_s() - t0) >= gain, "peak {} W over {} s against {gain} J", d.peak_leg_power_w, w.time_s() - t0);
+        assert!(
+            d.peak_leg_power_w * (w.time_s() - t0) >= gain,
+            "peak {} W over {} s against {gain} J",
+            d.peak_leg_power_w,
+            w.time_s() - t0
+        );
         let bound: f64 = w.motor_params().iter().take(w.leg_joint_names().len()).map(|m| m.torque_limit() * m.no_load_speed()).sum();
         assert!(d.peak_leg_power_w < bound, "peak {} W, bound {bound} W", d.peak_leg_power_w);
         let tips = robot.tips_world(&s);

@@ -202,8 +202,10 @@ pub fn run(a: Args) -> CliResult {
     let shard = a.shard.unwrap_or(Shard::ALL);
     let done: Vec<Row> = read_rows(&a.csv)?;
     let have: std::collections::HashSet<_> = done.iter().map(|r| key(r.height_ht, r.friction, r.mode)).collect();
-    let grid: Vec<(f64, f64, Mode)> =
-        heights.iter().flat_map(|h| frictions.iter().flat_map(move |mu| [Mode::Transition, Mode::RollingOnly].map(|m| (*h, *mu, m)))).collect();
+    let grid: Vec<(f64, f64, Mode)> = heights
+        .iter()
+        .flat_map(|h| frictions.iter().flat_map(move |mu| [Mode::Transition, Mode::RollingOnly].map(|m| (*h, *mu, m))))
+        .collect();
     let todo: Vec<(f64, f64, Mode)> =
         grid.iter().enumerate().filter(|(k, c)| shard.owns(*k) && !have.contains(&key(c.0, c.1, c.2))).map(|(_, c)| *c).collect();
     eprintln!(
@@ -255,7 +257,9 @@ fn dedup(rows: Vec<Row>) -> Vec<Row> {
         last.insert(key(r.height_ht, r.friction, r.mode), r);
     }
     let mut out: Vec<Row> = last.into_values().collect();
-    out.sort_by(|a, b| a.height_ht.total_cmp(&b.height_ht).then(a.friction.total_cmp(&b.friction)).then((a.mode as u8).cmp(&(b.mode as u8))));
+    out.sort_by(|a, b| {
+        a.height_ht.total_cmp(&b.height_ht).then(a.friction.total_cmp(&b.friction)).then((a.mode as u8).cmp(&(b.mode as u8)))
+    });
     out
 }
 
@@ -265,7 +269,10 @@ fn find<'a>(rows: &'a [Row], h: f64, mu: f64, m: Mode) -> Option<&'a Row> {
 
 /// The two maps and a text table of the winners (cells not yet run are grey / blank).
 fn draw(plot: &Path, heights: &[f64], frictions: &[f64], rows: &[Row]) -> CliResult {
-    let classes = frictions.iter().map(|mu| heights.iter().map(|h| find(rows, *h, *mu, Mode::Transition).map(|r| Winner::of(r) as usize)).collect()).collect();
+    let classes = frictions
+        .iter()
+        .map(|mu| heights.iter().map(|h| find(rows, *h, *mu, Mode::Transition).map(|r| Winner::of(r) as usize)).collect())
+        .collect();
     let map = CategoryMap {
         title: "Step negotiation with the transition method: which outcome wins".into(),
         x_label: "step height [h_t]".into(),
@@ -304,7 +311,8 @@ fn draw(plot: &Path, heights: &[f64], frictions: &[f64], rows: &[Row]) -> CliRes
     heat_map(&saved_path, &hm)?;
     println!("| friction \\ step | {} |", heights.iter().map(|h| format!("{h} h_t")).collect::<Vec<_>>().join(" | "));
     println!("|---|{}", "---|".repeat(heights.len()));
-    const SHORT: [&str; 7] = ["rolled", "E_Rw, walked", "E_Rr, walked", "switched, refused", "switched, failed", "stalled, no gait", "failed"];
+    const SHORT: [&str; 7] =
+        ["rolled", "E_Rw, walked", "E_Rr, walked", "switched, refused", "switched, failed", "stalled, no gait", "failed"];
     for mu in frictions {
         let cells: Vec<String> = heights
             .iter()

@@ -74,8 +74,7 @@ pub fn run(args: Args) -> CliResult {
 
 fn evaluate(kind: Kind, io: &Io) -> Result<Value, CliError> {
     let urdf = io.urdf.clone().unwrap_or_else(default_urdf_path);
-    let model =
-        RobotModel::from_urdf_file(&urdf).map_err(|e| CliError(format!("cannot load URDF {}: {e}", urdf.display())))?;
+    let model = RobotModel::from_urdf_file(&urdf).map_err(|e| CliError(format!("cannot load URDF {}: {e}", urdf.display())))?;
     let mut tree = TreeDynamics::new(&model).map_err(|e| CliError(format!("URDF {}: {e}", urdf.display())))?;
     let text = if io.input == "-" {
         let mut s = String::new();
@@ -142,9 +141,7 @@ fn one(kind: Kind, tree: &mut TreeDynamics, state: &Value) -> Result<Value, CliE
 }
 
 fn number(x: f64) -> Result<Value, CliError> {
-    serde_json::Number::from_f64(x)
-        .map(Value::Number)
-        .ok_or_else(|| CliError(format!("result {x} is not finite")))
+    serde_json::Number::from_f64(x).map(Value::Number).ok_or_else(|| CliError(format!("result {x} is not finite")))
 }
 
 /// A required map from movable joint name to a finite number; joints left out are 0.

@@ -78,8 +78,7 @@ pub struct LegKinematics {
 impl LegKinematics {
     pub fn load(urdf: Option<PathBuf>, leg: Leg) -> Result<Self, CliError> {
         let urdf = urdf.unwrap_or_else(default_urdf_path);
-        let model = RobotModel::from_urdf_file(&urdf)
-            .map_err(|e| CliError(format!("cannot load URDF {}: {e}", urdf.display())))?;
+        let model = RobotModel::from_urdf_file(&urdf).map_err(|e| CliError(format!("cannot load URDF {}: {e}", urdf.display())))?;
         let chain = model.leg(leg).map_err(|e| CliError(format!("URDF {}: leg {leg}: {e}", urdf.display())))?;
         let dh = DhLeg::from_model(&model, leg, DhParams::load_default()?)
             .map_err(|e| CliError(format!("URDF {}: leg {leg}: {e}", urdf.display())))?;

@@ -87,7 +87,9 @@ pub fn read_rows<T: DeserializeOwned>(path: &Path) -> Result<Vec<T>, CliError> {
 
 fn ensure_parent(path: &Path) -> Result<(), CliError> {
     match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => std::fs::create_dir_all(d).map_err(|e| CliError(format!("cannot create {}: {e}", d.display()))),
+        Some(d) if !d.as_os_str().is_empty() => {
+            std::fs::create_dir_all(d).map_err(|e| CliError(format!("cannot create {}: {e}", d.display())))
+        }
         _ => Ok(()),
     }
 }
@@ -112,7 +114,11 @@ pub fn write_rows<T: Serialize>(path: &Path, rows: &[T]) -> Result<(), CliError>
 pub fn append_row<T: Serialize>(path: &Path, row: &T) -> Result<(), CliError> {
     ensure_parent(path)?;
     let fresh = std::fs::metadata(path).map_or(true, |m| m.len() == 0);
-    let file = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(|e| CliError(format!("cannot open {}: {e}", path.display())))?;
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map_err(|e| CliError(format!("cannot open {}: {e}", path.display())))?;
     let mut w = csv::WriterBuilder::new().has_headers(fresh).from_writer(file);
     w.serialize(row).map_err(|e| CliError(format!("{}: {e}", path.display())))?;
     w.flush().map_err(|e| CliError(format!("{}: {e}", path.display())))

@@ -261,13 +261,18 @@ impl Setup {
 fn setup(step_height: &str, thresholds: &Option<PathBuf>, friction: &super::FrictionArgs) -> Result<Setup, CliError> {
     let friction = friction.friction()?;
     let sim = load_default("sim.yaml", "/cricket_sim")?;
-    let friction_used = (friction.floor.map_or_else(|| sim.double("sim.floor_friction"), Ok)?, friction.step.map_or_else(|| sim.double("sim.step.friction"), Ok)?);
+    let friction_used = (
+        friction.floor.map_or_else(|| sim.double("sim.floor_friction"), Ok)?,
+        friction.step.map_or_else(|| sim.double("sim.step.friction"), Ok)?,
+    );
     let h_t = track_height_m()?;
     let height_m = parse_height(step_height, h_t).map_err(CliError)?;
     let source = match thresholds {
         Some(p) if p.as_os_str() == "predicted" => Source::Predicted,
         _ => {
-            let path = thresholds.clone().unwrap_or_else(|| locomotion::thresholds::table_for_friction(&locomotion::params::default_params_dir(), friction.uniform()));
+            let path = thresholds.clone().unwrap_or_else(|| {
+                locomotion::thresholds::table_for_friction(&locomotion::params::default_params_dir(), friction.uniform())
+            });
             let table = ThresholdTable::from_file(&path, "/cricket_transition")?;
             let thresholds = table.lookup(height_m)?;
             Source::Table { path, thresholds }
@@ -291,9 +296,8 @@ fn node_args(extra: &[String], more: &[String], lockstep: bool) -> Vec<String> {
 /// `CRICKET_NODE_DIR` (an install prefix, or stand-in nodes in tests).
 fn node_dir() -> Result<(PathBuf, PathBuf), CliError> {
     let exe = std::env::current_exe().map_err(|e| CliError(format!("cannot find the cricket binary: {e}")))?;
-    let dir = std::env::var_os("CRICKET_NODE_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| exe.parent().map(Path::to_path_buf).unwrap_or_default());
+    let dir =
+        std::env::var_os("CRICKET_NODE_DIR").map(PathBuf::from).unwrap_or_else(|| exe.parent().map(Path::to_path_buf).unwrap_or_default());
     Ok((exe, dir))
 }
 
@@ -311,12 +315,8 @@ fn lockstep_peers(recorded: &dyn Fn(&str) -> bool) -> String {
         ("negotiation_events", 3), // energy monitor, transition, this command
         ("step_description", 2),   // gait, transition
     ];
-    let mut v: Vec<String> = peers
-        .iter()
-        .map(|(t, n)| (t, n + usize::from(recorded(t))))
-        .filter(|(_, n)| *n > 0)
-        .map(|(t, n)| format!("{t}={n}"))
-        .collect();
+    let mut v: Vec<String> =
+        peers.iter().map(|(t, n)| (t, n + usize::from(recorded(t)))).filter(|(_, n)| *n > 0).map(|(t, n)| format!("{t}={n}")).collect();
     v.push("cmd_vel=3".into()); // publishers: transition, gait, this command
     v.push("joint_targets=1".into()); // gait
     format!("lockstep_peers:=[{}]", v.join(","))
@@ -661,7 +661,8 @@ pub fn run(a: Args) -> CliResult {
         start_sim(&mut sup, &s, domain, &s.params.sim_args, &recorded)?;
     }
     let film_options = FilmOptions::load_default().map_err(CliError)?;
-    let mut film = Film::new(RobotModel::from_urdf_file(&locomotion::model::default_urdf_path())?, film_options.pose_frequency_hz).map_err(CliError)?;
+    let mut film = Film::new(RobotModel::from_urdf_file(&locomotion::model::default_urdf_path())?, film_options.pose_frequency_hz)
+        .map_err(CliError)?;
     let result = rt.block_on(watch(&mut sup, &s.params, true, false, (!a.no_figures).then_some(&mut film), |sup| {
         if lockstep { Ok(()) } else { start_sim(sup, &s, domain, &s.params.sim_args, &recorded) }
     }));
@@ -723,7 +724,8 @@ pub fn run(a: Args) -> CliResult {
             }
             Source::Predicted => serde_json::Value::Null,
         };
-        j["filmstrip_panels"] = film.panels().iter().map(|(m, p)| serde_json::json!({"t_s": m.t_s, "pose_t_s": p.t_s, "label": m.label})).collect();
+        j["filmstrip_panels"] =
+            film.panels().iter().map(|(m, p)| serde_json::json!({"t_s": m.t_s, "pose_t_s": p.t_s, "label": m.label})).collect();
         println!("{j}");
     } else {
         print!("{}", summary_text(s.height_m, &th, &outcome, &seen, a.record.as_deref(), plot_written.as_deref(), wall_s));
@@ -758,7 +760,8 @@ pub fn launch(a: LaunchArgs) -> CliResult {
         log_dir.display()
     );
     let rt = runtime()?;
-    let result = rt.block_on(watch(&mut sup, &s.params, false, a.respawn, None, |sup| start_sim(sup, &s, domain, &sim_extra, &|_: &str| false)));
+    let result =
+        rt.block_on(watch(&mut sup, &s.params, false, a.respawn, None, |sup| start_sim(sup, &s, domain, &sim_extra, &|_: &str| false)));
     sup.stop_all();
     rt.shutdown_timeout(Duration::from_millis(200));
     let (outcome, _) = result?;

@@ -145,10 +145,14 @@ fn text(r: &Row) -> String {
         return format!("step {h:.4} m: cannot predict: the whole-body gait cannot be planned: {}\n", r.refused);
     };
     let vs = |pred: f64, m: Option<f64>| m.map_or(String::new(), |m| format!("   measured {m:.1} J ({:+.1} %)", 100.0 * (pred - m) / m));
-    let mut s = format!("step {h:.4} m: whole-body gait of {} moves, {:.1} s (rear-body part {:.1} s)\n", r.moves, r.duration_s, r.rear_duration_s);
+    let mut s =
+        format!("step {h:.4} m: whole-body gait of {} moves, {:.1} s (rear-body part {:.1} s)\n", r.moves, r.duration_s, r.rear_duration_s);
     s += &format!("  T_wb predicted {t_wb:.1} J{}\n", vs(t_wb, r.measured_t_wb_j));
     s += &format!("  T_rb predicted {t_rb:.1} J{}\n", vs(t_rb, r.measured_t_rb_j));
-    s += &format!("  leg motors: mechanical {:.1} J, Joule {:.1} J; tracks holding the belts {:.1} J\n", r.mechanical_j, r.joule_j, r.tracks_j);
+    s += &format!(
+        "  leg motors: mechanical {:.1} J, Joule {:.1} J; tracks holding the belts {:.1} J\n",
+        r.mechanical_j, r.joule_j, r.tracks_j
+    );
     s += &format!("  by leg (FL FR RL RR): {:.1} {:.1} {:.1} {:.1} J\n", r.legs_j[0], r.legs_j[1], r.legs_j[2], r.legs_j[3]);
     s += &format!(
         "  peak leg torque asked {:.2} x the motors' limit ({} joint samples at the limit); {} of {} samples without a solvable stance\n",

@@ -13,8 +13,8 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 
 use cricket_msgs::cricket::{GaitStatus, LocomotionMode, NegotiationEvent as EventMsg, StepDescription};
-use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::geometry_msgs::TransformStamped;
+use cricket_msgs::nav_msgs::Odometry;
 use cricket_msgs::sensor_msgs::JointState;
 use cricket_msgs::tf2_msgs::TFMessage;
 use locomotion::model::{ModelError, RobotModel, Shape};
@@ -47,7 +47,13 @@ impl FilmOptions {
         let set = locomotion::params::load_default("film.yaml", "/cricket_film").map_err(|e| e.to_string())?;
         let o: FilmOptions = set.section("film").map_err(|e| format!("params/film.yaml: {e}"))?;
         let ok = |v: f64| v.is_finite() && v > 0.0;
-        if o.columns == 0 || !ok(o.pose_frequency_hz) || !ok(o.filmstrip_px_per_m) || !ok(o.gif_frame_period_s) || !ok(o.gif_px_per_m) || o.gif_frame_delay_ms == 0 {
+        if o.columns == 0
+            || !ok(o.pose_frequency_hz)
+            || !ok(o.filmstrip_px_per_m)
+            || !ok(o.gif_frame_period_s)
+            || !ok(o.gif_px_per_m)
+            || o.gif_frame_delay_ms == 0
+        {
             return Err(format!("params/film.yaml: every film.* must be positive: {o:?}"));
         }
         Ok(o)
@@ -98,7 +104,8 @@ impl MarkKind {
     }
     /// The run is over here: on top of the step, or stopped.
     fn ends_run(self) -> bool {
-        matches!(self, MarkKind::Event(NegotiationEvent::Finished)) || matches!(self, MarkKind::Mode { mode, .. } if mode == LocomotionMode::STOPPED)
+        matches!(self, MarkKind::Event(NegotiationEvent::Finished))
+            || matches!(self, MarkKind::Mode { mode, .. } if mode == LocomotionMode::STOPPED)
     }
 }
 
@@ -296,10 +303,13 @@ impl Film {
     pub fn panels(&self) -> Vec<(Mark, &Pose)> {
         let marks = self.sorted_marks();
         let ended = marks.iter().any(|m| m.kind.is_some_and(MarkKind::ends_run));
-        let mut out: Vec<(Mark, &Pose)> = marks.into_iter().filter_map(|m| {
-            let p = self.pose_at(m.t_s)?;
-            Some((m, p))
-        }).collect();
+        let mut out: Vec<(Mark, &Pose)> = marks
+            .into_iter()
+            .filter_map(|m| {
+                let p = self.pose_at(m.t_s)?;
+                Some((m, p))
+            })
+            .collect();
         if let Some(last) = self.poses.last().filter(|_| !ended) {
             out.push((Mark { t_s: last.t_s, label: "end".into(), kind: None }, last));
         }
@@ -334,10 +344,12 @@ pub fn convex_hull(p: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
 /// Points of a shape's surface outline in its own frame, enough for its side-view hull.
 fn shape_points(shape: &Shape) -> Vec<Point3<f64>> {
     const N: usize = 24;
-    let ring = |r: f64, z: f64| (0..N).map(move |k| {
-        let a = std::f64::consts::TAU * k as f64 / N as f64;
-        Point3::new(r * a.cos(), r * a.sin(), z)
-    });
+    let ring = |r: f64, z: f64| {
+        (0..N).map(move |k| {
+            let a = std::f64::consts::TAU * k as f64 / N as f64;
+            Point3::new(r * a.cos(), r * a.sin(), z)
+        })
+    };
     match *shape {
         Shape::Box { size: [x, y, z] } => {
             let mut v = vec![];
@@ -372,10 +384,21 @@ fn shape_points(shape: &Shape) -> Vec<Point3<f64>> {
 pub fn outline(model: &RobotModel, pose: &Pose) -> Result<Outline, ModelError> {
     let poses = &pose.links;
     if poses.len() != model.links().len() {
-        return Err(ModelError::InvalidJoint { joint: "(all)".into(), why: format!("{} link poses for {} links", poses.len(), model.links().len()) });
+        return Err(ModelError::InvalidJoint {
+            joint: "(all)".into(),
+            why: format!("{} link poses for {} links", poses.len(), model.links().len()),
+        });
     }
     let root_y = pose.root(model).translation.vector.y;
-    let side_of = |y: f64, root: bool| if root { Side::Body } else if y > root_y { Side::Far } else { Side::Near };
+    let side_of = |y: f64, root: bool| {
+        if root {
+            Side::Body
+        } else if y > root_y {
+            Side::Far
+        } else {
+            Side::Near
+        }
+    };
     let mut shapes = vec![];
     for (l, (link, p)) in model.links().iter().zip(poses).enumerate() {
         let is_root = l == model.root_index();
@@ -604,7 +627,13 @@ mod tests {
         let h = convex_hull(p);
         assert_eq!(h.len(), 4, "{h:?}");
         // Counter-clockwise: positive shoelace area 1.
-        let a: f64 = (0..h.len()).map(|i| { let (p, q) = (h[i], h[(i + 1) % h.len()]); p.0 * q.1 - q.0 * p.1 }).sum::<f64>() / 2.0;
+        let a: f64 = (0..h.len())
+            .map(|i| {
+                let (p, q) = (h[i], h[(i + 1) % h.len()]);
+                p.0 * q.1 - q.0 * p.1
+            })
+            .sum::<f64>()
+            / 2.0;
         assert!((a - 1.0).abs() < 1e-12);
     }
 
@@ -625,10 +654,13 @@ mod tests {
         assert!(o.legs.iter().all(|(_, l)| l.len() == 5));
         assert_eq!(o.shapes.len(), 1 + 4 * 3);
         // A cylinder of radius r seen from its axis' normal spans 2 r in z.
-        let track_ends: Vec<f64> = o.shapes[1..].iter().map(|(_, p)| {
-            let (lo, hi) = p.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| (a.min(q.1), b.max(q.1)));
-            hi - lo
-        }).collect();
+        let track_ends: Vec<f64> = o.shapes[1..]
+            .iter()
+            .map(|(_, p)| {
+                let (lo, hi) = p.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| (a.min(q.1), b.max(q.1)));
+                hi - lo
+            })
+            .collect();
         assert!(track_ends.iter().all(|&dz| dz > 0.098 - 1e-6), "{track_ends:?}");
     }
 
@@ -642,7 +674,12 @@ mod tests {
         let names: Vec<String> = m.movable_joints().iter().map(|j| j.name.clone()).collect();
         // 100 Hz: keeps every pose of this test's 10 ms apart stamps.
         let mut f = Film::new(m.clone(), 100.0).unwrap();
-        let js = |t: f64, v: f64| JointState { header: Header::new(stamp(t), ""), name: names.clone(), position: vec![v; names.len()], ..Default::default() };
+        let js = |t: f64, v: f64| JointState {
+            header: Header::new(stamp(t), ""),
+            name: names.clone(),
+            position: vec![v; names.len()],
+            ..Default::default()
+        };
         let od = |t: f64, x: f64| {
             let mut o = Odometry { header: Header::new(stamp(t), "odom"), ..Default::default() };
             o.pose.pose.position.x = x;
@@ -661,7 +698,8 @@ mod tests {
         f.mode(&mode(0.0, LocomotionMode::ROLLING, LocomotionMode::GAIT_NONE));
         f.mode(&mode(0.005, LocomotionMode::ROLLING, LocomotionMode::GAIT_NONE));
         f.mode(&mode(0.01, LocomotionMode::WALKING, LocomotionMode::GAIT_WHOLE_BODY));
-        let st = |t: f64, state: u8, mv: &str| GaitStatus { header: Header::new(stamp(t), ""), state, r#move: mv.into(), ..Default::default() };
+        let st =
+            |t: f64, state: u8, mv: &str| GaitStatus { header: Header::new(stamp(t), ""), state, r#move: mv.into(), ..Default::default() };
         f.gait_status(&st(0.01, GaitStatus::STATE_RUNNING, "shift body"));
         f.gait_status(&st(0.015, GaitStatus::STATE_RUNNING, "shift body"));
         f.gait_status(&st(0.02, GaitStatus::STATE_RUNNING, "swing FR"));

@@ -17,10 +17,10 @@ pub mod filmstrip;
 use std::path::Path;
 use std::sync::Once;
 
-use plotters::coord::Shift;
-use plotters::prelude::*;
 /// Where a legend goes, for [`LinePlot::legend_at`].
 pub use plotters::chart::SeriesLabelPosition;
+use plotters::coord::Shift;
+use plotters::prelude::*;
 
 /// Drawing failed (file, backend or font); one line.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -126,16 +126,8 @@ impl LinePlot {
 
 /// Colour-blind-safe palette (Okabe-Ito), then darker repeats.
 pub fn palette(i: usize) -> RGBColor {
-    const P: [(u8, u8, u8); 8] = [
-        (0, 114, 178),
-        (213, 94, 0),
-        (0, 158, 115),
-        (204, 121, 167),
-        (230, 159, 0),
-        (86, 180, 233),
-        (0, 0, 0),
-        (240, 228, 66),
-    ];
+    const P: [(u8, u8, u8); 8] =
+        [(0, 114, 178), (213, 94, 0), (0, 158, 115), (204, 121, 167), (230, 159, 0), (86, 180, 233), (0, 0, 0), (240, 228, 66)];
     let (r, g, b) = P[i % P.len()];
     let k = 1.0 - 0.25 * ((i / P.len()) % 3) as f64;
     RGBColor((r as f64 * k) as u8, (g as f64 * k) as u8, (b as f64 * k) as u8)
@@ -339,7 +331,12 @@ pub fn contour_segments(xs: &[f64], ys: &[f64], v: &[Vec<f64>], level: f64) -> V
     for j in 0..ys.len().saturating_sub(1) {
         for i in 0..xs.len().saturating_sub(1) {
             // Corners counter-clockwise from bottom-left.
-            let c = [(xs[i], ys[j], v[j][i]), (xs[i + 1], ys[j], v[j][i + 1]), (xs[i + 1], ys[j + 1], v[j + 1][i + 1]), (xs[i], ys[j + 1], v[j + 1][i])];
+            let c = [
+                (xs[i], ys[j], v[j][i]),
+                (xs[i + 1], ys[j], v[j][i + 1]),
+                (xs[i + 1], ys[j + 1], v[j + 1][i + 1]),
+                (xs[i], ys[j + 1], v[j + 1][i]),
+            ];
             if c.iter().any(|p| !p.2.is_finite()) {
                 continue;
             }
@@ -400,7 +397,14 @@ fn draw_heat(root: &DrawingArea<BitMapBackend, Shift>, map: &HeatMap, vr: (f64, 
         .x_label_area_size(50)
         .y_label_area_size(80)
         .build_cartesian_2d(ex[0]..ex[ex.len() - 1], ey[0]..ey[ey.len() - 1])?;
-    chart.configure_mesh().disable_mesh().x_desc(&map.x_label).y_desc(&map.y_label).label_style((FONT, 15)).axis_desc_style((FONT, 18)).draw()?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(&map.x_label)
+        .y_desc(&map.y_label)
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 18))
+        .draw()?;
     let norm = |v: f64| (v - vr.0) / (vr.1 - vr.0);
     chart.draw_series(map.ys.iter().enumerate().flat_map(|(j, _)| {
         let (ex, ey) = (&ex, &ey);
@@ -512,7 +516,14 @@ fn draw_categories(root: &DrawingArea<BitMapBackend, Shift>, map: &CategoryMap) 
         .x_label_area_size(50)
         .y_label_area_size(80)
         .build_cartesian_2d(ex[0]..ex[ex.len() - 1], ey[0]..ey[ey.len() - 1])?;
-    chart.configure_mesh().disable_mesh().x_desc(&map.x_label).y_desc(&map.y_label).label_style((FONT, 15)).axis_desc_style((FONT, 18)).draw()?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(&map.x_label)
+        .y_desc(&map.y_label)
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 18))
+        .draw()?;
     chart.draw_series(map.classes.iter().enumerate().flat_map(|(j, row)| {
         let (ex, ey) = (&ex, &ey);
         row.iter().enumerate().map(move |(i, c)| {
@@ -544,7 +555,9 @@ fn draw_categories(root: &DrawingArea<BitMapBackend, Shift>, map: &CategoryMap) 
         y += 6;
         match s.mark {
             Mark::Points => side.draw(&Circle::new((17, y), 5, style))?,
-            Mark::Dashed => side.draw(&PathElement::new(vec![(6, y), (13, y), (17, y), (17, y)], style)).and(side.draw(&PathElement::new(vec![(21, y), (28, y)], style)))?,
+            Mark::Dashed => side
+                .draw(&PathElement::new(vec![(6, y), (13, y), (17, y), (17, y)], style))
+                .and(side.draw(&PathElement::new(vec![(21, y), (28, y)], style)))?,
             _ => side.draw(&PathElement::new(vec![(6, y), (28, y)], style))?,
         }
         side.draw(&Text::new(s.label.clone(), (34, y - 8), text.clone()))?;
@@ -579,8 +592,16 @@ mod tests {
             .with(Series::line("a", vec![(0.0, 1.0), (1.0, f64::NAN), (2.0, 3.0), (3.0, 2.0)]))
             .with(Series::points("b", vec![(0.5, 2.0)]));
         line_plot(dir.join("line.png"), &lp).unwrap();
-        let hm = HeatMap::new("Field", "x [m]", "y [s]", "E [J]", vec![0.0, 1.0, 2.0], vec![0.0, 1.0], vec![vec![1.0, 2.0, f64::NAN], vec![2.0, 3.0, 4.0]])
-            .contour(2.5, "E = 2.5 J");
+        let hm = HeatMap::new(
+            "Field",
+            "x [m]",
+            "y [s]",
+            "E [J]",
+            vec![0.0, 1.0, 2.0],
+            vec![0.0, 1.0],
+            vec![vec![1.0, 2.0, f64::NAN], vec![2.0, 3.0, 4.0]],
+        )
+        .contour(2.5, "E = 2.5 J");
         heat_map(dir.join("heat.png"), &hm).unwrap();
         for f in ["line.png", "heat.png"] {
             let bytes = std::fs::read(dir.join(f)).unwrap();

@@ -54,9 +54,7 @@ fn to_param_value(a: &ros2args::ParamAssignment) -> Option<ParamValue> {
         return Some(ParamValue::IntegerArray(items.iter().filter_map(|y| y.as_i64()).collect()));
     }
     if items.iter().all(|y| y.as_f64().is_some() || y.as_i64().is_some()) {
-        return Some(ParamValue::DoubleArray(
-            items.iter().filter_map(|y| y.as_f64().or(y.as_i64().map(|i| i as f64))).collect(),
-        ));
+        return Some(ParamValue::DoubleArray(items.iter().filter_map(|y| y.as_f64().or(y.as_i64().map(|i| i as f64))).collect()));
     }
     if items.iter().all(|y| y.as_str().is_some()) {
         return Some(ParamValue::StringArray(items.iter().filter_map(|y| y.as_str().map(str::to_string)).collect()));
@@ -67,15 +65,9 @@ fn to_param_value(a: &ros2args::ParamAssignment) -> Option<ParamValue> {
 impl NodeArgs {
     /// Parse `argv` (program name first) for the node whose default name is `default_name`.
     pub fn parse(argv: &[String], default_name: &str) -> Result<Self, RosError> {
-        let (ros, user_args) =
-            ros2args::parse_ros2_args(argv).map_err(|e| RosError::Args(e.to_string()))?;
-        let mut out = NodeArgs {
-            name: default_name.to_string(),
-            namespace: "/".to_string(),
-            user_args,
-            log_level: 1,
-            ..Default::default()
-        };
+        let (ros, user_args) = ros2args::parse_ros2_args(argv).map_err(|e| RosError::Args(e.to_string()))?;
+        let mut out =
+            NodeArgs { name: default_name.to_string(), namespace: "/".to_string(), user_args, log_level: 1, ..Default::default() };
         // `__node` / `__ns` first: node-specific rules are matched against the default name.
         for r in &ros.remap_rules {
             if r.node_name.as_deref().is_some_and(|n| n != default_name) {
@@ -114,9 +106,8 @@ impl NodeArgs {
             if p.node_name.as_deref().is_some_and(|n| n != default_name && n != out.name) {
                 continue;
             }
-            let v = to_param_value(p).ok_or_else(|| {
-                RosError::Args(format!("-p {}: value is not a bool, integer, double, string or uniform array", p.name))
-            })?;
+            let v = to_param_value(p)
+                .ok_or_else(|| RosError::Args(format!("-p {}: value is not a bool, integer, double, string or uniform array", p.name)))?;
             out.overrides.push((p.name.clone(), v));
         }
         Ok(out)

@@ -28,9 +28,7 @@ impl Logger {
     /// A logger named `name` (the node's logger name: namespace and name joined by dots)
     /// printing levels from `min_level` up (0 debug, 1 info, 2 warn, 3 error).
     pub fn new(handle: Option<NodeLoggingHandle>, name: &str, clock: NodeClock, min_level: u8) -> Self {
-        Logger {
-            inner: Arc::new(Inner { handle, name: name.to_string(), clock, min_level, last: Mutex::new(HashMap::new()) }),
-        }
+        Logger { inner: Arc::new(Inner { handle, name: name.to_string(), clock, min_level, last: Mutex::new(HashMap::new()) }) }
     }
 
     #[track_caller]

@@ -67,8 +67,8 @@ pub mod shutdown;
 pub use clock::{NodeClock, Timer};
 pub use log::Logger;
 pub use node::{
-    DiscoveryRange, DomainClaim, NodeSpec, Pub, RosNode, SETTLE_ENV, Sub, claim_private_domain, context_from_env,
-    discovery_range_from_env, domain_id_from_env,
+    DiscoveryRange, DomainClaim, NodeSpec, Pub, RosNode, SETTLE_ENV, Sub, claim_private_domain, context_from_env, discovery_range_from_env,
+    domain_id_from_env,
 };
 pub use params::{ParamDecl, ParamType, Params};
 

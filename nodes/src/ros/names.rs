@@ -14,9 +14,7 @@ pub fn validate_node_name(name: &str) -> Result<(), RosError> {
     if valid_token(name) {
         Ok(())
     } else {
-        Err(RosError::Name(format!(
-            "node name `{name}` must be letters, digits and single underscores, not starting with a digit"
-        )))
+        Err(RosError::Name(format!("node name `{name}` must be letters, digits and single underscores, not starting with a digit")))
     }
 }
 
@@ -58,12 +56,7 @@ pub fn expand(topic: &str, namespace: &str, name: &str) -> Result<String, RosErr
 }
 
 /// Apply the first matching remapping rule (both sides expanded in the node's namespace).
-pub fn resolve(
-    topic: &str,
-    namespace: &str,
-    name: &str,
-    remaps: &[(String, String)],
-) -> Result<String, RosError> {
+pub fn resolve(topic: &str, namespace: &str, name: &str, remaps: &[(String, String)]) -> Result<String, RosError> {
     let full = expand(topic, namespace, name)?;
     for (from, to) in remaps {
         if expand(from, namespace, name)? == full {

@@ -70,12 +70,8 @@ pub fn parse_discovery_range(range: Option<&str>, localhost_only: Option<&str>) 
         Some(r) => match r.to_ascii_uppercase().as_str() {
             "SUBNET" | "SYSTEM_DEFAULT" => Ok(DiscoveryRange::Subnet),
             "LOCALHOST" => Ok(DiscoveryRange::Localhost),
-            "OFF" => Err(RosError::Args(
-                "ROS_AUTOMATIC_DISCOVERY_RANGE=OFF (no discovery at all) is not supported; use LOCALHOST".into(),
-            )),
-            _ => Err(RosError::Args(format!(
-                "ROS_AUTOMATIC_DISCOVERY_RANGE=`{r}` is not one of SUBNET, LOCALHOST, OFF, SYSTEM_DEFAULT"
-            ))),
+            "OFF" => Err(RosError::Args("ROS_AUTOMATIC_DISCOVERY_RANGE=OFF (no discovery at all) is not supported; use LOCALHOST".into())),
+            _ => Err(RosError::Args(format!("ROS_AUTOMATIC_DISCOVERY_RANGE=`{r}` is not one of SUBNET, LOCALHOST, OFF, SYSTEM_DEFAULT"))),
         },
     }
 }
@@ -205,11 +201,8 @@ impl RosNode {
                 options = options.declare_parameter(&d.name, to_ros2(v));
             }
         }
-        let decls_for_check: Vec<(ParamDecl, ParamValue)> = params
-            .decls()
-            .iter()
-            .filter_map(|d| params.get(&d.name).map(|v| (d.clone(), v.clone())))
-            .collect();
+        let decls_for_check: Vec<(ParamDecl, ParamValue)> =
+            params.decls().iter().filter_map(|d| params.get(&d.name).map(|v| (d.clone(), v.clone()))).collect();
         options = options.parameter_validator(Box::new(move |name, value| {
             let Some((d, start)) = decls_for_check.iter().find(|(d, _)| d.name == name) else {
                 return Err(format!("parameter `{name}` is not declared by this node"));
@@ -217,17 +210,14 @@ impl RosNode {
             let v = super::params::from_ros2(value).ok_or_else(|| format!("parameter `{name}`: unsupported type"))?;
             let v = d.check(&v).map_err(|why| format!("parameter `{name}`: {why}"))?;
             if &v != start {
-                return Err(format!(
-                    "parameter `{name}` is read when the node starts; restart it with -p {name}:={v}"
-                ));
+                return Err(format!("parameter `{name}` is read when the node starts; restart it with -p {name}:={v}"));
             }
             Ok(())
         }));
-        let node_name = NodeName::new(&args.namespace, &args.name)
-            .map_err(|e| RosError::Name(format!("node name {}: {e:?}", args.fqn())))?;
-        let mut node = context
-            .new_node(node_name, options)
-            .map_err(|e| RosError::Dds(format!("cannot create node {}: {e:?}", args.fqn())))?;
+        let node_name =
+            NodeName::new(&args.namespace, &args.name).map_err(|e| RosError::Name(format!("node name {}: {e:?}", args.fqn())))?;
+        let mut node =
+            context.new_node(node_name, options).map_err(|e| RosError::Dds(format!("cannot create node {}: {e:?}", args.fqn())))?;
 
         let mut tasks = Vec::new();
         let spinner = node.spinner().map_err(|e| RosError::Dds(format!("spinner: {e:?}")))?;
@@ -263,11 +253,7 @@ impl RosNode {
             }));
         }
         if !unknown.is_empty() {
-            me.log.warn(&format!(
-                "ignoring {} parameter(s) given that this node does not declare: {}",
-                unknown.len(),
-                unknown.join(", ")
-            ));
+            me.log.warn(&format!("ignoring {} parameter(s) given that this node does not declare: {}", unknown.len(), unknown.join(", ")));
         }
         me.log.info(&format!(
             "started on domain {domain}{}{}",
@@ -324,19 +310,13 @@ impl RosNode {
         let full = self.resolve(topic)?;
         let name = Name::parse(&full).map_err(|e| RosError::Name(format!("topic {full}: {e:?}")))?;
         let ty = MessageTypeName::new(T::package(), T::short_name());
-        let t = self
-            .node
-            .create_topic(&name, ty, q)
-            .map_err(|e| RosError::Dds(format!("topic {full}: {e:?}")))?;
+        let t = self.node.create_topic(&name, ty, q).map_err(|e| RosError::Dds(format!("topic {full}: {e:?}")))?;
         Ok((full, t))
     }
 
     pub fn publisher<T: RosMessage>(&mut self, topic: &str, q: QosProfile) -> Result<Pub<T>, RosError> {
         let (full, t) = self.topic::<T>(topic, &q)?;
-        let p = self
-            .node
-            .create_publisher::<T>(&t, Some(q))
-            .map_err(|e| RosError::Dds(format!("publisher {full}: {e:?}")))?;
+        let p = self.node.create_publisher::<T>(&t, Some(q)).map_err(|e| RosError::Dds(format!("publisher {full}: {e:?}")))?;
         let sent = Arc::new(AtomicU64::new(0));
         self.published.push((full.clone(), sent.clone()));
         Ok(Pub { inner: p, topic: full, log: self.log.clone(), sent })
@@ -344,10 +324,7 @@ impl RosNode {
 
     pub fn subscription<T: RosMessage>(&mut self, topic: &str, q: QosProfile) -> Result<Sub<T>, RosError> {
         let (full, t) = self.topic::<T>(topic, &q)?;
-        let s = self
-            .node
-            .create_subscription::<T>(&t, Some(q))
-            .map_err(|e| RosError::Dds(format!("subscription {full}: {e:?}")))?;
+        let s = self.node.create_subscription::<T>(&t, Some(q)).map_err(|e| RosError::Dds(format!("subscription {full}: {e:?}")))?;
         Ok(Sub { inner: Arc::new(s), topic: full, log: self.log.clone(), undecodable: Arc::new(AtomicU64::new(0)) })
     }
 }
@@ -355,8 +332,7 @@ impl RosNode {
 impl RosNode {
     /// `published: /a 120, /b 3` (messages sent on each topic so far, in creation order).
     pub fn published_summary(&self) -> String {
-        let parts: Vec<String> =
-            self.published.iter().map(|(t, n)| format!("{t} {}", n.load(Ordering::Relaxed))).collect();
+        let parts: Vec<String> = self.published.iter().map(|(t, n)| format!("{t} {}", n.load(Ordering::Relaxed))).collect();
         format!("published: {}", if parts.is_empty() { "nothing".to_string() } else { parts.join(", ") })
     }
 }

@@ -143,22 +143,13 @@ impl Params {
                 None => match &d.default {
                     Some(v) => v.clone(),
                     None => {
-                        return Err(RosError::Param(format!(
-                            "parameter `{}` ({}) is missing: {}",
-                            d.name,
-                            d.ty.name(),
-                            d.description
-                        )));
+                        return Err(RosError::Param(format!("parameter `{}` ({}) is missing: {}", d.name, d.ty.name(), d.description)));
                     }
                 },
             };
             values.set(&d.name, v);
         }
-        let unknown = given
-            .iter()
-            .map(|(n, _)| n.clone())
-            .filter(|n| !decls.iter().any(|d| &d.name == n))
-            .collect();
+        let unknown = given.iter().map(|(n, _)| n.clone()).filter(|n| !decls.iter().any(|d| &d.name == n)).collect();
         Ok((Params { values, decls }, unknown))
     }
 

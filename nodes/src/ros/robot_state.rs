@@ -35,10 +35,7 @@ pub struct RobotState {
 fn transform_of(p: &Isometry3<f64>) -> Transform {
     let t = p.translation.vector;
     let q = p.rotation.quaternion();
-    Transform {
-        translation: Vector3 { x: t.x, y: t.y, z: t.z },
-        rotation: Quaternion { x: q.i, y: q.j, z: q.k, w: q.w },
-    }
+    Transform { translation: Vector3 { x: t.x, y: t.y, z: t.z }, rotation: Quaternion { x: q.i, y: q.j, z: q.k, w: q.w } }
 }
 
 /// A pose [m] and quaternion (x, y, z, w) from a message, if every value is finite and the
@@ -162,10 +159,7 @@ pub fn step_markers(stamp: Time, riser_x_m: f64, height_m: f64, depth_m: f64, wi
         id: 0,
         r#type: Marker::CUBE,
         action: Marker::ADD,
-        pose: Pose {
-            position: Point { x: riser_x_m + 0.5 * depth_m, y: 0.0, z: 0.5 * height_m },
-            orientation: Quaternion::identity(),
-        },
+        pose: Pose { position: Point { x: riser_x_m + 0.5 * depth_m, y: 0.0, z: 0.5 * height_m }, orientation: Quaternion::identity() },
         scale: Vector3 { x: depth_m, y: width_m, z: height_m },
         color: ColorRGBA { r: 0.72, g: 0.6, b: 0.45, a: 1.0 },
         ..Default::default()
@@ -268,7 +262,13 @@ mod tests {
     #[test]
     fn support_markers_close_the_hull_and_colour_by_margin() {
         use nalgebra::Point3;
-        let c = [Point3::new(0.0, 0.0, 0.1), Point3::new(1.0, 0.0, 0.0), Point3::new(1.0, 1.0, 0.0), Point3::new(0.0, 1.0, 0.2), Point3::new(0.5, 0.5, 0.0)];
+        let c = [
+            Point3::new(0.0, 0.0, 0.1),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(1.0, 1.0, 0.0),
+            Point3::new(0.0, 1.0, 0.2),
+            Point3::new(0.5, 0.5, 0.0),
+        ];
         let m = support_markers(Time::default(), &c, &Point3::new(0.4, 0.5, 0.3), 0.4);
         let line = &m.markers[0].points;
         // The four corners (the inner contact is not a vertex), closed, on the ground.

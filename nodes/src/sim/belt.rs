@@ -57,7 +57,13 @@ impl BoxSpan {
     pub fn of_track(colliders: &ColliderSet, track: &[ColliderHandle], tolerance: Real) -> Option<BoxSpan> {
         track.iter().find_map(|o| {
             let he = colliders[*o].shape().as_cuboid()?.half_extents;
-            let axis = if he.x >= he.y && he.x >= he.z { 0 } else if he.y >= he.z { 1 } else { 2 };
+            let axis = if he.x >= he.y && he.x >= he.z {
+                0
+            } else if he.y >= he.z {
+                1
+            } else {
+                2
+            };
             Some(BoxSpan { belt_box: *o, axis, reach: he[axis] + tolerance })
         })
     }

@@ -145,10 +145,7 @@ impl SimParams {
             )));
         }
         if !self.spawn_clearance_m.is_finite() || self.spawn_clearance_m < 0.0 {
-            return Err(SimError::Param(format!(
-                "`sim.spawn_clearance_m` = {}: must be finite and >= 0",
-                self.spawn_clearance_m
-            )));
+            return Err(SimError::Param(format!("`sim.spawn_clearance_m` = {}: must be finite and >= 0", self.spawn_clearance_m)));
         }
         let h = self.step.height_m;
         if !h.is_finite() || h < 0.0 {

@@ -31,15 +31,7 @@ impl JointTarget {
 /// Inputs: `q` [rad], `qd` [rad/s] the measured state; `inertia` M_jj [kg·m²] the joint's
 /// own diagonal of the mass matrix (composite inertia about its axis plus the reflected
 /// rotor), which turns the acceleration feed-forward into a torque.
-pub fn joint_drive(
-    motor: &MotorParams,
-    kp: f64,
-    kd: f64,
-    target: &JointTarget,
-    q: f64,
-    qd: f64,
-    inertia: f64,
-) -> OperatingPoint {
+pub fn joint_drive(motor: &MotorParams, kp: f64, kd: f64, target: &JointTarget, q: f64, qd: f64, inertia: f64) -> OperatingPoint {
     let requested = kp * (target.position - q) + kd * (target.velocity - qd) + inertia * target.acceleration;
     motor.operating_point(requested, qd)
 }
@@ -60,14 +52,7 @@ pub fn joint_drive(
 /// (measured: docs/gait-tuning.md). Solved with this step's load the belts stay consistent;
 /// only at a motor limit the belt speed falls back to the explicit momentum balance, then
 /// bounded by the motor's torque.
-pub fn track_drive(
-    motor: &MotorParams,
-    inertia: f64,
-    speed_target: f64,
-    speed: f64,
-    load_impulse: f64,
-    dt: f64,
-) -> (OperatingPoint, f64) {
+pub fn track_drive(motor: &MotorParams, inertia: f64, speed_target: f64, speed: f64, load_impulse: f64, dt: f64) -> (OperatingPoint, f64) {
     let requested = (inertia * (speed_target - speed) - load_impulse) / dt;
     // The torque acts while the speed goes from ω to ω⁺: the operating point is taken at
     // the mean speed (ω + ω⁺)/2, so U I dt is the work τ (ω + ω⁺)/2 dt that changes the

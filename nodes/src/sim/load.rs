@@ -17,9 +17,7 @@ pub use locomotion::params::TRACK_HEIGHT_PARAM;
 
 /// `urdf/cricket.urdf` of this repository (or `$CRICKET_URDF`).
 pub fn default_urdf_path() -> PathBuf {
-    std::env::var_os("CRICKET_URDF")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| default_params_dir().join("..").join("urdf").join("cricket.urdf"))
+    std::env::var_os("CRICKET_URDF").map(PathBuf::from).unwrap_or_else(|| default_params_dir().join("..").join("urdf").join("cricket.urdf"))
 }
 
 fn perr(e: impl std::fmt::Display) -> SimError {
@@ -35,8 +33,7 @@ pub fn default_param_sets() -> Result<(ParamSet, ParamSet, ParamSet), SimError> 
 
 /// Build the spec from a URDF file and the sim, motor and robot parameter sets.
 pub fn spec_from(urdf_path: &Path, sim: &ParamSet, motors: &ParamSet, robot: &ParamSet) -> Result<WorldSpec, SimError> {
-    let urdf = std::fs::read_to_string(urdf_path)
-        .map_err(|e| SimError::Urdf(format!("cannot read {}: {e}", urdf_path.display())))?;
+    let urdf = std::fs::read_to_string(urdf_path).map_err(|e| SimError::Urdf(format!("cannot read {}: {e}", urdf_path.display())))?;
     let sim_params: SimParams = sim.section("sim").map_err(perr)?;
     let mut table = BTreeMap::new();
     for kind in sim_params.motor_of_joint_kind.values() {

@@ -6,10 +6,10 @@ use std::time::Instant;
 use locomotion::params::{ParamSet, ParamValue};
 use serde::Serialize;
 
-use locomotion::motor::MotorUseLog;
-use locomotion::negotiation::NegotiationEvent;
 use super::load::default_spec_with;
 use super::{Friction, SimError, SimNotice, World};
+use locomotion::motor::MotorUseLog;
+use locomotion::negotiation::NegotiationEvent;
 
 /// Parameters of a rolling run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -203,9 +203,7 @@ pub fn peak_rss_mb() -> f64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
         .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1).and_then(|v| v.parse::<f64>().ok()))
+            s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1).and_then(|v| v.parse::<f64>().ok()))
         })
         .map(|kb| kb / 1024.0)
         .unwrap_or(0.0)

@@ -37,10 +37,7 @@ pub fn parse_and_check(text: &str, source: &str) -> Result<Robot, SimError> {
         }
         let m = l.inertial.mass.value;
         let i = &l.inertial.inertia;
-        let finite = [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz]
-            .iter()
-            .chain(l.inertial.origin.xyz.iter())
-            .all(|v| v.is_finite());
+        let finite = [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz].iter().chain(l.inertial.origin.xyz.iter()).all(|v| v.is_finite());
         if !m.is_finite() || m < 0.0 || !finite {
             return Err(bad(format!("link `{}` has a bad inertial (mass {m})", l.name)));
         }
@@ -96,11 +93,7 @@ pub fn parse_and_check(text: &str, source: &str) -> Result<Robot, SimError> {
     for leg in LEGS {
         for kind in LEG_JOINT_KINDS.iter().chain(std::iter::once(&TRACK_JOINT_KIND)) {
             let name = format!("{leg}_{kind}");
-            let j = robot
-                .joints
-                .iter()
-                .find(|j| j.name == name)
-                .ok_or_else(|| bad(format!("joint `{name}` is missing")))?;
+            let j = robot.joints.iter().find(|j| j.name == name).ok_or_else(|| bad(format!("joint `{name}` is missing")))?;
             let ok = if *kind == TRACK_JOINT_KIND {
                 matches!(j.joint_type, JointType::Continuous | JointType::Revolute)
             } else {
@@ -152,12 +145,9 @@ mod tests {
 
     #[test]
     fn inconsistent_robots_give_one_clear_line() {
-        let e = parse_and_check(
-            &robot(r#"<joint name="x" type="fixed"><parent link="nope"/><child link="base"/></joint>"#),
-            "t.urdf",
-        )
-        .unwrap_err()
-        .to_string();
+        let e = parse_and_check(&robot(r#"<joint name="x" type="fixed"><parent link="nope"/><child link="base"/></joint>"#), "t.urdf")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("`nope`") && e.contains("does not exist"), "{e}");
         assert!(!e.contains('\n'));
         let e = parse_and_check(&robot("").replace("FL_knee\"", "FL_kne\""), "t.urdf").unwrap_err().to_string();
@@ -166,9 +156,7 @@ mod tests {
         assert!(e.contains("limits"), "{e}");
         let e = parse_and_check("<robot name=\"x\"><link", "t.urdf").unwrap_err().to_string();
         assert!(e.contains("not a URDF"), "{e}");
-        let e = parse_and_check(&robot("").replacen("mass value=\"1\"", "mass value=\"nan\"", 1), "t.urdf")
-            .unwrap_err()
-            .to_string();
+        let e = parse_and_check(&robot("").replacen("mass value=\"1\"", "mass value=\"nan\"", 1), "t.urdf").unwrap_err().to_string();
         assert!(e.contains("inertial"), "{e}");
     }
 }

@@ -17,6 +17,7 @@ use rapier3d::prelude::*;
 use rapier3d_urdf::urdf_rs::{JointType, Robot};
 use rapier3d_urdf::{UrdfColliderHandle, UrdfJointHandle, UrdfLinkHandle, UrdfLoaderOptions, UrdfRobot, UrdfRobotHandles};
 
+use super::SimError;
 use super::belt::{BeltHooks, BeltSurface, BoxSpan};
 use super::config::SimParams;
 use super::control::{JointTarget, joint_drive, track_drive};
@@ -24,7 +25,6 @@ use super::energy::{EnergyLedger, MechanicalEnergy};
 use super::events::{NegotiationDetector, StepContacts};
 use super::urdf_check::{LEG_JOINT_KINDS, LEGS, TRACK_JOINT_KIND, parse_and_check};
 use super::watchdog::{Watchdog, WatchdogChange};
-use super::SimError;
 
 mod build;
 
@@ -118,7 +118,10 @@ pub struct BodyState {
 /// Something the sim tells its user (the node logs or publishes it).
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimNotice {
-    Negotiation { event: NegotiationEvent, time_s: f64 },
+    Negotiation {
+        event: NegotiationEvent,
+        time_s: f64,
+    },
     Watchdog(WatchdogChange),
     /// A command was refused; the last safe target is kept.
     BadCommand(String),
@@ -132,7 +135,10 @@ enum Owner {
     Floor,
     Step,
     /// A robot collider: leg index (None for the body) and track index if it is a belt.
-    Robot { leg: Option<usize>, belt: Option<usize> },
+    Robot {
+        leg: Option<usize>,
+        belt: Option<usize>,
+    },
 }
 
 /// A robot contact point of the last step, as [`World::contact_list`] reports it.
@@ -389,11 +395,7 @@ impl World {
         // Which tracks sit above the step top.
         if self.step_height > 0.0 {
             for (i, t) in self.tracks.iter().enumerate() {
-                let lowest = t
-                    .colliders
-                    .iter()
-                    .map(|c| self.colliders[*c].compute_aabb().mins.z as f64)
-                    .fold(f64::INFINITY, f64::min);
+                let lowest = t.colliders.iter().map(|c| self.colliders[*c].compute_aabb().mins.z as f64).fold(f64::INFINITY, f64::min);
                 contacts.leg_above_step_top[i] = lowest > self.step_height - self.params.events.on_top_margin_m;
             }
             for e in self.detector.update(self.time_s, &contacts) {
@@ -407,16 +409,9 @@ impl World {
     /// returns the warning (also queued as a notice).
     pub fn set_joint_target(&mut self, name: &str, target: JointTarget) -> Result<(), SimError> {
         let now = self.time_s;
-        let j = self
-            .joints
-            .iter_mut()
-            .find(|j| j.name == name)
-            .ok_or_else(|| SimError::Command(format!("no leg joint `{name}`")))?;
+        let j = self.joints.iter_mut().find(|j| j.name == name).ok_or_else(|| SimError::Command(format!("no leg joint `{name}`")))?;
         if !target.is_finite() {
-            let msg = format!(
-                "joint `{name}`: non-finite target {:?}; keeping the last safe target {:.4} rad",
-                target, j.target.position
-            );
+            let msg = format!("joint `{name}`: non-finite target {:?}; keeping the last safe target {:.4} rad", target, j.target.position);
             self.notices.push(SimNotice::BadCommand(msg.clone()));
             return Err(SimError::Command(msg));
         }
@@ -443,11 +438,7 @@ impl World {
     pub fn set_track_speed(&mut self, name: &str, omega: f64) -> Result<(), SimError> {
         let now = self.time_s;
         let radius = self.sprocket_radius;
-        let t = self
-            .tracks
-            .iter_mut()
-            .find(|t| t.name == name)
-            .ok_or_else(|| SimError::Command(format!("no track `{name}`")))?;
+        let t = self.tracks.iter_mut().find(|t| t.name == name).ok_or_else(|| SimError::Command(format!("no track `{name}`")))?;
         if !omega.is_finite() {
             let msg = format!("track `{name}`: non-finite speed {omega}; keeping {:.4} rad/s", t.omega_target);
             self.notices.push(SimNotice::BadCommand(msg.clone()));
@@ -533,11 +524,8 @@ impl World {
 
     /// Every leg joint, then every track (position = sprocket angle, effort = motor torque).
     pub fn joint_states(&self) -> Vec<JointReading> {
-        let mut v: Vec<JointReading> = self
-            .joints
-            .iter()
-            .map(|j| JointReading { name: j.name.clone(), position: j.q, velocity: j.qd, effort: j.op.torque })
-            .collect();
+        let mut v: Vec<JointReading> =
+            self.joints.iter().map(|j| JointReading { name: j.name.clone(), position: j.q, velocity: j.qd, effort: j.op.torque }).collect();
         v.extend(self.tracks.iter().map(|t| JointReading {
             name: t.name.clone(),
             position: t.angle,

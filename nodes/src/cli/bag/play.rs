@@ -39,7 +39,10 @@ fn clock_msg(ns: u64) -> Clock {
 pub fn run(a: PlayArgs) -> CliResult {
     let params = load_params(&a.params_file)?;
     let pp: PlayerParams = params.section("bag_player")?;
-    if pp.history_depth < 1 || !(pp.clock_rate_hz.is_finite() && pp.clock_rate_hz >= 0.0) || !(pp.wait_for_subscribers_timeout_s.is_finite() && pp.wait_for_subscribers_timeout_s >= 0.0) {
+    if pp.history_depth < 1
+        || !(pp.clock_rate_hz.is_finite() && pp.clock_rate_hz >= 0.0)
+        || !(pp.wait_for_subscribers_timeout_s.is_finite() && pp.wait_for_subscribers_timeout_s >= 0.0)
+    {
         return Err(CliError(format!("bag_player parameters out of range: {pp:?}")));
     }
     if !(a.rate.is_finite() && a.rate > 0.0) {
@@ -77,8 +80,7 @@ async fn play(a: PlayArgs, info: BagInfo, pp: PlayerParams, clock_rate: f64) -> 
     let mut sigterm = signal(SignalKind::terminate())?;
     let (ctx, _node, spinner) = start_node("cricket_bag_player")?;
     let dp = ctx.domain_participant();
-    let publisher =
-        dp.create_publisher(&QosPolicyBuilder::new().build()).map_err(|e| CliError(format!("DDS publisher: {e:?}")))?;
+    let publisher = dp.create_publisher(&QosPolicyBuilder::new().build()).map_err(|e| CliError(format!("DDS publisher: {e:?}")))?;
     let selected = |name: &str| a.topics.is_empty() || a.topics.iter().any(|t| t == name);
     let mut writers: HashMap<String, RawWriter> = HashMap::new();
     for t in info.records.iter().filter(|t| selected(&t.name)) {
@@ -132,8 +134,7 @@ async fn play(a: PlayArgs, info: BagInfo, pp: PlayerParams, clock_rate: f64) -> 
                 .filter(|r| r.reader_proxy.remote_reader_guid.prefix != own)
                 .map(|r| r.subscription_topic_data.topic_name().clone())
                 .collect();
-            let missing: Vec<&String> =
-                writers.keys().filter(|n| !readers.contains(&raw::dds_topic_name(n))).collect();
+            let missing: Vec<&String> = writers.keys().filter(|n| !readers.contains(&raw::dds_topic_name(n))).collect();
             if missing.is_empty() {
                 break;
             }

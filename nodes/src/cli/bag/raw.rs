@@ -8,14 +8,14 @@
 use std::time::{SystemTime, UNIX_EPOCH};
 
 use ros2_client::dds::rustdds::{
-    self,
+    self, Duration, QosPolicies, QosPolicyBuilder, RepresentationIdentifier, Timestamp,
     bytes::Bytes,
     no_key::{self, Decode},
-    policy, Duration, QosPolicies, QosPolicyBuilder, RepresentationIdentifier, Timestamp,
+    policy,
 };
 
-use crate::bag::qos::{Durability, History, Liveliness, QosTime, Reliability};
 use crate::bag::BagQos;
+use crate::bag::qos::{Durability, History, Liveliness, QosTime, Reliability};
 
 /// A serialized message: 4-byte encapsulation header (representation id, options) + payload.
 #[derive(Debug, Clone, PartialEq)]

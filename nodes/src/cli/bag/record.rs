@@ -136,7 +136,11 @@ pub fn run(a: RecordArgs) -> CliResult {
     let params = load_params(&a.params_file)?;
     let wopts = WriterOptions::from_params(&params)?;
     let rp: RecorderParams = params.section("bag_recorder")?;
-    if rp.history_depth < 1 || rp.queue_capacity < 1 || rp.sim_clock_history < 1 || !(rp.discovery_period_s.is_finite() && rp.discovery_period_s > 0.0) {
+    if rp.history_depth < 1
+        || rp.queue_capacity < 1
+        || rp.sim_clock_history < 1
+        || !(rp.discovery_period_s.is_finite() && rp.discovery_period_s > 0.0)
+    {
         return Err(CliError(format!("bag_recorder parameters must be positive: {rp:?}")));
     }
     if a.topics.is_empty() && !a.all {
@@ -147,8 +151,7 @@ pub fn run(a: RecordArgs) -> CliResult {
     {
         return Err(CliError(format!("--duration must be a positive number of seconds, got {d}")));
     }
-    let wanted: Vec<String> =
-        a.topics.iter().map(|t| if t.starts_with('/') { t.clone() } else { format!("/{t}") }).collect();
+    let wanted: Vec<String> = a.topics.iter().map(|t| if t.starts_with('/') { t.clone() } else { format!("/{t}") }).collect();
     let out = a.output.clone().unwrap_or_else(default_output);
     let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build()?;
     let result = rt.block_on(record(out, wanted, a.all, a.duration, a.use_sim_time, wopts, rp));
@@ -170,9 +173,7 @@ async fn record(
     let mut sigterm = signal(SignalKind::terminate())?;
     let (ctx, _node, spinner) = start_node("cricket_bag_recorder")?;
     let dp = ctx.domain_participant();
-    let subscriber = dp
-        .create_subscriber(&QosPolicyBuilder::new().build())
-        .map_err(|e| CliError(format!("DDS subscriber: {e:?}")))?;
+    let subscriber = dp.create_subscriber(&QosPolicyBuilder::new().build()).map_err(|e| CliError(format!("DDS subscriber: {e:?}")))?;
     let mut writer = BagWriter::create(&out, &wopts)?;
     eprintln!("recording to {} (SIGINT or SIGTERM to stop)", out.display());
 
@@ -184,10 +185,7 @@ async fn record(
             history: std::sync::Mutex::new((std::collections::VecDeque::with_capacity(rp.sim_clock_history), false)),
             capacity: rp.sim_clock_history,
         });
-        let qos = QosPolicyBuilder::new()
-            .history(rustdds::policy::History::KeepLast { depth: rp.history_depth })
-            .best_effort()
-            .build();
+        let qos = QosPolicyBuilder::new().history(rustdds::policy::History::KeepLast { depth: rp.history_depth }).best_effort().build();
         let t = dp
             .create_topic("rt/clock".into(), "rosgraph_msgs::msg::dds_::Clock_".into(), &qos, TopicKind::NoKey)
             .map_err(|e| CliError(format!("topic /clock: {e:?}")))?;

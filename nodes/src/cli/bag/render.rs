@@ -26,7 +26,9 @@ fn robot_of(reader: &BagReader) -> Result<(RobotModel, String, bool), CliError> 
     let (mut robot, mut has_tf) = (None, false);
     for m in reader.messages() {
         has_tf |= m.is::<TFMessage>() && m.topic.name == "/tf";
-        if robot.is_none() && m.is::<StringMsg>() && m.topic.name.ends_with("robot_description")
+        if robot.is_none()
+            && m.is::<StringMsg>()
+            && m.topic.name.ends_with("robot_description")
             && let Ok(s) = m.decode::<StringMsg>()
             && let Ok(model) = RobotModel::from_urdf_str(&s.data)
         {
@@ -96,11 +98,7 @@ pub fn run(a: RenderArgs) -> CliResult {
     if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(d).map_err(|e| CliError(format!("cannot create {}: {e}", d.display())))?;
     }
-    let (n, what) = if a.gif {
-        (gif(&out, &film, &options)?, "frames")
-    } else {
-        (filmstrip(&out, &film, &options)?, "panels")
-    };
+    let (n, what) = if a.gif { (gif(&out, &film, &options)?, "frames") } else { (filmstrip(&out, &film, &options)?, "panels") };
     let size = std::fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
     if a.json {
         let panels: Vec<serde_json::Value> =

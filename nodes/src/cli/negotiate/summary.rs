@@ -14,7 +14,14 @@ pub struct ShownThresholds {
 }
 
 /// The `--json` object.
-pub fn summary_json(height_m: f64, th: &ShownThresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, wall_s: f64) -> serde_json::Value {
+pub fn summary_json(
+    height_m: f64,
+    th: &ShownThresholds,
+    o: &Outcome,
+    seen: &Observed,
+    bag: Option<&Path>,
+    wall_s: f64,
+) -> serde_json::Value {
     let transitioned = seen.transitioned();
     serde_json::json!({
         "step_height": height_m,
@@ -38,7 +45,15 @@ pub fn summary_json(height_m: f64, th: &ShownThresholds, o: &Outcome, seen: &Obs
 }
 
 /// The text summary.
-pub fn summary_text(height_m: f64, th: &ShownThresholds, o: &Outcome, seen: &Observed, bag: Option<&Path>, plot: Option<&Path>, wall_s: f64) -> String {
+pub fn summary_text(
+    height_m: f64,
+    th: &ShownThresholds,
+    o: &Outcome,
+    seen: &Observed,
+    bag: Option<&Path>,
+    plot: Option<&Path>,
+    wall_s: f64,
+) -> String {
     let mut s = format!("step {height_m:.4} m: {}\n", o.describe());
     s.push_str("mode timeline (sim time):\n");
     for e in &seen.timeline {
@@ -51,7 +66,12 @@ pub fn summary_text(height_m: f64, th: &ShownThresholds, o: &Outcome, seen: &Obs
     s.push_str(&format!("E_Rr {:.1} J   T_rb {t_rb}\n", seen.e_rr_j));
     let trig = if seen.transitioned() { seen.trigger.map_or("?", |t| t.name()) } else { "none (stayed rolling)" };
     s.push_str(&format!("trigger: {trig}\n"));
-    s.push_str(&format!("total energy {:.1} J, negotiation {:.2} s, run {:.2} s sim in {wall_s:.2} s wall\n", seen.total_energy_j, seen.duration_s(), seen.sim_time_s));
+    s.push_str(&format!(
+        "total energy {:.1} J, negotiation {:.2} s, run {:.2} s sim in {wall_s:.2} s wall\n",
+        seen.total_energy_j,
+        seen.duration_s(),
+        seen.sim_time_s
+    ));
     if let Some(f) = seen.real_time_factor() {
         s.push_str(&format!("lockstep speed: {f:.1} x real time while the sim ran\n"));
     }
@@ -74,13 +94,10 @@ pub fn write_plot(path: &Path, height_m: f64, th: &ShownThresholds, seen: &Obser
     }
     let (t0, t1) = (seen.energy[0].t_s, seen.energy[seen.energy.len() - 1].t_s.max(seen.energy[0].t_s + 1e-3));
     let pts = |f: fn(&EnergyPoint) -> f64| seen.energy.iter().map(|p| (p.t_s, f(p))).collect::<Vec<_>>();
-    let mut plot = LinePlot::new(
-        format!("Step negotiation energy, h = {height_m:.3} m (cf. thesis Fig. 9-6..9-8)"),
-        "sim time [s]",
-        "energy [J]",
-    )
-    .with(Series::line("E_Rw, whole negotiation", pts(|p| p.e_rw_j)).color(0))
-    .with(Series::line("E_Rr, rear body", pts(|p| p.e_rr_j)).color(1));
+    let mut plot =
+        LinePlot::new(format!("Step negotiation energy, h = {height_m:.3} m (cf. thesis Fig. 9-6..9-8)"), "sim time [s]", "energy [J]")
+            .with(Series::line("E_Rw, whole negotiation", pts(|p| p.e_rw_j)).color(0))
+            .with(Series::line("E_Rr, rear body", pts(|p| p.e_rr_j)).color(1));
     if let Some(t) = th.t_wb_j {
         plot = plot.with(Series::line(format!("T_wb = {t:.1} J"), vec![(t0, t), (t1, t)]).mark(Mark::Dashed).color(0));
     }
@@ -96,8 +113,8 @@ pub fn write_plot(path: &Path, height_m: f64, th: &ShownThresholds, seen: &Obser
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use super::super::observed::TimelineEntry;
+    use super::*;
     use locomotion::negotiation::NegotiationEvent;
     use locomotion::transition::Trigger;
 
@@ -111,7 +128,8 @@ mod tests {
         }
         seen.events = vec![(1.0, NegotiationEvent::FrontReached), (3.0, NegotiationEvent::RearReached), (9.5, NegotiationEvent::Finished)];
         let e = |t_s, mode, gait| TimelineEntry { t_s, mode, gait, reason: "r".into() };
-        seen.timeline = vec![e(0.0, "rolling", "none"), e(5.0, "preparing", "rear_body"), e(6.0, "walking", "rear_body"), e(9.0, "rolling", "none")];
+        seen.timeline =
+            vec![e(0.0, "rolling", "none"), e(5.0, "preparing", "rear_body"), e(6.0, "walking", "rear_body"), e(9.0, "rolling", "none")];
         seen.trigger = Some(Trigger::RearBody);
         seen.sim_time_s = 9.9;
         let v = summary_json(0.196, &th, &Outcome::Succeeded, &seen, None, 0.5);

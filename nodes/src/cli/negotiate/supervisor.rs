@@ -29,8 +29,7 @@ pub struct Supervisor {
 
 impl Supervisor {
     pub fn new(log_dir: PathBuf, grace: Duration) -> Result<Self, CliError> {
-        std::fs::create_dir_all(&log_dir)
-            .map_err(|e| CliError(format!("cannot create log directory {}: {e}", log_dir.display())))?;
+        std::fs::create_dir_all(&log_dir).map_err(|e| CliError(format!("cannot create log directory {}: {e}", log_dir.display())))?;
         Ok(Self { children: vec![], commands: vec![], log_dir, grace })
     }
 
@@ -70,14 +69,12 @@ impl Supervisor {
                 Ok(())
             });
         }
-        let child = cmd
-            .spawn()
-            .map_err(|e| {
-                CliError(format!(
-                    "cannot start {name} ({}): {e} (the node binaries come from `cargo build --release --bins`)",
-                    program.display()
-                ))
-            })?;
+        let child = cmd.spawn().map_err(|e| {
+            CliError(format!(
+                "cannot start {name} ({}): {e} (the node binaries come from `cargo build --release --bins`)",
+                program.display()
+            ))
+        })?;
         self.children.push((name.to_string(), child));
         Ok(())
     }

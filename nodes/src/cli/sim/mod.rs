@@ -165,7 +165,9 @@ fn study(json: bool, heights: Vec<f64>, friction: sim::Friction) -> CliResult {
             "rolling in the home configuration at {} m/s, h_t = {} m, friction floor {} / step {}, timeout {} s",
             s.speed_m_s, h_t, spec.sim.floor_friction, spec.sim.step.friction, s.timeout_s
         );
-        println!("| step | height [m] | climbed | stalled pair | negotiation time [s] | E_Rw [J] | E_Rr [J] | total drawn [J] (legs / tracks) | largest leg joint off home | leg motor at its limit [s] |");
+        println!(
+            "| step | height [m] | climbed | stalled pair | negotiation time [s] | E_Rw [J] | E_Rr [J] | total drawn [J] (legs / tracks) | largest leg joint off home | leg motor at its limit [s] |"
+        );
         println!("|---|---|---|---|---|---|---|---|---|---|");
     }
     for k in &heights {

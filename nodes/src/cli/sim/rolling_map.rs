@@ -166,7 +166,12 @@ pub fn run(a: &MapArgs) -> CliResult {
             .enumerate()
             .map(|(key, name)| {
                 let pts = per_height.iter().filter_map(|(k, e)| rising(e, key).map(|e| (*k, e.hi))).collect();
-                let s = Series { label: format!("edge: {name} (to {})", maps.rolling.edge_resolution), points: pts, mark: Mark::Line, color: None };
+                let s = Series {
+                    label: format!("edge: {name} (to {})", maps.rolling.edge_resolution),
+                    points: pts,
+                    mark: Mark::Line,
+                    color: None,
+                };
                 s.mark([Mark::Line, Mark::Points, Mark::Dashed][key])
             })
             .collect(),

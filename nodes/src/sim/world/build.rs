@@ -23,9 +23,10 @@ impl World {
             }
         }
         let motor_of = |kind: &str| -> Result<MotorParams, SimError> {
-            let mk = p.motor_of_joint_kind.get(kind).ok_or_else(|| {
-                SimError::Param(format!("`sim.motor_of_joint_kind` has no entry for joint kind `{kind}`"))
-            })?;
+            let mk = p
+                .motor_of_joint_kind
+                .get(kind)
+                .ok_or_else(|| SimError::Param(format!("`sim.motor_of_joint_kind` has no entry for joint kind `{kind}`")))?;
             let m = spec
                 .motors
                 .get(mk)
@@ -35,9 +36,7 @@ impl World {
         };
         for kind in p.motor_of_joint_kind.keys() {
             if !LEG_JOINT_KINDS.contains(&kind.as_str()) && kind != TRACK_JOINT_KIND {
-                return Err(SimError::Param(format!(
-                    "`sim.motor_of_joint_kind.{kind}` names a joint kind that Cricket does not have"
-                )));
+                return Err(SimError::Param(format!("`sim.motor_of_joint_kind.{kind}` names a joint kind that Cricket does not have")));
             }
         }
 
@@ -57,15 +56,20 @@ impl World {
                 let l = &robot.links[child];
                 let i = &l.inertial.inertia;
                 let m = Mat3::from_cols_array(&[
-                    i.ixx as Real, i.ixy as Real, i.ixz as Real,
-                    i.ixy as Real, i.iyy as Real, i.iyz as Real,
-                    i.ixz as Real, i.iyz as Real, i.izz as Real,
+                    i.ixx as Real,
+                    i.ixy as Real,
+                    i.ixz as Real,
+                    i.ixy as Real,
+                    i.iyy as Real,
+                    i.iyz as Real,
+                    i.ixz as Real,
+                    i.iyz as Real,
+                    i.izz as Real,
                 ]);
                 let r = Mat3::from_quat(urdf_rotation(&l.inertial.origin.rpy.0));
                 (a.dot((r * m * r.transpose()) * a)) as f64
             };
-            let lumped = robot.links[child].collision.is_empty()
-                && !robot.joints.iter().any(|k| k.parent.link == j.child.link);
+            let lumped = robot.links[child].collision.is_empty() && !robot.joints.iter().any(|k| k.parent.link == j.child.link);
             if lumped {
                 let parent = robot.links.iter().position(|l| l.name == j.parent.link).expect("checked");
                 let merged = lump_inertial(&robot.links[parent].inertial, &robot.links[child].inertial, &j.origin);
@@ -111,13 +115,19 @@ impl World {
         let mut colliders = ColliderSet::new();
         let mut multibodies = MultibodyJointSet::new();
         let mut impulse_joints = ImpulseJointSet::new();
-        let (handles, mounts) =
-            insert_legs_as_multibodies(urdf_robot, &robot, p.leg_mount_mass_fraction, &hull_links, p.track_hull_segments, &mut bodies, &mut colliders, &mut multibodies, &mut impulse_joints)?;
-        let rb_of_link: HashMap<String, RigidBodyHandle> = link_index
-            .iter()
-            .zip(&handles.links)
-            .map(|(i, h)| (robot.links[*i].name.clone(), h.body))
-            .collect();
+        let (handles, mounts) = insert_legs_as_multibodies(
+            urdf_robot,
+            &robot,
+            p.leg_mount_mass_fraction,
+            &hull_links,
+            p.track_hull_segments,
+            &mut bodies,
+            &mut colliders,
+            &mut multibodies,
+            &mut impulse_joints,
+        )?;
+        let rb_of_link: HashMap<String, RigidBodyHandle> =
+            link_index.iter().zip(&handles.links).map(|(i, h)| (robot.links[*i].name.clone(), h.body)).collect();
         let colliders_of_link: HashMap<String, Vec<ColliderHandle>> = link_index
             .iter()
             .zip(&handles.links)
@@ -210,9 +220,9 @@ impl World {
             let (axis, parent, child, sprocket) = &track_axis_in_parent[i];
             let sprocket = *sprocket;
             let motor = motor_of(TRACK_JOINT_KIND)?;
-            let carrier = *rb_of_link.get(parent).ok_or_else(|| {
-                SimError::Urdf(format!("link `{parent}` carrying `{leg}_track` has no body (no inertial)"))
-            })?;
+            let carrier = *rb_of_link
+                .get(parent)
+                .ok_or_else(|| SimError::Urdf(format!("link `{parent}` carrying `{leg}_track` has no body (no inertial)")))?;
             let mut cs: Vec<ColliderHandle> = colliders_of_link.get(parent).cloned().unwrap_or_default();
             cs.extend(colliders_of_link.get(child).cloned().unwrap_or_default());
             if cs.is_empty() {
@@ -348,9 +358,7 @@ impl World {
 
 fn urdf_rotation(rpy: &[f64; 3]) -> Rotation {
     // URDF: R = Rz(yaw) Ry(pitch) Rx(roll).
-    Rotation::from_rotation_z(rpy[2] as Real)
-        * Rotation::from_rotation_y(rpy[1] as Real)
-        * Rotation::from_rotation_x(rpy[0] as Real)
+    Rotation::from_rotation_z(rpy[2] as Real) * Rotation::from_rotation_y(rpy[1] as Real) * Rotation::from_rotation_x(rpy[0] as Real)
 }
 
 /// The inertial of two rigidly joined links, in the first one's frame: `b` is given in a
@@ -453,9 +461,7 @@ fn insert_legs_as_multibodies(
         bodies[l.body].recompute_mass_properties_from_colliders(colliders);
     }
     let children: Vec<usize> = urdf_robot.joints.iter().map(|j| j.link2).collect();
-    let root = (0..links.len())
-        .find(|i| !children.contains(i))
-        .ok_or_else(|| SimError::Urdf("no root link".into()))?;
+    let root = (0..links.len()).find(|i| !children.contains(i)).ok_or_else(|| SimError::Urdf("no root link".into()))?;
     let root_h = links[root].body;
     let n_mounts = urdf_robot.joints.iter().filter(|j| j.link1 == root).count();
     let f = mount_fraction as Real;
@@ -484,9 +490,7 @@ fn insert_legs_as_multibodies(
     for uj in urdf_robot.joints {
         let link2 = links[uj.link2].body;
         let link1 = if uj.link1 == root && f > 0.0 {
-            let mount = bodies.insert(
-                RigidBodyBuilder::dynamic().pose(root_pose).can_sleep(false).additional_mass_properties(scaled(f)),
-            );
+            let mount = bodies.insert(RigidBodyBuilder::dynamic().pose(root_pose).can_sleep(false).additional_mass_properties(scaled(f)));
             impulse_joints.insert(root_h, mount, FixedJointBuilder::new().contacts_enabled(false), false);
             mounts.push(mount);
             mount
@@ -533,10 +537,7 @@ fn one_handle_per_multibody(
 /// (chord error r (1 − cos(π / segments))). Why: three colliders touching the ground make
 /// three contact manifolds, each with its own friction rows in the solver; one convex
 /// shape makes one (measured, `cricket sim bench`).
-fn convex_hull_of(
-    parts: Vec<rapier3d_urdf::UrdfCollider>,
-    segments: usize,
-) -> Result<rapier3d_urdf::UrdfCollider, SimError> {
+fn convex_hull_of(parts: Vec<rapier3d_urdf::UrdfCollider>, segments: usize) -> Result<rapier3d_urdf::UrdfCollider, SimError> {
     let mut pts = vec![];
     for c in &parts {
         let pose = *c.collider.position();
