@@ -158,7 +158,13 @@ impl ThresholdSource {
                 let (lo, hi) = t.range_m();
                 format!("thresholds for steps of {lo} m to {hi} m")
             }
-            ThresholdSource::Predicted(_) => "thresholds predicted from the model for each step (locomotion::gait::predict)".into(),
+            ThresholdSource::Predicted(p) => {
+                let c = p.config();
+                format!(
+                    "thresholds predicted from the model for each step (locomotion::gait::predict; friction floor {}, step {})",
+                    c.floor_friction, c.step_friction
+                )
+            }
         }
     }
 }

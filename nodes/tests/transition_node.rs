@@ -150,7 +150,7 @@ fn node_walks_one_rear_body_cycle_when_e_rr_exceeds_t_rb() {
 }
 
 #[test]
-fn a_prediction_friction_that_is_not_a_floor_and_step_pair_is_a_one_line_error() {
+fn a_prediction_friction_that_is_not_a_floor_and_step_pair_of_coefficients_is_a_one_line_error() {
     for bad in ["[0.87]", "[0.87, -1.0]"] {
         let out = Command::new(env!("CARGO_BIN_EXE_cricket_transition"))
             .args(["--ros-args", "-p", "thresholds_source:=predicted", "-p"])
@@ -162,6 +162,6 @@ fn a_prediction_friction_that_is_not_a_floor_and_step_pair_is_a_one_line_error()
         assert!(!out.status.success(), "{bad}: {err}");
         let lines: Vec<&str> = err.lines().filter(|l| l.contains("error")).collect();
         assert_eq!(lines.len(), 1, "{bad}: {err}");
-        assert!(lines[0].contains("friction"), "{bad}: {err}");
+        assert!(lines[0].contains("prediction_friction"), "{bad}: {err}");
     }
 }

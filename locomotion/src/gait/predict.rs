@@ -64,9 +64,10 @@ pub struct PredictConfig {
     pub track_motor: MotorParams,
     /// Sprocket radius R_s [m] ([`crate::params::sprocket_radius_m`], as the sim builds it).
     pub sprocket_radius_m: f64,
-    /// Coulomb friction μ of the floor's and of the step's contacts [-] (`sim.floor_friction`,
-    /// `sim.step.friction`): a belt holds at most μ N along itself at a contact.
+    /// Coulomb friction μ of the floor's contacts [-] (`sim.floor_friction`): a belt holds at
+    /// most μ N along itself at a contact.
     pub floor_friction: f64,
+    /// The same for the step's contacts, riser, edge and top (`sim.step.friction`).
     pub step_friction: f64,
 }
 
@@ -303,11 +304,13 @@ fn power(
     p.tracks += track_holding_power_w(
         cfg,
         t.contacts.iter().map(|c| {
-            let f = &t.frames[c.leg];
-            let along = (iso * f.tip - iso * f.ankle()).try_normalize(1e-12).unwrap_or_else(Vector3::x);
+            // The belt runs at the contact along ê = a × n (a: the sprocket axis, parallel to
+            // the ankle's; n: the terrain's outward normal), as in the sim (sim/belt.rs).
+            let axis = (iso * t.frames[c.leg].links[3]).rotation * robot.legs[c.leg].chain().links[3].axis.into_inner();
             let (normal, on_step) = step.normal(c.point.x, c.point.z);
             let mu = if on_step { cfg.step_friction } else { cfg.floor_friction };
-            (c.leg, belt_pull_n(c.force.dot(&along), c.force.dot(&normal), mu))
+            let pull = axis.cross(&normal).try_normalize(1e-9).map_or(0.0, |e| c.force.dot(&e));
+            (c.leg, belt_pull_n(pull, c.force.dot(&normal), mu))
         }),
     );
     Ok(p)
@@ -316,7 +319,8 @@ fn power(
 /// The pull [N] a contact puts on its belt: the split's force along the belt `along` [N],
 /// bounded by Coulomb friction to μ times its normal force `normal` [N]. Where the split asks
 /// more, the belt slips on the ground there and carries the friction force (as the sim's
-/// belt, whose contacts stick only within the friction cone).
+/// belt, whose contacts stick only within the friction cone). The sideways component shares
+/// that cone and is not counted against the bound.
 fn belt_pull_n(along: f64, normal: f64, mu: f64) -> f64 {
     let bound = mu * normal.max(0.0);
     along.clamp(-bound, bound)
@@ -498,7 +502,8 @@ mod tests {
         assert!((belt_pull_n(120.0, 100.0, 0.6) - 60.0).abs() < 1e-12);
         assert_eq!(belt_pull_n(5.0, -1.0, 0.87), 0.0);
         // Over a plan: no friction, no belt load (the tracks' energy is then zero, the legs'
-        // unchanged), and the tracks' energy never falls as friction rises.
+        // unchanged), and over this plan the tracks' energy rises with friction (not a law:
+        // opposite pulls on one belt cancel less as the bound loosens).
         let (robot, params, plan) = crate::gait::ht_plan();
         let at =
             |mu: f64| predict(&robot, &plan, &PredictConfig { floor_friction: mu, step_friction: mu, dt_s: 0.05, ..cfg(&params) }).unwrap();
@@ -512,10 +517,17 @@ mod tests {
             sim.tracks_j,
             high.tracks_j
         );
-        // The step's own coefficient bounds only the contacts on the step.
-        let step_only =
-            predict(&robot, &plan, &PredictConfig { floor_friction: 0.87, step_friction: 0.0, dt_s: 0.05, ..cfg(&params) }).unwrap();
-        assert!(0.0 < step_only.tracks_j && step_only.tracks_j < sim.tracks_j);
+        // Each coefficient bounds its own surface's contacts: the start stance, held, stands
+        // on the floor only.
+        let mut first = plan.clone();
+        first.duration_s = 0.0;
+        first.rear_start_s = f64::INFINITY;
+        let held = |floor: f64, step: f64| {
+            let c = PredictConfig { floor_friction: floor, step_friction: step, dt_s: 1e6, hold_s: 10.0, ..cfg(&params) };
+            predict(&robot, &first, &c).unwrap().tracks_j
+        };
+        assert_eq!(held(0.0, 0.87), 0.0);
+        assert!(held(0.87, 0.0) > 0.0 && held(0.87, 0.0) == held(0.87, 0.87));
     }
 
     #[test]
@@ -565,7 +577,10 @@ mod tests {
         use crate::thresholds::ThresholdSource;
         let predictor = PredictedThresholds::load_default().unwrap();
         let direct = predictor.predict_step(0.098).unwrap();
+        let c = *predictor.config();
         let src = ThresholdSource::Predicted(Box::new(predictor));
+        // The node's log names the terrain the prediction assumes.
+        assert!(src.describe().contains(&format!("friction floor {}, step {}", c.floor_friction, c.step_friction)), "{}", src.describe());
         let (th, why) = src.lookup(0.098).unwrap();
         assert_eq!(th.t_wb_j(), Some(direct.prediction.total_j));
         assert_eq!(th.t_rb_j(), Some(direct.prediction.rear_j));

@@ -20,7 +20,8 @@
 //!    force component's torques, step 2). So: f = argmin |τ₀ + G f|² subject to A f = b and
 //!    f_z ≥ 0 ([`distribute`]; a contact that would pull is dropped). This also the
 //!    least-squares smallest torques the motors can get away with if they all stiffen
-//!    alike. Friction is not bounded (the sim's μ = 0.87 is not checked) and the belt
+//!    alike. Friction is not bounded here (the sim's μ = 0.87 is not checked; the energy
+//!    prediction bounds each belt's pull by it afterwards, `gait/predict.rs`) and the belt
 //!    resting on a step edge is not a contact here (the end rollers only, as for S_SM).
 //!    With G = I, τ₀ = 0 the rule is the minimum-norm split ([`min_norm_forces`], tested
 //!    against the equal split and the lever rule).
@@ -65,7 +66,9 @@ pub enum StaticsError {
 /// (`g`: m × 3n, columns contact by contact x, y, z; `tau0`: m) with every vertical
 /// component f_z ≥ 0 (module doc, step 1). G = I, τ₀ = 0: the minimum-norm split.
 ///
-/// The equality-constrained least squares is solved through its KKT system by SVD; a
+/// The equality-constrained least squares is solved through its KKT system, its
+/// minimum-norm solution ([`min_norm_solve`]: the internal force between a track's two
+/// rollers, which no joint feels, comes out zero); a
 /// contact whose vertical force comes out negative (pull) is dropped, the most negative
 /// first, and the rest solved again (active set without re-entry).
 pub fn distribute(
@@ -134,7 +137,8 @@ pub fn distribute(
 /// The minimum-norm solution K⁺ r of a symmetric system K x = r, eigenvalues of magnitude
 /// at most `eps` taken as zero: the pseudo-inverse an SVD gives (a symmetric matrix's
 /// singular values are its eigenvalues' magnitudes), from the cheaper symmetric eigen
-/// decomposition. None when it does not converge.
+/// decomposition. None if it does not converge (with no iteration cap nalgebra iterates
+/// until it does, so that is a guard, not a path seen).
 fn min_norm_solve(k: &DMatrix<f64>, r: &DVector<f64>, eps: f64) -> Option<DVector<f64>> {
     let e = nalgebra::SymmetricEigen::try_new(k.clone(), f64::EPSILON, 0)?;
     let mut c = e.eigenvectors.tr_mul(r);
@@ -183,11 +187,11 @@ pub fn static_load(
     let com = robot.center_of_mass(body, frames);
     let pts: Vec<[f64; 3]> = found.iter().map(|(_, p)| [p.x, p.y, p.z]).collect();
     // τ₀: the links' weights alone; column k of G: the torques of a unit force at contact k.
-    let tau0 = leg_torques(robot, body, frames, &[], g);
+    let axes = joint_axes(robot, body, frames);
+    let tau0 = torques_about(robot, body, frames, &axes, &[], g);
     let tau0 = DVector::from_iterator(16, tau0.iter().flatten().copied());
     // A unit force e_d at p on leg i gives τ_j = −a_j · ((p − o_j) × e_d) on that leg's
     // joints only (step 2 with no weights): G's column, component d of −a_j × (p − o_j).
-    let axes = joint_axes(robot, body, frames);
     let mut gm = DMatrix::zeros(16, 3 * found.len());
     for (k, &(leg, point)) in found.iter().enumerate() {
         for (j, (o, a)) in axes[leg].iter().enumerate() {
@@ -200,16 +204,27 @@ pub fn static_load(
     let f = distribute(&pts, [com.x, com.y, com.z], robot.total_mass() * g, &gm, &tau0)?;
     let contacts: Vec<ContactForce> =
         found.iter().zip(&f).map(|(&(leg, point), f)| ContactForce { leg, point, force: Vector3::new(f[0], f[1], f[2]) }).collect();
-    let torques = leg_torques(robot, body, frames, &contacts, g);
+    let torques = torques_about(robot, body, frames, &axes, &contacts, g);
     Ok(StaticLoad { contacts, torques })
 }
 
 /// Joint torques [N m] holding every leg against its contact forces and link weights
 /// (module doc, step 2).
 pub fn leg_torques(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], contacts: &[ContactForce], g: f64) -> [[f64; 4]; 4] {
+    torques_about(robot, body, frames, &joint_axes(robot, body, frames), contacts, g)
+}
+
+/// [`leg_torques`] about the joint axes `axes` of [`joint_axes`].
+fn torques_about(
+    robot: &GaitRobot,
+    body: &BodyPose,
+    frames: &[LegFrames; 4],
+    axes: &JointAxes,
+    contacts: &[ContactForce],
+    g: f64,
+) -> [[f64; 4]; 4] {
     let t = body.isometry();
     let down = Vector3::new(0.0, 0.0, -g);
-    let axes = joint_axes(robot, body, frames);
     let mut out = [[0.0; 4]; 4];
     for (i, leg) in robot.legs.iter().enumerate() {
         let links = &leg.chain().links;
@@ -230,7 +245,9 @@ pub fn leg_torques(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4], 
 }
 
 /// Origin o_j [m] and unit axis a_j (world) of every leg joint, FL, FR, RL, RR.
-fn joint_axes(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4]) -> [[(Point3<f64>, Vector3<f64>); 4]; 4] {
+type JointAxes = [[(Point3<f64>, Vector3<f64>); 4]; 4];
+
+fn joint_axes(robot: &GaitRobot, body: &BodyPose, frames: &[LegFrames; 4]) -> JointAxes {
     let t = body.isometry();
     std::array::from_fn(|i| {
         let links = &robot.legs[i].chain().links;
@@ -305,7 +322,7 @@ mod tests {
     #[test]
     fn the_eigen_solve_is_the_svds_pseudo_inverse() {
         // Second method: nalgebra's SVD solve. A singular symmetric KKT-like system (rank 4
-        // of 6) with a consistent right-hand side, and the home stance's own statics system.
+        // of 6) with a consistent right-hand side.
         let b = DMatrix::from_fn(6, 4, |r, c| ((r * 7 + c * 3) % 5) as f64 - 2.0 + 0.1 * r as f64);
         let k = &b * b.transpose();
         let rhs = &b * DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0]);

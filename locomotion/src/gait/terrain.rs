@@ -89,7 +89,16 @@ mod tests {
     fn normals_are_the_distances_gradient() {
         // Second method: central differences of `distance`, at points near each surface.
         let s = Step::new(0.2, 1.0).unwrap();
-        for (x, z, on_step) in [(0.0, 0.05, false), (0.95, 0.1, true), (0.97, 0.24, true), (1.5, 0.25, true), (0.5, 0.01, false)] {
+        for (x, z, on_step) in [
+            (0.0, 0.05, false),
+            (0.95, 0.1, true),
+            (0.97, 0.24, true),
+            (1.5, 0.25, true),
+            (0.5, 0.01, false),
+            // Inside the block (a roller pressed in): nearer the top, nearer the riser.
+            (1.05, 0.19, true),
+            (1.01, 0.1, true),
+        ] {
             let (n, step) = s.normal(x, z);
             let e = 1e-7;
             let gx = (s.distance(x + e, z) - s.distance(x - e, z)) / (2.0 * e);

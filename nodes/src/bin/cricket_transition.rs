@@ -28,7 +28,9 @@
 //!
 //! Parameters: `params/transition.yaml` (section `transition`), `thresholds_source` (`table`:
 //! `thresholds_file`, empty for `params/thresholds.yaml`; `predicted`: the gait's energy
-//! predicted from the model when the step is known, `locomotion::gait::predict`), `lockstep`, `lockstep_input_wait_s`. The logic is
+//! predicted from the model when the step is known, `locomotion::gait::predict`, on terrain of
+//! `prediction_friction` [floor, step], empty for `params/sim.yaml`'s), `lockstep`,
+//! `lockstep_input_wait_s`. The logic is
 //! `locomotion::transition`; this file only wires it.
 use cricket_msgs::builtin_interfaces::Time;
 use cricket_msgs::cricket::{
@@ -122,6 +124,7 @@ async fn transition() -> Result<(), RosError> {
             ParamDecl::string("thresholds_file", "threshold table (empty: params/thresholds.yaml)")
                 .default(ParamValue::String(String::new())),
             ParamDecl::double_array("prediction_friction", "predicted: floor and step friction [-] (empty: params/sim.yaml's)")
+                .range(0.0, 1e6)
                 .default(ParamValue::DoubleArray(vec![])),
             ParamDecl::bool("lockstep", "act on stamps as the lockstep sim's partner").default(ParamValue::Bool(false)),
             ParamDecl::double("lockstep_input_wait_s", "lockstep: wall time to wait for a period's inputs [s]").range(1e-3, 3600.0),

@@ -329,8 +329,7 @@ pub fn run(a: Args) -> CliResult {
     let friction = a.friction.friction()?;
     let mut predict_cfg = PredictConfig::load_default(&params)?;
     // The prediction beside each measurement assumes the terrain the sim walked on.
-    predict_cfg.floor_friction = friction.floor.unwrap_or(predict_cfg.floor_friction);
-    predict_cfg.step_friction = friction.step.unwrap_or(predict_cfg.step_friction);
+    (predict_cfg.floor_friction, predict_cfg.step_friction) = friction.resolved()?;
     let run = |i: usize| run_height(&robot, &params, &predict_cfg, sorted[i], friction).map_err(|e| e.0);
     let results = locomotion::parallel::map_indexed(sorted.len(), a.jobs, &run, &|| bar.inc(1));
     bar.finish_and_clear();

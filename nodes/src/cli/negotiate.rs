@@ -260,11 +260,7 @@ impl Setup {
 
 fn setup(step_height: &str, thresholds: &Option<PathBuf>, friction: &super::FrictionArgs) -> Result<Setup, CliError> {
     let friction = friction.friction()?;
-    let sim = load_default("sim.yaml", "/cricket_sim")?;
-    let friction_used = (
-        friction.floor.map_or_else(|| sim.double("sim.floor_friction"), Ok)?,
-        friction.step.map_or_else(|| sim.double("sim.step.friction"), Ok)?,
-    );
+    let friction_used = friction.resolved()?;
     let h_t = track_height_m()?;
     let height_m = parse_height(step_height, h_t).map_err(CliError)?;
     let source = match thresholds {

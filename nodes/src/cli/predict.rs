@@ -1,13 +1,15 @@
-//! `cricket predict --step-height H[,H...] [--json] [--compare] [--plot FILE]`: the walking
+//! `cricket predict --step-height H[,H...] [--friction MU] [--json] [--compare] [--plot FILE]`: the walking
 //! thresholds T_wb and T_rb of a step predicted from the model alone, with no sim run
 //! (`locomotion::gait::predict::PredictedThresholds`, what the transition node uses with
 //! `thresholds_source: predicted`).
 //!
 //! Per height: T_wb, T_rb, the breakdown (leg motors' positive mechanical work and Joule
 //! heat, the tracks holding the belts, each leg's share), the plan's moves and durations,
-//! and the wall time of the planning and of the prediction [ms]. `--compare` adds the
-//! energies `cricket calibrate` measured (the rows of `params/thresholds.yaml` at these
-//! heights) and the difference; `--plot` draws predicted against measured over height.
+//! and the wall time of the planning and of the prediction [ms], on the terrain friction of
+//! `params/sim.yaml` or the one given. `--compare` adds the energies `cricket calibrate`
+//! measured on that terrain (the rows of `params/thresholds.yaml` at these heights, or of the
+//! friction's own table, `params/thresholds_by_friction/`; none where no table was calibrated
+//! at it) and the difference; `--plot` draws predicted against measured over height.
 //! A height the gait cannot be planned for is reported with the planner's reason; when no
 //! height could be predicted the exit status is 3, as for `negotiate`'s "cannot negotiate".
 use locomotion::gait::predict::{PredictedStep, PredictedThresholds};
@@ -21,7 +23,7 @@ use crate::plot::{LinePlot, Mark, Series, SeriesLabelPosition, line_plot};
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Step heights, comma separated: metres (0.196) or track heights (2ht). `calibrated`:
-    /// every height of params/thresholds.yaml.
+    /// every height of the threshold table of the friction (params/thresholds.yaml).
     #[arg(long, value_delimiter = ',', required = true)]
     step_height: Vec<String>,
     /// One JSON array on stdout, an object per height, instead of the text.
@@ -33,8 +35,8 @@ pub struct Args {
     /// PNG of predicted (and with --compare measured) T_wb, T_rb over height.
     #[arg(long)]
     plot: Option<std::path::PathBuf>,
-    /// The terrain's friction (default params/sim.yaml's); with --compare, the table
-    /// calibrated at it (params/thresholds_by_friction/mu<MU>.yaml) where there is one.
+    // The terrain's friction (default params/sim.yaml's); with --compare, the table
+    // calibrated at it (params/thresholds_by_friction/mu<MU>.yaml).
     #[command(flatten)]
     friction: super::FrictionArgs,
 }
@@ -43,6 +45,11 @@ pub struct Args {
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Row {
     pub step_height_m: f64,
+    /// The terrain predicted for [-].
+    pub floor_friction: f64,
+    pub step_friction: f64,
+    /// The table the measured energies are from (with --compare), or empty.
+    pub measured_table: String,
     /// Why the gait cannot be planned, or empty.
     pub refused: String,
     pub t_wb_j: Option<f64>,
@@ -89,6 +96,7 @@ fn row(h: f64, p: Result<PredictedStep, String>, measured: Option<Thresholds>) -
                 predict_ms: p.predict_wall_s * 1e3,
                 measured_t_wb_j: m_wb,
                 measured_t_rb_j: m_rb,
+                ..Row::default()
             }
         }
         Err(why) => Row { step_height_m: h, refused: why, measured_t_wb_j: m_wb, measured_t_rb_j: m_rb, ..Row::default() },
@@ -98,8 +106,16 @@ fn row(h: f64, p: Result<PredictedStep, String>, measured: Option<Thresholds>) -
 pub fn run(a: Args) -> CliResult {
     let ht = track_height_m()?;
     let friction = a.friction.friction()?;
+    let (floor, step) = friction.resolved()?;
     let path = locomotion::thresholds::table_for_friction(&locomotion::params::default_params_dir(), friction.uniform());
     let table = ThresholdTable::from_file(&path, "/cricket_transition")?;
+    // thresholds.yaml is the table of params/sim.yaml's friction only: on other terrain with
+    // no table of its own there is nothing measured to compare with.
+    let measured_here =
+        path.file_name().is_some_and(|n| n != "thresholds.yaml") || (floor, step) == crate::sim::Friction::default().resolved()?;
+    if a.compare && !measured_here {
+        eprintln!("warning: no threshold table was calibrated at floor friction {floor}, step friction {step}: nothing to compare with");
+    }
     let mut heights = vec![];
     for s in &a.step_height {
         if s.trim() == "calibrated" {
@@ -108,21 +124,25 @@ pub fn run(a: Args) -> CliResult {
             heights.push(parse_height(s, ht).map_err(|e| CliError(format!("--step-height: {e}")))?);
         }
     }
-    let predictor = PredictedThresholds::load_default()?;
-    let cfg = *predictor.config();
-    let predictor = predictor.with_friction(friction.floor.unwrap_or(cfg.floor_friction), friction.step.unwrap_or(cfg.step_friction))?;
+    let predictor = PredictedThresholds::load_default()?.with_friction(floor, step)?;
     let measured = |h: f64| {
         // Only a row the calibration measured at this height, not an interpolation.
         let at_row = table.heights_m().iter().any(|x| (x - h).abs() <= locomotion::thresholds::EDGE_ROUNDING_M);
-        (a.compare && at_row).then(|| table.lookup(h).ok()).flatten()
+        (a.compare && measured_here && at_row).then(|| table.lookup(h).ok()).flatten()
     };
-    let rows: Vec<Row> = heights.iter().map(|&h| row(h, predictor.predict_step(h).map_err(|e| e.to_string()), measured(h))).collect();
+    let mut rows: Vec<Row> = heights.iter().map(|&h| row(h, predictor.predict_step(h).map_err(|e| e.to_string()), measured(h))).collect();
+    let shown = if a.compare && measured_here { path.display().to_string() } else { String::new() };
+    for r in &mut rows {
+        (r.floor_friction, r.step_friction, r.measured_table) = (floor, step, shown.clone());
+    }
     if let Some(path) = &a.plot {
         plot(path, &rows)?;
     }
     if a.json {
         println!("{}", serde_json::to_string(&rows)?);
     } else {
+        let vs = if shown.is_empty() { String::new() } else { format!("; measured: {shown}") };
+        println!("terrain friction: floor {floor}, step {step}{vs}");
         for r in &rows {
             print!("{}", text(r));
         }
