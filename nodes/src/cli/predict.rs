@@ -131,7 +131,7 @@ pub fn run(a: Args) -> CliResult {
         (a.compare && measured_here && at_row).then(|| table.lookup(h).ok()).flatten()
     };
     let mut rows: Vec<Row> = heights.iter().map(|&h| row(h, predictor.predict_step(h).map_err(|e| e.to_string()), measured(h))).collect();
-    let shown = if a.compare && measured_here { path.display().to_string() } else { String::new() };
+    let shown = if a.compare && measured_here { std::fs::canonicalize(&path).unwrap_or(path).display().to_string() } else { String::new() };
     for r in &mut rows {
         (r.floor_friction, r.step_friction, r.measured_table) = (floor, step, shown.clone());
     }
