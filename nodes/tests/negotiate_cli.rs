@@ -1,7 +1,8 @@
 //! `cricket negotiate` as a user runs it: bad input is refused before any node starts, and
 //! a node that dies mid-run is named, gives its own exit status, and leaves no process
 //! behind. Stand-in nodes (shell scripts in `CRICKET_NODE_DIR`) play the sim, energy
-//! monitor and gait; the transition node is the real binary. Two runs use the four real
+//! monitor and gait; the transition node is the real binary (one test has a stand-in for it
+//! too, to read the arguments it is given). Two runs use the four real
 //! nodes: the repeatability check and a whole 2 h_t negotiation.
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -124,6 +125,41 @@ fn a_node_dying_is_named_and_nothing_is_left_behind() {
     for n in ["cricket_sim", "cricket_energy_monitor", "cricket_gait"] {
         let pid: i32 = std::fs::read_to_string(dir.join(format!("{n}.pid"))).unwrap().trim().parse().unwrap();
         assert!(!alive(pid), "{n} (pid {pid}) left behind");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn predicted_thresholds_are_asked_for_the_terrain_the_sim_is_given() {
+    // A stand-in transition node writes the arguments it was started with and dies; the
+    // prediction must be asked for the friction given to the sim.
+    let dir = scratch("predfric");
+    let nodes = dir.join("nodes");
+    std::fs::create_dir_all(&nodes).unwrap();
+    let args = dir.join("transition.args");
+    for (name, body) in [
+        ("cricket_sim", "exec sleep 60".to_string()),
+        ("cricket_energy_monitor", "exec sleep 60".to_string()),
+        ("cricket_gait", "exec sleep 60".to_string()),
+        ("cricket_transition", format!("echo \"$@\" > {}; exit 9", args.display())),
+    ] {
+        let p = nodes.join(name);
+        std::fs::write(&p, format!("#!/bin/sh\necho $$ > {}/{name}.pid\n{body}\n", dir.display())).unwrap();
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o755)).unwrap();
+    }
+    let out = cricket()
+        .args(["negotiate", "--step-height", "ht", "--thresholds", "predicted", "--friction", "0.6", "--no-figures"])
+        .env("CRICKET_NODE_DIR", &nodes)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(4), "{err}");
+    assert!(err.contains("cricket_transition exited"), "{err}");
+    let given = std::fs::read_to_string(&args).unwrap();
+    assert!(given.contains("thresholds_source:=predicted") && given.contains("prediction_friction:=[0.6, 0.6]"), "{given}");
+    if let Some(logs) = err.lines().find_map(|l| l.strip_prefix("node logs: ")) {
+        let _ = std::fs::remove_dir_all(logs);
     }
     let _ = std::fs::remove_dir_all(dir);
 }
