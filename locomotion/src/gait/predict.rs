@@ -46,7 +46,7 @@ use super::GaitError;
 use super::params::GaitParams;
 use super::plan::{GaitSample, Plan};
 use super::robot::GaitRobot;
-use super::statics::static_load;
+use super::statics::{StaticsCache, static_load_cached};
 use super::terrain::Step;
 use super::walk::Walk;
 use crate::thresholds::{GaitEntry, Thresholds};
@@ -155,7 +155,7 @@ impl Power {
 }
 
 /// Predicts the energy `plan` draws when walked by `robot` (module doc). O(samples);
-/// allocates only the four legs' dynamics workspaces.
+/// one [`Workspace`] reused over the samples.
 pub fn predict(robot: &GaitRobot, plan: &Plan, cfg: &PredictConfig) -> Result<Prediction, GaitError> {
     predict_by(robot, &plan.step, plan.duration_s, plan.rear_start_s, |t| plan.sample(robot, t), cfg)
 }
@@ -177,10 +177,7 @@ fn predict_by(
     cfg: &PredictConfig,
 ) -> Result<Prediction, GaitError> {
     cfg.validate()?;
-    let mut ws = Vec::with_capacity(4);
-    for leg in &robot.legs {
-        ws.push(DynamicsWorkspace::new(leg.chain()).map_err(|e| GaitError::Geometry(format!("leg dynamics: {e}")))?);
-    }
+    let mut ws = Workspace::new(robot)?;
     let n = (duration_s / cfg.dt_s).ceil().max(1.0) as usize;
     let mut out = Prediction::default();
     let mut prev: Option<(f64, Power)> = None;
@@ -228,6 +225,20 @@ fn predict_by(
     Ok(out)
 }
 
+/// What the samples of a prediction reuse: the legs' dynamics workspaces and the statics
+/// solves of the stance of a swing.
+struct Workspace {
+    legs: Vec<DynamicsWorkspace>,
+    statics: StaticsCache,
+}
+
+impl Workspace {
+    fn new(robot: &GaitRobot) -> Result<Self, GaitError> {
+        let legs = robot.legs.iter().map(|l| DynamicsWorkspace::new(l.chain())).collect::<Result<_, _>>();
+        Ok(Workspace { legs: legs.map_err(|e| GaitError::Geometry(format!("leg dynamics: {e}")))?, statics: StaticsCache::default() })
+    }
+}
+
 /// The torques of one sample [N m] (module doc): `held` τ_s, `inertial` τ_d + n² J_r q̈,
 /// per leg and joint, and the stance contacts τ_s was solved with (empty when the stance
 /// could not be solved and the legs carry only their links).
@@ -239,16 +250,10 @@ struct Torques {
     contacts: Vec<super::statics::ContactForce>,
 }
 
-fn torques(
-    robot: &GaitRobot,
-    step: &Step,
-    s: &GaitSample,
-    cfg: &PredictConfig,
-    ws: &mut [DynamicsWorkspace],
-) -> Result<Torques, GaitError> {
+fn torques(robot: &GaitRobot, step: &Step, s: &GaitSample, cfg: &PredictConfig, ws: &mut Workspace) -> Result<Torques, GaitError> {
     let frames = robot.frames(&s.q);
     let g = robot.gravity_m_s2;
-    let (held, contacts) = match static_load(robot, &s.body, &frames, &s.stance, step, g) {
+    let (held, contacts) = match static_load_cached(robot, &s.body, &frames, &s.stance, step, g, &mut ws.statics) {
         Ok(load) => (load.torques, load.contacts),
         Err(_) => (super::statics::leg_torques(robot, &s.body, &frames, &[], g), vec![]),
     };
@@ -256,7 +261,7 @@ fn torques(
     let reflected = motor.gear_ratio * motor.gear_ratio * cfg.rotor_inertia_kg_m2;
     let mut inertial = [[0.0; 4]; 4];
     for (i, leg) in robot.legs.iter().enumerate() {
-        let tau_d = inverse_dynamics(leg.chain(), &mut ws[i], &s.q[i], &s.qd[i], &s.qdd[i], Vector3::zeros(), None)
+        let tau_d = inverse_dynamics(leg.chain(), &mut ws.legs[i], &s.q[i], &s.qd[i], &s.qdd[i], Vector3::zeros(), None)
             .map_err(|e| GaitError::Geometry(format!("leg dynamics: {e}")))?;
         for j in 0..4 {
             inertial[i][j] = tau_d[j] + reflected * s.qdd[i][j];
@@ -271,7 +276,7 @@ fn power(
     step: &Step,
     s: &GaitSample,
     cfg: &PredictConfig,
-    ws: &mut [DynamicsWorkspace],
+    ws: &mut Workspace,
     out: &mut Prediction,
 ) -> Result<Power, GaitError> {
     out.samples += 1;
@@ -538,7 +543,7 @@ mod tests {
         // work of the inertial torques is zero, however large the work each way.
         let (robot, params, plan) = crate::gait::ht_plan();
         let c = PredictConfig { dt_s: 0.002, ..cfg(&params) };
-        let mut ws: Vec<_> = robot.legs.iter().map(|l| DynamicsWorkspace::new(l.chain()).unwrap()).collect();
+        let mut ws = Workspace::new(&robot).unwrap();
         let (mut net, mut each_way, mut prev) = (0.0, 0.0, None::<(f64, f64, f64)>);
         let n = (plan.duration_s / c.dt_s).ceil() as usize;
         for k in 0..=n {

@@ -67,7 +67,7 @@ pub enum StaticsError {
 /// component f_z ≥ 0 (module doc, step 1). G = I, τ₀ = 0: the minimum-norm split.
 ///
 /// The equality-constrained least squares is solved through its KKT system, its
-/// minimum-norm solution ([`min_norm_solve`]: the internal force between a track's two
+/// minimum-norm solution ([`MinNormSolver`]: the internal force between a track's two
 /// rollers, which no joint feels, comes out zero); a
 /// contact whose vertical force comes out negative (pull) is dropped, the most negative
 /// first, and the rest solved again (active set without re-entry).
@@ -78,6 +78,33 @@ pub fn distribute(
     g: &DMatrix<f64>,
     tau0: &DVector<f64>,
 ) -> Result<Vec<[f64; 3]>, StaticsError> {
+    distribute_cached(points, com, weight_n, g, tau0, &mut StaticsCache::default())
+}
+
+/// What successive solves on one stance share ([`distribute_cached`]). While only a swinging
+/// leg moves, the contacts and G stay the same to the bit and only the centre of mass and
+/// the swinging leg's own τ₀ change (its G rows are zero), so each active set's KKT system
+/// is decomposed once. Any other stance clears it.
+#[derive(Debug, Clone, Default)]
+pub struct StaticsCache {
+    /// The contacts and G the systems are of.
+    key: Vec<f64>,
+    /// Per active set tried: its KKT matrix and solver.
+    systems: Vec<(Vec<usize>, DMatrix<f64>, MinNormSolver)>,
+}
+
+/// [`distribute`] reusing what `cache` holds of the same stance. The moment balance is
+/// taken about the contacts' mean o, Σ (p − o) × F = (c − o) × (0, 0, W), so the KKT
+/// matrix does not depend on the centre of mass c (the same admissible forces as about c,
+/// so the same minimum-norm solution).
+pub fn distribute_cached(
+    points: &[[f64; 3]],
+    com: [f64; 3],
+    weight_n: f64,
+    g: &DMatrix<f64>,
+    tau0: &DVector<f64>,
+    cache: &mut StaticsCache,
+) -> Result<Vec<[f64; 3]>, StaticsError> {
     if !(weight_n.is_finite() && com.iter().all(|v| v.is_finite())) {
         return Err(StaticsError::NotFinite("the weight or the centre of mass"));
     }
@@ -85,6 +112,18 @@ pub fn distribute(
         return Err(StaticsError::NotFinite("a contact point or lever arm"));
     }
     let n = points.len();
+    if n == 0 {
+        return Err(StaticsError::Degenerate { n });
+    }
+    let same = cache.key.len() == 3 * n + g.len()
+        && cache.key.iter().zip(points.iter().flatten().chain(g.iter())).all(|(a, b)| a.to_bits() == b.to_bits());
+    if !same {
+        cache.key = points.iter().flatten().chain(g.iter()).copied().collect();
+        cache.systems.clear();
+    }
+    let o: Vector3<f64> = points.iter().map(|p| Vector3::new(p[0], p[1], p[2])).sum::<Vector3<f64>>() / n as f64;
+    let arm = Vector3::new(com[0], com[1], com[2]) - o;
+    let moment = arm.cross(&Vector3::new(0.0, 0.0, weight_n));
     let mut active: Vec<usize> = (0..n).collect();
     let tol = 1e-9 * weight_n.abs().max(1.0);
     loop {
@@ -93,32 +132,41 @@ pub fn distribute(
             return Err(StaticsError::Degenerate { n });
         }
         let u = 3 * m;
-        // KKT: [GᵀG Aᵀ; A 0] [f; λ] = [−Gᵀ τ₀; b]; A: Σ F = (0, 0, W), Σ (p − c) × F = 0.
+        // KKT: [GᵀG Aᵀ; A 0] [f; λ] = [−Gᵀ τ₀; b]; A: Σ F = (0, 0, W), Σ (p − o) × F = (c − o) × W ẑ.
         let ga = DMatrix::from_fn(g.nrows(), u, |r, c| g[(r, 3 * active[c / 3] + c % 3)]);
-        let gtg = ga.transpose() * &ga;
         let gtt = ga.transpose() * tau0;
-        let mut kkt = DMatrix::zeros(u + 6, u + 6);
-        let mut rhs = DVector::zeros(u + 6);
-        kkt.view_mut((0, 0), (u, u)).copy_from(&gtg);
-        for (c, &k) in active.iter().enumerate() {
-            let r = Vector3::new(points[k][0] - com[0], points[k][1] - com[1], points[k][2] - com[2]);
-            for d in 0..3 {
-                let mut e = Vector3::zeros();
-                e[d] = 1.0;
-                let mom = r.cross(&e);
-                let col = [e.x, e.y, e.z, mom.x, mom.y, mom.z];
-                for (row, v) in col.iter().enumerate() {
-                    kkt[(u + row, 3 * c + d)] = *v;
-                    kkt[(3 * c + d, u + row)] = *v;
+        let k = match cache.systems.iter().position(|(a, _, _)| *a == active) {
+            Some(k) => k,
+            None => {
+                let mut kkt = DMatrix::zeros(u + 6, u + 6);
+                kkt.view_mut((0, 0), (u, u)).copy_from(&(ga.transpose() * &ga));
+                for (c, &k) in active.iter().enumerate() {
+                    let r = Vector3::new(points[k][0], points[k][1], points[k][2]) - o;
+                    for d in 0..3 {
+                        let mut e = Vector3::zeros();
+                        e[d] = 1.0;
+                        let mom = r.cross(&e);
+                        let col = [e.x, e.y, e.z, mom.x, mom.y, mom.z];
+                        for (row, v) in col.iter().enumerate() {
+                            kkt[(u + row, 3 * c + d)] = *v;
+                            kkt[(3 * c + d, u + row)] = *v;
+                        }
+                    }
                 }
-                rhs[3 * c + d] = -gtt[3 * c + d];
+                let scale = kkt.amax().max(1.0);
+                let solver = MinNormSolver::new(&kkt, 1e-12 * scale).ok_or(StaticsError::Degenerate { n })?;
+                cache.systems.push((active.clone(), kkt, solver));
+                cache.systems.len() - 1
             }
-        }
+        };
+        let (_, kkt, solver) = &cache.systems[k];
+        let mut rhs = DVector::zeros(u + 6);
+        rhs.rows_mut(0, u).copy_from(&(-gtt));
         rhs[u + 2] = weight_n;
-        let scale = kkt.amax().max(1.0);
-        let x = min_norm_solve(&kkt, &rhs, 1e-12 * scale).ok_or(StaticsError::Degenerate { n })?;
+        rhs.rows_mut(u + 3, 3).copy_from(&moment);
+        let x = solver.solve(&rhs);
         // Equilibrium must hold (collinear contacts leave A rank-deficient).
-        let resid = (&kkt * &x - &rhs).rows(u, 6).amax();
+        let resid = (kkt.rows(u, 6) * &x - rhs.rows(u, 6)).amax();
         if !(resid <= tol) {
             return Err(StaticsError::Degenerate { n });
         }
@@ -134,18 +182,30 @@ pub fn distribute(
     }
 }
 
-/// The minimum-norm solution K⁺ r of a symmetric system K x = r, eigenvalues of magnitude
-/// at most `eps` taken as zero: the pseudo-inverse an SVD gives (a symmetric matrix's
-/// singular values are its eigenvalues' magnitudes), from the cheaper symmetric eigen
-/// decomposition. None if it does not converge (with no iteration cap nalgebra iterates
-/// until it does, so that is a guard, not a path seen).
-fn min_norm_solve(k: &DMatrix<f64>, r: &DVector<f64>, eps: f64) -> Option<DVector<f64>> {
-    let e = nalgebra::SymmetricEigen::try_new(k.clone(), f64::EPSILON, 0)?;
-    let mut c = e.eigenvectors.tr_mul(r);
-    for (ci, l) in c.iter_mut().zip(e.eigenvalues.iter()) {
-        *ci = if l.abs() > eps { *ci / l } else { 0.0 };
+/// The minimum-norm solutions K⁺ r of a symmetric system K x = r, eigenvalues of magnitude at
+/// most `eps` taken as zero: the pseudo-inverse an SVD gives (a symmetric matrix's singular
+/// values are its eigenvalues' magnitudes), from the cheaper symmetric eigen decomposition,
+/// kept for every right-hand side.
+#[derive(Debug, Clone)]
+pub struct MinNormSolver {
+    vectors: DMatrix<f64>,
+    /// 1/λ, or 0 where |λ| ≤ eps.
+    inverse_values: DVector<f64>,
+}
+
+impl MinNormSolver {
+    /// None if the decomposition does not converge (with no iteration cap nalgebra iterates
+    /// until it does, so that is a guard, not a path seen).
+    pub fn new(k: &DMatrix<f64>, eps: f64) -> Option<Self> {
+        let e = nalgebra::SymmetricEigen::try_new(k.clone(), f64::EPSILON, 0)?;
+        let inverse_values = e.eigenvalues.map(|l| if l.abs() > eps { 1.0 / l } else { 0.0 });
+        Some(MinNormSolver { vectors: e.eigenvectors, inverse_values })
     }
-    Some(e.eigenvectors * c)
+
+    pub fn solve(&self, r: &DVector<f64>) -> DVector<f64> {
+        let c = self.vectors.tr_mul(r).component_mul(&self.inverse_values);
+        &self.vectors * c
+    }
 }
 
 /// The minimum-norm split ([`distribute`] with G = I, τ₀ = 0).
@@ -183,6 +243,19 @@ pub fn static_load(
     step: &Step,
     g: f64,
 ) -> Result<StaticLoad, StaticsError> {
+    static_load_cached(robot, body, frames, stance, step, g, &mut StaticsCache::default())
+}
+
+/// [`static_load`] reusing `cache` across states of one stance (a swing; [`StaticsCache`]).
+pub fn static_load_cached(
+    robot: &GaitRobot,
+    body: &BodyPose,
+    frames: &[LegFrames; 4],
+    stance: &[bool; 4],
+    step: &Step,
+    g: f64,
+    cache: &mut StaticsCache,
+) -> Result<StaticLoad, StaticsError> {
     let found = robot.contacts(body, frames, stance, step);
     let com = robot.center_of_mass(body, frames);
     let pts: Vec<[f64; 3]> = found.iter().map(|(_, p)| [p.x, p.y, p.z]).collect();
@@ -201,7 +274,7 @@ pub fn static_load(
             }
         }
     }
-    let f = distribute(&pts, [com.x, com.y, com.z], robot.total_mass() * g, &gm, &tau0)?;
+    let f = distribute_cached(&pts, [com.x, com.y, com.z], robot.total_mass() * g, &gm, &tau0, cache)?;
     let contacts: Vec<ContactForce> =
         found.iter().zip(&f).map(|(&(leg, point), f)| ContactForce { leg, point, force: Vector3::new(f[0], f[1], f[2]) }).collect();
     let torques = torques_about(robot, body, frames, &axes, &contacts, g);
@@ -326,10 +399,39 @@ mod tests {
         let b = DMatrix::from_fn(6, 4, |r, c| ((r * 7 + c * 3) % 5) as f64 - 2.0 + 0.1 * r as f64);
         let k = &b * b.transpose();
         let rhs = &b * DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0]);
-        let x = min_norm_solve(&k, &rhs, 1e-10).unwrap();
+        let x = MinNormSolver::new(&k, 1e-10).unwrap().solve(&rhs);
         let y = k.clone().svd(true, true).solve(&rhs, 1e-10).unwrap();
         assert!((&x - &y).amax() < 1e-9 * y.amax(), "{x} vs {y}");
         assert!((&k * &x - &rhs).amax() < 1e-9 * rhs.amax());
+    }
+
+    #[test]
+    fn a_cache_shared_over_a_swing_and_other_stances_gives_the_fresh_solves_forces() {
+        // Second method: each state solved on its own. One cache is passed through a swing's
+        // samples (its stance unchanged: the systems are reused) with a body move's samples
+        // in between (other stances: the cache must be cleared, not misapplied).
+        let (robot, _, plan) = crate::gait::ht_plan();
+        let swing = plan.segments.iter().find(|s| s.is_swing() && s.phase == "2a").unwrap();
+        let body = plan.segments.iter().find(|s| !s.is_swing() && s.phase == "2a").unwrap();
+        let mut cache = StaticsCache::default();
+        let mut reused = 0;
+        for k in 0..12 {
+            let seg = if k % 4 == 3 { body } else { swing };
+            let t = seg.start_s + seg.duration_s * (k as f64 + 0.5) / 12.0;
+            let s = plan.sample(&robot, t).unwrap();
+            let frames = robot.frames(&s.q);
+            let fresh = static_load(&robot, &s.body, &frames, &s.stance, &plan.step, 9.81).unwrap();
+            let before = cache.systems.len();
+            let cached = static_load_cached(&robot, &s.body, &frames, &s.stance, &plan.step, 9.81, &mut cache).unwrap();
+            if k % 4 != 0 && k % 4 != 3 && cache.systems.len() == before {
+                reused += 1;
+            }
+            for (a, b) in fresh.contacts.iter().zip(&cached.contacts) {
+                assert!((a.force - b.force).norm() < 1e-9 * (1.0 + a.force.norm()), "t {t}: {} vs {}", a.force, b.force);
+            }
+            assert_eq!(fresh.contacts.len(), cached.contacts.len());
+        }
+        assert!(reused >= 4, "the swing's systems were reused {reused} times");
     }
 
     #[test]
