@@ -293,6 +293,13 @@ pub fn sprocket_radius_m(track_height_m: f64) -> f64 {
 
 /// Gravity g [m/s^2]: `sim.gravity_m_s2` of `params/sim.yaml`, the one place it is written;
 /// the sim, the chapter 4/5 models and the gait planner's statics all take it from there.
+/// The terrain's Coulomb friction, (floor, step) [-], `params/sim.yaml`'s `sim.floor_friction`
+/// and `sim.step.friction`: what the sim gives its contacts unless a run overrides them.
+pub fn terrain_friction() -> Result<(f64, f64), ParamError> {
+    let sim = load_default("sim.yaml", "/cricket_sim")?;
+    Ok((sim.double("sim.floor_friction")?, sim.double("sim.step.friction")?))
+}
+
 pub fn gravity_m_s2() -> Result<f64, ParamError> {
     let g = load_default("sim.yaml", "/cricket_sim")?.double("sim.gravity_m_s2")?;
     if g > 0.0 { Ok(g) } else { Err(ParamError::Invalid { name: "sim.gravity_m_s2".into(), message: format!("must be > 0, got {g}") }) }

@@ -79,14 +79,15 @@ impl PredictConfig {
         let motors = load_default("motors.yaml", "/cricket").map_err(p)?;
         let track_motor: MotorParams = motors.section("motor.track").map_err(p)?;
         track_motor.validate().map_err(|e| GaitError::Geometry(format!("params/motors.yaml: {e}")))?;
+        let friction = crate::params::terrain_friction().map_err(p)?;
         let c = PredictConfig {
             dt_s: sim.double("sim.control_period_s").map_err(p)?,
             hold_s: gait.calibration_hold_s,
             rotor_inertia_kg_m2: sim.double("sim.rotor_inertia_kg_m2").map_err(p)?,
             track_motor,
             sprocket_radius_m: crate::params::sprocket_radius_m(crate::params::track_height_m().map_err(p)?),
-            floor_friction: sim.double("sim.floor_friction").map_err(p)?,
-            step_friction: sim.double("sim.step.friction").map_err(p)?,
+            floor_friction: friction.0,
+            step_friction: friction.1,
         };
         c.validate()?;
         Ok(c)
@@ -453,6 +454,11 @@ mod tests {
         PredictConfig::load_default(params).unwrap()
     }
 
+    /// `plan` cut to its first instant (no rear part), for a prediction of that state held.
+    fn first_state_only(plan: &Plan) -> Plan {
+        Plan { duration_s: 0.0, rear_start_s: f64::INFINITY, ..plan.clone() }
+    }
+
     #[test]
     fn a_held_state_costs_its_static_joule_heat_times_the_hold() {
         // A plan of one state held: no motion, so the energy is the closed form
@@ -467,9 +473,7 @@ mod tests {
         // Sample only t = 0 of the plan (Δt longer than the plan), then hold 10 s.
         c.dt_s = 1e6;
         c.hold_s = 10.0;
-        let mut first = plan.clone();
-        first.duration_s = 0.0;
-        first.rear_start_s = f64::INFINITY;
+        let first = first_state_only(&plan);
         let p = predict(&robot, &first, &c).unwrap();
         assert!(legs_w > 0.0, "the home stance loads the joints: {legs_w} W");
         assert!((p.joule_j - 10.0 * legs_w).abs() < 1e-6 * legs_w, "{} vs {}", p.joule_j, 10.0 * legs_w);
@@ -524,9 +528,7 @@ mod tests {
         );
         // Each coefficient bounds its own surface's contacts: the start stance, held, stands
         // on the floor only.
-        let mut first = plan.clone();
-        first.duration_s = 0.0;
-        first.rear_start_s = f64::INFINITY;
+        let first = first_state_only(&plan);
         let held = |floor: f64, step: f64| {
             let c = PredictConfig { floor_friction: floor, step_friction: step, dt_s: 1e6, hold_s: 10.0, ..cfg(&params) };
             predict(&robot, &first, &c).unwrap().tracks_j

@@ -112,7 +112,7 @@ pub fn run(a: Args) -> CliResult {
     // thresholds.yaml is the table of params/sim.yaml's friction only: on other terrain with
     // no table of its own there is nothing measured to compare with.
     let measured_here =
-        path.file_name().is_some_and(|n| n != "thresholds.yaml") || (floor, step) == crate::sim::Friction::default().resolved()?;
+        path.file_name().is_some_and(|n| n != "thresholds.yaml") || (floor, step) == locomotion::params::terrain_friction()?;
     if a.compare && !measured_here {
         eprintln!("warning: no threshold table was calibrated at floor friction {floor}, step friction {step}: nothing to compare with");
     }

@@ -385,26 +385,33 @@ fn edges(c: &[f64]) -> Vec<f64> {
     e
 }
 
+/// The axes of a map of cells over edges `ex`, `ey` (the heat and category maps): a bold
+/// title of `title.1` px, the axis labels, no mesh.
+fn cell_chart<'a, 'b>(
+    area: &'a DrawingArea<BitMapBackend<'b>, Shift>,
+    title: (&str, u32),
+    (ex, ey): (&[f64], &[f64]),
+    (x_label, y_label): (&str, &str),
+) -> DrawResult<
+    ChartContext<'a, BitMapBackend<'b>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title.0, (FONT, title.1).into_font().style(FontStyle::Bold))
+        .margin(18)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(ex[0]..ex[ex.len() - 1], ey[0]..ey[ey.len() - 1])?;
+    chart.configure_mesh().disable_mesh().x_desc(x_label).y_desc(y_label).label_style((FONT, 15)).axis_desc_style((FONT, 18)).draw()?;
+    Ok(chart)
+}
+
 fn draw_heat(root: &DrawingArea<BitMapBackend, Shift>, map: &HeatMap, vr: (f64, f64)) -> DrawResult<()> {
     root.fill(&WHITE)?;
     let (w, _) = root.dim_in_pixel();
     let (main, bar) = root.split_horizontally(w.saturating_sub(130));
     let ex = edges(&map.xs);
     let ey = edges(&map.ys);
-    let mut chart = ChartBuilder::on(&main)
-        .caption(&map.title, (FONT, 24).into_font().style(FontStyle::Bold))
-        .margin(18)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(ex[0]..ex[ex.len() - 1], ey[0]..ey[ey.len() - 1])?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc(&map.x_label)
-        .y_desc(&map.y_label)
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 18))
-        .draw()?;
+    let mut chart = cell_chart(&main, (&map.title, 24), (&ex, &ey), (&map.x_label, &map.y_label))?;
     let norm = |v: f64| (v - vr.0) / (vr.1 - vr.0);
     chart.draw_series(map.ys.iter().enumerate().flat_map(|(j, _)| {
         let (ex, ey) = (&ex, &ey);
@@ -510,20 +517,7 @@ fn draw_categories(root: &DrawingArea<BitMapBackend, Shift>, map: &CategoryMap) 
     // The legend gets its own pane on the right, so it hides no cell.
     let (main, side) = root.split_horizontally(w.saturating_sub(340));
     let (ex, ey) = (edges(&map.xs), edges(&map.ys));
-    let mut chart = ChartBuilder::on(&main)
-        .caption(&map.title, (FONT, 22).into_font().style(FontStyle::Bold))
-        .margin(18)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(ex[0]..ex[ex.len() - 1], ey[0]..ey[ey.len() - 1])?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc(&map.x_label)
-        .y_desc(&map.y_label)
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 18))
-        .draw()?;
+    let mut chart = cell_chart(&main, (&map.title, 22), (&ex, &ey), (&map.x_label, &map.y_label))?;
     chart.draw_series(map.classes.iter().enumerate().flat_map(|(j, row)| {
         let (ex, ey) = (&ex, &ey);
         row.iter().enumerate().map(move |(i, c)| {

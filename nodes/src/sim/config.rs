@@ -190,9 +190,8 @@ impl Friction {
 
     /// The coefficients in force, (floor, step) [-]: those set, else `params/sim.yaml`'s.
     pub fn resolved(&self) -> Result<(f64, f64), SimError> {
-        let sim = locomotion::params::load_default("sim.yaml", "/cricket_sim").map_err(|e| SimError::Param(e.to_string()))?;
-        let file = |name: &str| sim.double(name).map_err(|e| SimError::Param(e.to_string()));
-        Ok((self.floor.map_or_else(|| file("sim.floor_friction"), Ok)?, self.step.map_or_else(|| file("sim.step.friction"), Ok)?))
+        let (floor, step) = locomotion::params::terrain_friction().map_err(|e| SimError::Param(e.to_string()))?;
+        Ok((self.floor.unwrap_or(floor), self.step.unwrap_or(step)))
     }
 
     /// `(parameter name, value)` of each coefficient set.
