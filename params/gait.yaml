@@ -48,9 +48,8 @@
       # phase 2 takes rear pairs of rear_stride_front_on_end_m (the largest that plans) and
       # no front moves; the front tracks are laid level again before phase 3. Used where it
       # plans (h_t, 1.25 h_t), today's gait elsewhere. 0.4 is the value with the largest
-      # planned minimum margin at both; it plans h_t in 22 moves and 78.8 s. Off until the
-      # tables downstream are re-measured (docs/gait-tuning.md, "Front tracks standing on
-      # their ankle rollers").
+      # planned minimum margin at both. Off until the tables downstream are re-measured (its
+      # plans and walks: docs/gait-tuning.md, "Front tracks standing on their ankle rollers").
       front_tip_rise: 0.0
       rear_stride_front_on_end_m: 0.2
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
