@@ -203,11 +203,8 @@ fn front_on_end(pl: &mut Planner) -> Result<f64, GaitError> {
         if k >= 20 {
             return Err(GaitError::NoSafeMove { phase: "2", what: "phase 2 does not bring the rear tips to the riser".into() });
         }
-        for leg in [RL, RR] {
-            let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
-            // The thesis's rear sub-phases of phase 2, in turn.
-            pl.body_then_swing(["2a", "2c", "2e"][k % 3], leg, t, false)?;
-        }
+        // The thesis's rear sub-phases of phase 2, in turn.
+        rear_pair(pl, ["2a", "2c", "2e"][k % 3], dx)?;
     }
     lay_front_tracks_level(pl)?;
     let rear_start_s = pl.t;
@@ -269,14 +266,7 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
             // opposite front one, and a shorter stride of the first rear leg leaves that
             // diagonal further back for the second.
             let saved = (pl.state, pl.t, pl.segments.len());
-            let pair = |pl: &mut Planner, dx: f64| -> Result<(), GaitError> {
-                for leg in [RL, RR] {
-                    let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
-                    pl.body_then_swing(phase, leg, t, false)?;
-                }
-                Ok(())
-            };
-            if let Err(e) = pair(pl, dx) {
+            if let Err(e) = rear_pair(pl, phase, dx) {
                 // Half a stride at most, also after a stretched one (the half that 2 h_t's
                 // 2a needs is half of a full stride).
                 let half = 0.5 * dx.min(sr);
@@ -285,7 +275,7 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
                 }
                 (pl.state, pl.t) = (saved.0, saved.1);
                 pl.segments.truncate(saved.2);
-                pair(pl, half)?;
+                rear_pair(pl, phase, half)?;
             }
             last_rear_pair_s = Some(saved.1);
         } else {
@@ -305,6 +295,17 @@ fn phase_two(pl: &mut Planner, first: usize) -> Result<Option<f64>, GaitError> {
         }
     }
     Ok(last_rear_pair_s)
+}
+
+/// A rear pair of phase 2: RL, then RR, each `dx` [m] forward along the terrain, each with
+/// its body shift before it, labelled `phase`.
+fn rear_pair(pl: &mut Planner, phase: &'static str, dx: f64) -> Result<(), GaitError> {
+    let (robot, step, r) = (pl.robot, pl.step, pl.robot.roller_radius_m);
+    for leg in [RL, RR] {
+        let t = moved(robot.tips_world(&pl.state)[leg], dx, &step, r);
+        pl.body_then_swing(phase, leg, t, false)?;
+    }
+    Ok(())
 }
 
 /// Phase 3 of 8.2: rear legs up, sideways body shift allowed for high steps. The level lifts
