@@ -37,7 +37,7 @@
       # lever, no height needs it with the tilted rear steps below.
       rear_swing_outward_m: 0.0
       # Slope [rad] of the rear tracks' tilted step in phase 3, used only where the level rear
-      # lifts find no safe move (2 h_t and up): the track steps to the riser on its tip roller
+      # lifts find no safe move (1.5 h_t and up): the track steps to the riser on its tip roller
       # with its ankle end raised, which brings the tip 0.1 m nearer the body than a level
       # track, then lifts onto the top and lands level.
       rear_tilt_rad: 1.0
@@ -47,11 +47,17 @@
       # AIM 2016 pictures' tracks on end): its contact a track length nearer the rear, so
       # phase 2 takes rear pairs of rear_stride_front_on_end_m (the largest that plans) and
       # no front moves; the front tracks are laid level again before phase 3. Used where it
-      # plans (h_t, 1.25 h_t), today's gait elsewhere. 0.4 is the value with the largest
-      # planned minimum margin at both. Off until the tables downstream are re-measured (its
-      # plans and walks: docs/gait-tuning.md, "Front tracks standing on their ankle rollers").
-      front_tip_rise: 0.0
+      # plans (h_t, 1.25 h_t), the level-track sequence elsewhere. 0.4 is the value with the
+      # largest planned minimum margin at both (its plans and walks: docs/gait-tuning.md,
+      # "Front tracks standing on their ankle rollers"). 0 turns it off.
+      front_tip_rise: 0.4
       rear_stride_front_on_end_m: 0.2
+      # Highest step the front-on-end sequence is tried at [m]. It plans h_t and 1.25 h_t and
+      # is refused in phase 3 at every quarter step from 1.5 h_t to 4 h_t, where the refusal
+      # only costs planning time (at 2 h_t 4.2 s of search before the level-track sequence's
+      # 1.2 s, past issue 16's 2 s a cycle). Chosen: between 1.25 h_t (0.1225 m) and
+      # 1.375 h_t (0.13475 m).
+      front_on_end_max_height_m: 0.13
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
       # under its start and end before it moves across (the tip roller must clear the step
       # edge with room for the PD lag).

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1073.2729720912237
-      - 1209.6954207757358
+      - 1078.4196631000116
+      - 997.1131731636757
       - 1285.7837593397621
       - 0.0
       - 1261.9410749150215
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 116.04587302361226
-      - 124.62055207839376
+      - 77.84755184479896
+      - 82.14332816858382
       - 133.693274138767
       - 0.0
       - 137.22683224336998
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013604245384452792
-      - 0.009072966210545695
+      - 0.010634748122480943
+      - 0.010666198683599774
       - 0.009062027884940673
       - 0.0
       - 0.010123568976586578
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 137.58423313007995
-      - 171.78279181218818
+      - 168.48954075299264
+      - 125.84859186293659
       - 195.7913988036753
       - 0.0
       - 219.9785805941408
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.775757196947112
-      - 16.107429037268645
+      - 13.312988305987318
+      - 12.142051256178306
       - 20.505844848526692
       - 0.0
       - 22.79825074212343
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013604245384452792
-      - 0.009072966210545695
+      - 0.010634748122480943
+      - 0.010666198683599774
       - 0.009062027884940673
       - 0.0
       - 0.010123568976586578

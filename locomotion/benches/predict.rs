@@ -1,6 +1,6 @@
 //! Speed of the walking-energy prediction (issue 19: at most 5 ms for the prediction of one
-//! height, 100 ms with the planning). The h_t whole-body plan of `params/gait.yaml` (77
-//! moves) is planned once outside the measurement; measured: its planning, the whole
+//! height, 100 ms with the planning). The h_t whole-body plan of `params/gait.yaml` is
+//! planned once outside the measurement; measured: its planning, the whole
 //! prediction (one sample every 10 ms control period, the plan's length in centiseconds), and the two parts
 //! of one sample that dominate it, the plan's sample (inverse kinematics of the standing
 //! legs) and the statics solve of its stance.

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.6 -p sim.step.friction:=0.6 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.6 -p sim.step.friction:=0.6 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 985.3002324492711
-      - 1078.2510187316475
+      - 868.168036069339
+      - 898.6584731008761
       - 1142.5987092356718
       - 0.0
       - 1102.3592203291992
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 117.21658018202103
-      - 123.29500469260591
+      - 77.77052461151007
+      - 84.75662335635111
       - 133.64946158414745
       - 0.0
       - 137.26185973211943
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012479579570995386
-      - 0.008516773406019891
+      - 0.010186004980710772
+      - 0.013198576768800785
       - 0.008604619669313222
       - 0.0
       - 0.010626657576631093
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 131.44213526739406
-      - 150.82107982815614
+      - 116.70735347828338
+      - 113.05195397888951
       - 185.58572121167822
       - 0.0
       - 205.87055976043916
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 14.241641722413476
-      - 14.788748704460914
+      - 13.313244599028849
+      - 12.176182605323206
       - 20.502680458771337
       - 0.0
       - 22.336078022353263
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012479579570995386
-      - 0.008516773406019891
+      - 0.010186004980710772
+      - 0.013198576768800785
       - 0.008604619669313222
       - 0.0
       - 0.010626657576631093

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.7 -p sim.step.friction:=0.7 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.7 -p sim.step.friction:=0.7 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 978.9240981514397
-      - 1141.094638293628
+      - 929.540389845835
+      - 950.6478686092828
       - 1195.563156262344
       - 0.0
       - 1162.3822748358791
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 117.5114703941538
-      - 123.27828971911535
+      - 77.80497148074393
+      - 86.40474061472091
       - 133.66140257051765
       - 0.0
       - 137.52526130451622
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.012911066715394187
-      - 0.008782027109151951
+      - 0.010311852488113239
+      - 0.013195635927939426
       - 0.00890128960672274
       - 0.0
       - 0.010779502103809974
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 133.41106611776024
-      - 159.1686856364721
+      - 130.82908339516302
+      - 113.27251627938222
       - 190.84535682159753
       - 0.0
       - 215.44712295930992
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 14.01773014522297
-      - 14.832182838204488
+      - 13.312746762127176
+      - 12.17551395724395
       - 20.506332944173977
       - 0.0
       - 22.155568493280185
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.012911066715394187
-      - 0.008782027109151951
+      - 0.010311852488113239
+      - 0.013195635927939426
       - 0.00890128960672274
       - 0.0
       - 0.010779502103809974

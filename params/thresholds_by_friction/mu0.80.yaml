@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.8 -p sim.step.friction:=0.8 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.8 -p sim.step.friction:=0.8 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1071.675788217536
-      - 1191.1358077904404
+      - 1007.6613137914034
+      - 942.3269314437671
       - 1256.6058037700625
       - 0.0
       - 1207.6233534277899
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 116.84217111850789
-      - 124.60319382421187
+      - 77.83123396695912
+      - 82.13340549362704
       - 133.70453923805482
       - 0.0
       - 137.18239298216656
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.013324643708270354
-      - 0.008996787939842847
+      - 0.01052275119797147
+      - 0.010501244185440186
       - 0.00902048327630834
       - 0.0
       - 0.010955038586886753
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 140.82031557116784
-      - 167.65812975963854
+      - 149.850773896006
+      - 120.04643785758321
       - 195.10635710201632
       - 0.0
       - 215.46946478101006
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.858805923908648
-      - 16.115077767826023
+      - 13.312071769644461
+      - 12.142061093680823
       - 20.507311555577516
       - 0.0
       - 22.780320269194803
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.013324643708270354
-      - 0.008996787939842847
+      - 0.01052275119797147
+      - 0.010501244185440186
       - 0.00902048327630834
       - 0.0
       - 0.010955038586886753

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.9 -p sim.step.friction:=0.9 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=0.9 -p sim.step.friction:=0.9 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1097.6086008704647
-      - 1230.783415349012
+      - 1096.8722578445297
+      - 1022.0601162955663
       - 1321.721794858617
       - 0.0
       - 1284.99611475693
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 116.17452444599007
-      - 120.65403858361674
+      - 77.8547338972424
+      - 82.14909201564407
       - 130.54919676924337
       - 0.0
       - 137.25948848668477
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.01372269142082463
-      - 0.011085082256275311
+      - 0.010688469481289905
+      - 0.010724964921758534
       - 0.011503661252612075
       - 0.0
       - 0.009718149105837025
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 145.2029054476144
-      - 161.11949387104937
+      - 165.35353914735288
+      - 129.11079343079894
       - 184.984101164599
       - 0.0
       - 221.50231517236762
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.900523035925602
-      - 13.59327420934919
+      - 13.31313414547327
+      - 12.141988843517737
       - 19.156968131973315
       - 0.0
       - 22.81136369620353
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.01372269142082463
-      - 0.011085082256275311
+      - 0.010688469481289905
+      - 0.010724964921758534
       - 0.011503661252612075
       - 0.0
       - 0.009718149105837025

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1 -p sim.step.friction:=1 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1 -p sim.step.friction:=1 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1162.211251145284
-      - 1316.8353683276857
+      - 1177.5161371260544
+      - 1117.2963607592205
       - 1400.9765940043812
       - 0.0
       - 1375.199177301582
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 116.13119327044474
-      - 120.68658351706878
+      - 77.63508094376554
+      - 82.16911116436482
       - 130.56576202798286
       - 0.0
       - 136.79847264904038
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014083946854245792
-      - 0.011248789830030338
+      - 0.010894580706894051
+      - 0.010915901617371385
       - 0.011734479459133326
       - 0.0
       - 0.008985420924831785
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 149.51300341880778
-      - 166.68785779735845
+      - 171.31022414048994
+      - 139.4642918133476
       - 194.65300374816843
       - 0.0
       - 226.41687660943558
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.85249077487238
-      - 13.603334809609862
+      - 13.310894046558175
+      - 12.141890387333106
       - 19.150473374996295
       - 0.0
       - 22.32646350678114
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014083946854245792
-      - 0.011248789830030338
+      - 0.010894580706894051
+      - 0.010915901617371385
       - 0.011734479459133326
       - 0.0
       - 0.008985420924831785

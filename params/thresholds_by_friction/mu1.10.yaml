@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.1 -p sim.step.friction:=1.1 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.1 -p sim.step.friction:=1.1 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1250.3015756288023
-      - 1467.2200861087367
+      - 1268.5036121147566
+      - 1225.1513924094693
       - 1505.2089790305456
       - 0.0
       - 1503.801834541936
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 116.25511826614027
-      - 127.60495265610255
+      - 77.64020552658333
+      - 82.19362871423743
       - 130.57552924697262
       - 0.0
       - 135.56659097855473
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014426437648136496
-      - 0.011277740931564055
+      - 0.011001181901655459
+      - 0.011037618030160663
       - 0.011693162091087067
       - 0.0
       - 0.011013553971382536
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 159.1745644230591
-      - 224.04800952010714
+      - 168.4277101556329
+      - 151.0586214547393
       - 204.9022508343885
       - 0.0
       - 262.79661650886214
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 13.98193525861248
-      - 20.496158396108612
+      - 13.302105521739321
+      - 12.142405210503341
       - 19.157579694501976
       - 0.0
       - 21.06601544577424
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014426437648136496
-      - 0.011277740931564055
+      - 0.011001181901655459
+      - 0.011037618030160663
       - 0.011693162091087067
       - 0.0
       - 0.011013553971382536

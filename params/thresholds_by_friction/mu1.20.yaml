@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.2 -p sim.step.friction:=1.2 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.2 -p sim.step.friction:=1.2 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1360.3868377021486
-      - 1568.3823958083274
+      - 1362.661718413869
+      - 1337.0682575544697
       - 0.0
       - 0.0
       - 1653.32886823413
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 118.3992763888605
-      - 126.36806634373875
+      - 77.64317881240915
+      - 82.20770470021174
       - 0.0
       - 0.0
       - 136.32499415381028
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014668671601869118
-      - 0.011138380285963178
+      - 0.011021920122040509
+      - 0.011213589170905005
       - 0.0
       - 0.0
       - 0.011151727192800135
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 180.15940833599984
-      - 224.48256144087986
+      - 179.18735272342656
+      - 164.29452866192946
       - 0.0
       - 0.0
       - 291.41287848422394
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 15.401783909932817
-      - 19.248399873881624
+      - 13.296932857694458
+      - 12.142750724638262
       - 0.0
       - 0.0
       - 21.6254439582045
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014668671601869118
-      - 0.011138380285963178
+      - 0.011021920122040509
+      - 0.011213589170905005
       - 0.0
       - 0.0
       - 0.011151727192800135

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.3 -p sim.step.friction:=1.3 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.3 -p sim.step.friction:=1.3 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1438.5417505560995
-      - 1658.7319349681288
+      - 1442.4889296228062
+      - 1434.9912264399272
       - 0.0
       - 0.0
       - 1753.0015275352735
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 119.00365077041478
-      - 126.37337214729892
+      - 77.64297079336689
+      - 82.20723706978212
       - 0.0
       - 0.0
       - 135.09700313453914
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014703799817243983
-      - 0.01114996405697141
+      - 0.011030525966481327
+      - 0.011325650377069679
       - 0.0
       - 0.0
       - 0.01111825174289419
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 200.95024067691793
-      - 228.3707890322935
+      - 193.84437255301123
+      - 179.40381018692824
       - 0.0
       - 0.0
       - 279.24204184241626
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 16.727944045469698
-      - 19.261610106447677
+      - 13.29647158585
+      - 12.142721841906564
       - 0.0
       - 0.0
       - 20.485664207510908
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014703799817243983
-      - 0.01114996405697141
+      - 0.011030525966481327
+      - 0.011325650377069679
       - 0.0
       - 0.0
       - 0.01111825174289419

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.4 -p sim.step.friction:=1.4 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.4 -p sim.step.friction:=1.4 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1553.3442351457866
-      - 1777.5804085847424
+      - 1560.832823424887
+      - 1530.101636343766
       - 0.0
       - 0.0
       - 1872.5866250817533
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 116.4380578609368
-      - 120.70903822550717
+      - 77.64579025007009
+      - 82.20906138717405
       - 0.0
       - 0.0
       - 135.95489131894496
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014583856501642624
-      - 0.011246720576991862
+      - 0.010977303890311938
+      - 0.011382826843159971
       - 0.0
       - 0.0
       - 0.011113574023285775
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 198.9145166478636
-      - 212.1375773393495
+      - 213.78376555956856
+      - 166.0821869267968
       - 0.0
       - 0.0
       - 333.1548045632587
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 14.16214495611814
-      - 13.609964729572866
+      - 13.29737766669325
+      - 12.14255245063191
       - 0.0
       - 0.0
       - 21.727849210054345
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014583856501642624
-      - 0.011246720576991862
+      - 0.010977303890311938
+      - 0.011382826843159971
       - 0.0
       - 0.0
       - 0.011113574023285775

@@ -2,7 +2,7 @@
 /**:
   ros__parameters:
     thresholds:
-      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.5 -p sim.step.friction:=1.5 (rapier sim, lockstep, whole-body gait of params/gait.yaml, its rest re-planned from the measured state before the last rear pair of phase 2; rear-body = its phase 3 onwards; energy eq. 6.3)
+      method: cricket calibrate --heights 0.098,0.1225,0.147,0.1715,0.196,0.2205,0.245,0.2695,0.294,0.3185,0.343,0.3675,0.392 -p sim.floor_friction:=1.5 -p sim.step.friction:=1.5 (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)
       heights_m:
       - 0.098
       - 0.1225
@@ -18,8 +18,8 @@
       - 0.3675
       - 0.392
       whole_body_energy_j:
-      - 1699.8590320569776
-      - 1932.0498065121433
+      - 1620.7330033310295
+      - 1613.7410640896328
       - 0.0
       - 0.0
       - 1903.143939188933
@@ -32,8 +32,8 @@
       - 0.0
       - 0.0
       whole_body_duration_s:
-      - 116.49749428628412
-      - 120.69869802842041
+      - 77.65455988199513
+      - 82.21558539900397
       - 0.0
       - 0.0
       - 137.13090724605595
@@ -46,8 +46,8 @@
       - 0.0
       - 0.0
       whole_body_min_margin_m:
-      - 0.014559104099238848
-      - 0.011259446986662596
+      - 0.010894310765970855
+      - 0.011415684983012762
       - 0.0
       - 0.0
       - 0.008918103566898804
@@ -60,8 +60,8 @@
       - 0.0
       - 0.0
       rear_body_energy_j:
-      - 222.4838695614451
-      - 226.83391289385077
+      - 191.27015918816255
+      - 177.89372241659748
       - 0.0
       - 0.0
       - 280.1330119655672
@@ -74,8 +74,8 @@
       - 0.0
       - 0.0
       rear_body_duration_s:
-      - 14.22625348785543
-      - 13.616867870422865
+      - 13.300223869385519
+      - 12.142211520110308
       - 0.0
       - 0.0
       - 22.876461823306727
@@ -88,8 +88,8 @@
       - 0.0
       - 0.0
       rear_body_min_margin_m:
-      - 0.014559104099238848
-      - 0.011259446986662596
+      - 0.010894310765970855
+      - 0.011415684983012762
       - 0.0
       - 0.0
       - 0.008918103566898804

@@ -107,11 +107,13 @@ fn moved(p: Point3<f64>, dx: f64, step: &Step, r: f64) -> Point3<f64> {
 }
 
 /// Plan the whole-body climbing gait (8.2) from `start` (all four tips on the ground before
-/// the riser) over `step`.
+/// the riser) over `step`: the front-on-end sequence ([`front_on_end`]) where it is on
+/// (`front_tip_rise` > 0), the step no higher than `front_on_end_max_height_m`, and it plans;
+/// else the level-track sequence, with its re-plan point.
 pub fn plan_whole_body(robot: &GaitRobot, params: &GaitParams, start: GaitState, step: Step) -> Result<Plan, GaitError> {
     check_height(robot, &step)?;
     check_start(robot, &start, &step, false)?;
-    if params.front_tip_rise > 0.0 {
+    if params.front_tip_rise > 0.0 && step.height_m <= params.front_on_end_max_height_m {
         let mut on_end = Planner::new(robot, params, step, start);
         if let Ok(rear_start_s) = front_on_end(&mut on_end) {
             return Ok(on_end.into_plan(Gait::WholeBody, rear_start_s));
@@ -539,7 +541,7 @@ mod tests {
     #[test]
     fn front_tracks_left_nose_up_are_laid_level_about_their_ankle_rollers() {
         use crate::gait::plan::Motion;
-        let (robot, params, plan) = crate::gait::ht_plan();
+        let (robot, params, plan) = crate::gait::ht_level_plan();
         let level = rear_body_start(&plan).unwrap();
         let top = plan.step.height_m + robot.roller_radius_m;
         // The state rolling leaves: each front track turned 0.12 rad nose-up about its ankle
@@ -584,7 +586,7 @@ mod tests {
     fn rear_tracks_left_tilted_are_laid_level_about_their_tip_rollers() {
         use crate::gait::leg::Closure;
         use crate::gait::plan::Motion;
-        let (robot, params, plan) = crate::gait::ht_plan();
+        let (robot, params, plan) = crate::gait::ht_level_plan();
         let level = rear_body_start(&plan).unwrap();
         // Rolling's rear tracks: each stands on its tip roller, its ankle end raised 0.08 of
         // the track length (4.6 deg), the tip where the level one's is.
@@ -624,7 +626,7 @@ mod tests {
     #[test]
     fn a_rear_track_left_at_a_slope_keeps_it_while_the_body_moves() {
         use crate::gait::leg::Closure;
-        let (robot, params, plan) = crate::gait::ht_plan();
+        let (robot, params, plan) = crate::gait::ht_level_plan();
         let level = rear_body_start(&plan).unwrap();
         let slope = 0.1;
         let mut start = level;
@@ -761,7 +763,10 @@ mod tests {
 
     #[test]
     fn whole_body_gait_at_track_height_ends_with_all_tracks_on_the_top() {
+        // The level-track gait (the one above 1.25 h_t); the front-on-end variant that h_t
+        // walks by default has its own test below.
         let (robot, params) = setup();
+        let params = GaitParams { front_tip_rise: 0.0, ..params };
         let step = Step::new(0.098, 1.0).unwrap();
         let start = whole_body_start(&robot, &params, 1.0);
         let plan = plan_whole_body(&robot, &params, start, step).unwrap();
@@ -1119,14 +1124,32 @@ mod tests {
     }
 
     #[test]
-    fn with_the_front_tracks_on_end_track_height_plans_in_fewer_moves() {
-        // The variant against today's gait at h_t: it must plan, stand both front tracks on
-        // their ankle rollers through phase 2 (their contacts there, tips up), keep every
-        // sample's margin at the safety margin, and need fewer leg moves and less time.
+    fn above_its_height_cap_the_front_on_end_sequence_is_not_tried() {
+        // At h_t the variant plans (test below); with the cap under h_t the plan must be the
+        // level-track sequence's, re-plan point and all.
         let (robot, params) = setup();
         let step = Step::new(0.098, 1.0).unwrap();
         let start = whole_body_start(&robot, &params, 1.0);
-        let today = plan_whole_body(&robot, &params, start, step).unwrap();
+        let level = plan_whole_body(&robot, &GaitParams { front_tip_rise: 0.0, ..params }, start, step).unwrap();
+        let on = plan_whole_body(&robot, &params, start, step).unwrap();
+        let capped = plan_whole_body(&robot, &GaitParams { front_on_end_max_height_m: 0.05, ..params }, start, step).unwrap();
+        assert!(params.front_tip_rise > 0.0 && on.segments.len() < level.segments.len());
+        assert_eq!(
+            (capped.segments.len(), capped.duration_s, capped.replan_at_s),
+            (level.segments.len(), level.duration_s, level.replan_at_s)
+        );
+    }
+
+    #[test]
+    fn with_the_front_tracks_on_end_track_height_plans_in_fewer_moves() {
+        // The variant against the level-track gait at h_t: it must plan, stand both front
+        // tracks on their ankle rollers through phase 2 (their contacts there, tips up), keep
+        // every sample's margin at the safety margin, need fewer leg moves and less time, and
+        // end with every track resting on the top.
+        let (robot, params) = setup();
+        let step = Step::new(0.098, 1.0).unwrap();
+        let start = whole_body_start(&robot, &params, 1.0);
+        let today = plan_whole_body(&robot, &GaitParams { front_tip_rise: 0.0, ..params }, start, step).unwrap();
         let on_end = GaitParams { front_tip_rise: 0.4, ..params };
         let p = plan_whole_body(&robot, &on_end, start, step).unwrap();
         let swings = |p: &Plan| p.segments.iter().filter(|s| s.is_swing()).count();
@@ -1156,5 +1179,13 @@ mod tests {
             }
         }
         assert!(p.segments.last().unwrap().end.track.iter().all(|h| *h == TrackHold::Level || *h == TrackHold::Ankle));
+        let end = p.final_state();
+        let iso = end.body.isometry();
+        let r = robot.roller_radius_m;
+        for f in &robot.frames(&end.q) {
+            let on_top =
+                [iso * f.tip, iso * f.ankle()].iter().any(|p| p.x >= step.riser_x_m + r - 1e-9 && (p.z - (step.height_m + r)).abs() < 1e-6);
+            assert!(on_top);
+        }
     }
 }

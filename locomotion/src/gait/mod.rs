@@ -82,3 +82,13 @@ pub(crate) fn ht_plan() -> (GaitRobot, GaitParams, Plan) {
     let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
     (robot, params, plan)
 }
+
+/// [`ht_plan`] with the level-track gait (`front_tip_rise` 0): the sequence the steps above
+/// 1.25 h_t use, with its re-plan point, here at h_t.
+#[cfg(test)]
+pub(crate) fn ht_level_plan() -> (GaitRobot, GaitParams, Plan) {
+    let robot = GaitRobot::load_default().unwrap();
+    let params = GaitParams { front_tip_rise: 0.0, ..GaitParams::load_default().unwrap() };
+    let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
+    (robot, params, plan)
+}

@@ -153,7 +153,7 @@ mod tests {
 
     #[test]
     fn a_run_answers_with_the_plan_fails_on_a_negative_margin_re_plans_once_and_ends_done() {
-        let (robot, params, plan) = crate::gait::ht_plan();
+        let (robot, params, plan) = crate::gait::ht_level_plan();
         let tr = plan.replan_at_s.unwrap();
         let mut run = GaitRun::new(plan.clone(), 0.0);
         assert_eq!(run.min_margin_m(), f64::INFINITY);
@@ -201,7 +201,7 @@ mod tests {
 
     #[test]
     fn with_a_lookahead_the_targets_lead_and_the_re_plan_comes_early_by_it() {
-        let (robot, _, plan) = crate::gait::ht_plan();
+        let (robot, _, plan) = crate::gait::ht_level_plan();
         let tr = plan.replan_at_s.unwrap();
         let l = 0.01;
         let mut run = GaitRun::new(plan, l);

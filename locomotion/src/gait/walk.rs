@@ -138,7 +138,7 @@ mod tests {
 
     #[test]
     fn the_rest_re_planned_from_the_planned_state_is_the_plan_and_a_slide_is_absorbed() {
-        let (robot, params, plan) = crate::gait::ht_plan();
+        let (robot, params, plan) = crate::gait::ht_level_plan();
         let tr = plan.replan_at_s.expect("a whole-body plan has a re-plan point");
         assert!(tr > 0.0 && tr < plan.rear_start_s, "re-plan at {tr} s, phase 3 at {} s", plan.rear_start_s);
         let k = plan.segments.iter().position(|s| s.start_s >= tr - 1e-9).unwrap();
