@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 163920000000
+    nanoseconds: 163940000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 2351
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 371
+    message_count: 372
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -316,7 +316,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 30
+    message_count: 29
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 163920000000
+      nanoseconds: 163940000000
     message_count: 2351
   custom_data: null
   ros_distro: jazzy

@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 17970000000
+    nanoseconds: 17630000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 222
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 17970000000
+      nanoseconds: 17630000000
     message_count: 222
   custom_data: null
   ros_distro: jazzy

@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 11720000000
+    nanoseconds: 11660000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 157
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 11720000000
+      nanoseconds: 11660000000
     message_count: 157
   custom_data: null
   ros_distro: jazzy

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 13000000000
+    nanoseconds: 12800000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 167
+  message_count: 166
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -316,7 +316,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 22
+    message_count: 21
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 13000000000
-    message_count: 167
+      nanoseconds: 12800000000
+    message_count: 166
   custom_data: null
   ros_distro: jazzy

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 11600000000
+    nanoseconds: 11650000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 156
+  message_count: 157
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -316,7 +316,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 21
+    message_count: 22
   - topic_metadata:
       name: /step_description
       type: cricket_msgs/msg/StepDescription
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 11600000000
-    message_count: 156
+      nanoseconds: 11650000000
+    message_count: 157
   custom_data: null
   ros_distro: jazzy

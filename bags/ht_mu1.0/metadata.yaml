@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 23620000000
+    nanoseconds: 23910000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 363
+  message_count: 366
   topics_with_message_count:
   - topic_metadata:
       name: /cmd_vel
@@ -124,7 +124,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 38
+    message_count: 40
   - topic_metadata:
       name: /joint_states
       type: sensor_msgs/msg/JointState
@@ -360,7 +360,7 @@ rosbag2_bagfile_information:
           nsec: 854775807
         avoid_ros_namespace_conventions: false
       type_description_hash: ''
-    message_count: 31
+    message_count: 32
   - topic_metadata:
       name: /tf
       type: tf2_msgs/msg/TFMessage
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 23620000000
-    message_count: 363
+      nanoseconds: 23910000000
+    message_count: 366
   custom_data: null
   ros_distro: jazzy

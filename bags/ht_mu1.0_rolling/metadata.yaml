@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 17450000000
+    nanoseconds: 17300000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 217
@@ -436,7 +436,7 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 17450000000
+      nanoseconds: 17300000000
     message_count: 217
   custom_data: null
   ros_distro: jazzy
