@@ -55,8 +55,9 @@
       # Highest step the front-on-end sequence is tried at [m]. It plans h_t and 1.25 h_t and
       # is refused in phase 3 at every quarter step from 1.5 h_t to 4 h_t, where the refusal
       # only costs planning time (at 2 h_t 4.2 s of search before the level-track sequence's
-      # 1.2 s, past issue 16's 2 s a cycle). Chosen: between 1.25 h_t (0.1225 m) and
-      # 1.375 h_t (0.13475 m).
+      # 1.2 s, past issue 16's 2 s a cycle). Chosen: between 1.25 h_t (0.1225 m), the highest
+      # quarter step it plans, and 1.375 h_t (0.13475 m), halfway to 1.5 h_t, the lowest it is
+      # refused at. 0: never tried.
       front_on_end_max_height_m: 0.13
       # Swing clearance [m]: a swinging tip is lifted this much above the highest ground
       # under its start and end before it moves across (the tip roller must clear the step
@@ -65,7 +66,8 @@
       # Clearance [m] kept between any leg or body point and the terrain other than a
       # standing foot's own contact; phase 2 also stops the rear ankle rollers this much short
       # of the riser. The robot slides more than this on its tracks over a walk, which is why
-      # the rest of a whole-body gait is re-planned from the measured state (gait/walk.rs).
+      # the rest of the level-track sequence is re-planned from the measured state
+      # (gait/walk.rs; the front-on-end sequence is walked as planned).
       terrain_clearance_m: 0.01
       # Largest joint acceleration of a swing [rad/s^2] (anywhere along it: one time law along
       # each straight leg of its path, gait/swing.rs) and body acceleration of a body move [m/s^2]:

@@ -372,7 +372,7 @@ def test_abort_while_planning_is_heard_and_the_plan_dropped(gait):
 # --- a whole-body gait at h_t, run once for the tests below -----------------------------
 
 # How long the probe lets the gait run after its first RUNNING status [s]: long enough for
-# ~100 joint targets at FEED_HZ, a small part of the ~200 s gait.
+# ~100 joint targets at FEED_HZ, a small part of the ~80 s gait.
 RUN_S = 2.0
 
 

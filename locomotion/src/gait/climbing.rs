@@ -387,10 +387,11 @@ fn tilted_rear_steps(pl: &mut Planner) -> Result<(), GaitError> {
     done
 }
 
-/// The state of a whole-body plan when its phase 3 starts (front on the step, rear at the
-/// riser): the start state of the rear-body gait in calibration.
+/// The state of a whole-body plan when its rear-body part starts, at `rear_start_s` (front on
+/// the step, rear at the riser; after the front-on-end sequence has laid its front tracks
+/// level): the start state of the rear-body gait in calibration.
 pub fn rear_body_start(plan: &Plan) -> Option<GaitState> {
-    plan.segments.iter().find(|s| s.phase == "3").map(|s| s.start)
+    plan.segments.iter().find(|s| (s.start_s - plan.rear_start_s).abs() < 1e-9).map(|s| s.start)
 }
 
 /// Plan the rear-body climbing gait (8.3) from `start` (front tips on the step top, rear tips
@@ -766,7 +767,7 @@ mod tests {
         // The level-track gait (the one above 1.25 h_t); the front-on-end variant that h_t
         // walks by default has its own test below.
         let (robot, params) = setup();
-        let params = GaitParams { front_tip_rise: 0.0, ..params };
+        let params = crate::gait::level_tracks(params);
         let step = Step::new(0.098, 1.0).unwrap();
         let start = whole_body_start(&robot, &params, 1.0);
         let plan = plan_whole_body(&robot, &params, start, step).unwrap();
@@ -1130,14 +1131,15 @@ mod tests {
         let (robot, params) = setup();
         let step = Step::new(0.098, 1.0).unwrap();
         let start = whole_body_start(&robot, &params, 1.0);
-        let level = plan_whole_body(&robot, &GaitParams { front_tip_rise: 0.0, ..params }, start, step).unwrap();
+        let level = plan_whole_body(&robot, &crate::gait::level_tracks(params), start, step).unwrap();
         let on = plan_whole_body(&robot, &params, start, step).unwrap();
         let capped = plan_whole_body(&robot, &GaitParams { front_on_end_max_height_m: 0.05, ..params }, start, step).unwrap();
+        // At the cap itself it is still tried.
+        let at_cap = plan_whole_body(&robot, &GaitParams { front_on_end_max_height_m: step.height_m, ..params }, start, step).unwrap();
         assert!(params.front_tip_rise > 0.0 && on.segments.len() < level.segments.len());
-        assert_eq!(
-            (capped.segments.len(), capped.duration_s, capped.replan_at_s),
-            (level.segments.len(), level.duration_s, level.replan_at_s)
-        );
+        assert!(on.replan_at_s.is_none() && level.replan_at_s.is_some());
+        assert_eq!(capped, level);
+        assert_eq!(at_cap, on);
     }
 
     #[test]
@@ -1149,7 +1151,7 @@ mod tests {
         let (robot, params) = setup();
         let step = Step::new(0.098, 1.0).unwrap();
         let start = whole_body_start(&robot, &params, 1.0);
-        let today = plan_whole_body(&robot, &GaitParams { front_tip_rise: 0.0, ..params }, start, step).unwrap();
+        let today = plan_whole_body(&robot, &crate::gait::level_tracks(params), start, step).unwrap();
         let on_end = GaitParams { front_tip_rise: 0.4, ..params };
         let p = plan_whole_body(&robot, &on_end, start, step).unwrap();
         let swings = |p: &Plan| p.segments.iter().filter(|s| s.is_swing()).count();
@@ -1179,6 +1181,15 @@ mod tests {
             }
         }
         assert!(p.segments.last().unwrap().end.track.iter().all(|h| *h == TrackHold::Level || *h == TrackHold::Ankle));
+        // The rear-body gait from the state at its rear start is the plan's tail (calibration's
+        // T_rb window).
+        let rear = plan_rear_body(&robot, &on_end, rear_body_start(&p).unwrap(), step).unwrap();
+        assert!(
+            (rear.duration_s - (p.duration_s - p.rear_start_s)).abs() < 1e-9,
+            "{} vs {}",
+            rear.duration_s,
+            p.duration_s - p.rear_start_s
+        );
         let end = p.final_state();
         let iso = end.body.isometry();
         let r = robot.roller_radius_m;

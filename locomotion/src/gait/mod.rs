@@ -83,12 +83,18 @@ pub(crate) fn ht_plan() -> (GaitRobot, GaitParams, Plan) {
     (robot, params, plan)
 }
 
-/// [`ht_plan`] with the level-track gait (`front_tip_rise` 0): the sequence the steps above
-/// 1.25 h_t use, with its re-plan point, here at h_t.
+/// `params` with the front-on-end sequence off (`front_tip_rise` 0): the level-track sequence
+/// the steps above 1.25 h_t walk, with its re-plan point, at any height.
+#[cfg(test)]
+pub(crate) fn level_tracks(params: GaitParams) -> GaitParams {
+    GaitParams { front_tip_rise: 0.0, ..params }
+}
+
+/// [`ht_plan`] of the level-track sequence ([`level_tracks`]).
 #[cfg(test)]
 pub(crate) fn ht_level_plan() -> (GaitRobot, GaitParams, Plan) {
     let robot = GaitRobot::load_default().unwrap();
-    let params = GaitParams { front_tip_rise: 0.0, ..GaitParams::load_default().unwrap() };
+    let params = level_tracks(GaitParams::load_default().unwrap());
     let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
     (robot, params, plan)
 }

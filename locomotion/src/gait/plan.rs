@@ -39,7 +39,8 @@ pub enum Motion {
 /// One move of the plan.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Segment {
-    /// Thesis phase label: "1a" .. "1c", "2a" .. "2e", "3", "end".
+    /// Thesis phase label: "1a" .. "1c", "1d" (the front-on-end sequence's front steps onto
+    /// their ankle rollers), "2a" .. "2e", "3", "end".
     pub phase: &'static str,
     pub description: String,
     pub start_s: f64,

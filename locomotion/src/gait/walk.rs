@@ -8,8 +8,10 @@
 //! before it). So at [`Plan::replan_at_s`] (the start of phase 2's last rear pair) the walk
 //! holds, the rest of the gait is planned from the measured state
 //! ([`super::climbing::plan_whole_body_rest`]: the last rear strides measured from where the
-//! tips are), and the walk goes on with that plan. Times below are the walk's own, from its
-//! start [s].
+//! tips are), and the walk goes on with that plan. A plan without a re-plan point (the
+//! front-on-end sequence, whose front tracks on their ankle rollers the measured state cannot
+//! tell from tracks held by their tips) is walked open loop to its end. Times below are the
+//! walk's own, from its start [s].
 
 use super::GaitError;
 use super::climbing::plan_whole_body_rest;
