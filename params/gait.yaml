@@ -54,8 +54,8 @@
       rear_stride_front_on_end_m: 0.2
       # Highest step the front-on-end sequence is tried at [m]. It plans h_t and 1.25 h_t and
       # is refused in phase 3 at every quarter step from 1.5 h_t to 4 h_t, where the refusal
-      # only costs planning time (at 2 h_t 4.2 s of search before the level-track sequence's
-      # 1.2 s, past issue 16's 2 s a cycle). Chosen: between 1.25 h_t (0.1225 m), the highest
+      # only costs planning time (at 2 h_t past issue 16's 2 s a cycle; measured in
+      # docs/gait-tuning.md, "Front tracks standing on their ankle rollers"). Chosen: between 1.25 h_t (0.1225 m), the highest
       # quarter step it plans, and 1.375 h_t (0.13475 m), halfway to 1.5 h_t, the lowest it is
       # refused at. 0: never tried.
       front_on_end_max_height_m: 0.13

@@ -1129,13 +1129,12 @@ mod tests {
         // At h_t the variant plans (test below); with the cap under h_t the plan must be the
         // level-track sequence's, re-plan point and all.
         let (robot, params) = setup();
-        let step = Step::new(0.098, 1.0).unwrap();
-        let start = whole_body_start(&robot, &params, 1.0);
-        let level = plan_whole_body(&robot, &crate::gait::level_tracks(params), start, step).unwrap();
-        let on = plan_whole_body(&robot, &params, start, step).unwrap();
-        let capped = plan_whole_body(&robot, &GaitParams { front_on_end_max_height_m: 0.05, ..params }, start, step).unwrap();
-        // At the cap itself it is still tried.
-        let at_cap = plan_whole_body(&robot, &GaitParams { front_on_end_max_height_m: step.height_m, ..params }, start, step).unwrap();
+        let plan = |p: &GaitParams| crate::gait::plan_at_ht(&robot, p);
+        let level = plan(&crate::gait::level_tracks(params));
+        let on = plan(&params);
+        let capped = plan(&GaitParams { front_on_end_max_height_m: 0.05, ..params });
+        // At the cap itself (the h_t step) it is still tried.
+        let at_cap = plan(&GaitParams { front_on_end_max_height_m: 0.098, ..params });
         assert!(params.front_tip_rise > 0.0 && on.segments.len() < level.segments.len());
         assert!(on.replan_at_s.is_none() && level.replan_at_s.is_some());
         assert_eq!(capped, level);
@@ -1150,10 +1149,9 @@ mod tests {
         // end with every track resting on the top.
         let (robot, params) = setup();
         let step = Step::new(0.098, 1.0).unwrap();
-        let start = whole_body_start(&robot, &params, 1.0);
-        let today = plan_whole_body(&robot, &crate::gait::level_tracks(params), start, step).unwrap();
+        let today = crate::gait::plan_at_ht(&robot, &crate::gait::level_tracks(params));
         let on_end = GaitParams { front_tip_rise: 0.4, ..params };
-        let p = plan_whole_body(&robot, &on_end, start, step).unwrap();
+        let p = crate::gait::plan_at_ht(&robot, &on_end);
         let swings = |p: &Plan| p.segments.iter().filter(|s| s.is_swing()).count();
         assert!(
             swings(&p) < swings(&today) && p.duration_s < today.duration_s,

@@ -79,8 +79,14 @@ pub enum GaitError {
 pub(crate) fn ht_plan() -> (GaitRobot, GaitParams, Plan) {
     let robot = GaitRobot::load_default().unwrap();
     let params = GaitParams::load_default().unwrap();
-    let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
+    let plan = plan_at_ht(&robot, &params);
     (robot, params, plan)
+}
+
+/// The whole-body plan with `params` for an h_t step 1 m ahead, from the nominal start.
+#[cfg(test)]
+pub(crate) fn plan_at_ht(robot: &GaitRobot, params: &GaitParams) -> Plan {
+    plan_whole_body(robot, params, whole_body_start(robot, params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap()
 }
 
 /// `params` with the front-on-end sequence off (`front_tip_rise` 0): the level-track sequence
@@ -95,6 +101,6 @@ pub(crate) fn level_tracks(params: GaitParams) -> GaitParams {
 pub(crate) fn ht_level_plan() -> (GaitRobot, GaitParams, Plan) {
     let robot = GaitRobot::load_default().unwrap();
     let params = level_tracks(GaitParams::load_default().unwrap());
-    let plan = plan_whole_body(&robot, &params, whole_body_start(&robot, &params, 1.0), Step::new(0.098, 1.0).unwrap()).unwrap();
+    let plan = plan_at_ht(&robot, &params);
     (robot, params, plan)
 }

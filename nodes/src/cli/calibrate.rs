@@ -360,7 +360,7 @@ pub fn run(a: Args) -> CliResult {
         );
     }
     let method = format!(
-        "cricket calibrate --heights {}{} (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = its phase 3 onwards; energy eq. 6.3)",
+        "cricket calibrate --heights {}{} (rapier sim, lockstep, whole-body gait of params/gait.yaml, the level-track sequence's rest re-planned from the measured state before the last rear pair of phase 2, the front-on-end one's walked as planned; rear-body = from its rear start, the rear lifts of phase 3, onwards; energy eq. 6.3)",
         sorted.iter().map(|h| format!("{h}")).collect::<Vec<_>>().join(","),
         friction.overrides().iter().map(|(name, mu)| format!(" -p {name}:={mu}")).collect::<String>()
     );
